@@ -1,0 +1,71 @@
+"""echoagent: turn any voice agent into a live 3D avatar.
+
+A voice agent (ElevenLabs Agents, OpenAI Realtime, or the simulated agent) speaks;
+echoagent turns that audio stream into full-body motion and face animation in 266 ms
+steps, lets the agent's LLM steer the avatar through tool calls, and calms the avatar
+down when the user barges in. Importing echoagent never imports torch.
+"""
+
+from __future__ import annotations
+
+__version__ = "0.1.0"
+
+from echoagent.constants import (
+    FPS,
+    FRAMES_PER_STEP,
+    SAMPLE_RATE,
+    SAMPLES_PER_STEP,
+    STEP_SECONDS,
+)
+from echoagent.errors import (
+    AudioFormatError,
+    AuthenticationError,
+    ConfigurationError,
+    ConnectionError_,
+    EchoAgentError,
+    GeneratorError,
+    LocalProtocolError,
+    ProtocolError,
+    RemoteProtocolError,
+    ToolError,
+    WeightsError,
+)
+from echoagent.generator.base import (
+    Control,
+    Exemplar,
+    GeneratorConfig,
+    GeneratorSession,
+    MotionChunk,
+    MotionGenerator,
+)
+from echoagent.motion.clip import MotionClip
+from echoagent.packets import Packet, PacketEvent
+
+__all__ = [
+    "FPS",
+    "FRAMES_PER_STEP",
+    "SAMPLES_PER_STEP",
+    "SAMPLE_RATE",
+    "STEP_SECONDS",
+    "AudioFormatError",
+    "AuthenticationError",
+    "ConfigurationError",
+    "ConnectionError_",
+    "Control",
+    "EchoAgentError",
+    "Exemplar",
+    "GeneratorConfig",
+    "GeneratorError",
+    "GeneratorSession",
+    "LocalProtocolError",
+    "MotionChunk",
+    "MotionClip",
+    "MotionGenerator",
+    "Packet",
+    "PacketEvent",
+    "ProtocolError",
+    "RemoteProtocolError",
+    "ToolError",
+    "WeightsError",
+    "__version__",
+]

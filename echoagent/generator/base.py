@@ -1,0 +1,135 @@
+"""The interface every motion generator implements.
+
+The in-process reference model (`echoagent.generator.local.LocalGenerator`), the remote
+client (`echoagent.generator.remote.RemoteGenerator`) and the test fake
+(`echoagent.testing.FakeGenerator`) all implement it, so a session cannot tell them apart.
+
+    generator = LocalGenerator()                  # or RemoteGenerator("ws://...")
+    session = await generator.open(GeneratorConfig(seed=1))
+    exemplar = await generator.encode_exemplar("raise_up_both_hands", clip)
+    chunk = await session.step(audio_6400, Control(exemplar=exemplar))
+    await session.rollback(2)                      # undo the last 2 steps (barge-in)
+    await session.close()
+
+The methods are async so a remote generator does not block the event loop; the local
+model runs its compute in a worker thread.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Protocol, runtime_checkable
+
+import numpy as np
+import numpy.typing as npt
+
+from echoagent.constants import FRAMES_PER_STEP, NUM_BLENDSHAPES, SAMPLES_PER_STEP
+from echoagent.motion.clip import MotionClip
+from echoagent.motion.skeleton import NUM_JOINTS
+
+
+@dataclass(frozen=True)
+class GeneratorConfig:
+    seed: int = 0  # seeds sampling; same seed + same inputs = same motion
+    temperature: float = 0.8  # 0 means argmax
+    top_k: int = 0  # 0 means no top-k filtering
+    context_seconds: float = 4.0  # sliding context of the autoregressive model
+    max_rollback_steps: int = 8  # how many recent steps `rollback` can undo
+    ik: bool = True  # run the hand/torso penetration fix
+    face: bool = True  # run the face animator
+
+
+@dataclass(frozen=True, eq=False)
+class Exemplar:
+    """Control tokens of a reference clip: first-RVQ-layer motion codes per body part.
+
+    tokens: (T_latent, 3) int64, columns in `echoagent.motion.skeleton.PART_NAMES` order.
+    """
+
+    name: str
+    tokens: npt.NDArray[np.int64]
+
+
+@dataclass(frozen=True)
+class Control:
+    """Per-step control. ``exemplar`` conditions generation on a reference clip (an
+    action); ``reset`` clears the generator's context (a hard cut)."""
+
+    exemplar: Exemplar | None = None
+    reset: bool = False
+
+
+@dataclass(frozen=True, eq=False)
+class MotionChunk:
+    """One step of generated motion (8 frames at 30 fps).
+
+    root_pos:  (8, 3) float32 metres
+    rotations: (8, J, 4) float32 local quaternions (w, x, y, z), skeleton joint order
+    face:      (8, 52) float32 ARKit blendshape weights in [0, 1]
+    timings:   per-stage milliseconds for this step (audio_encoder, model, decoder, ik, face)
+    """
+
+    root_pos: npt.NDArray[np.float32]
+    rotations: npt.NDArray[np.float32]
+    face: npt.NDArray[np.float32]
+    timings: dict[str, float] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        assert self.root_pos.shape == (FRAMES_PER_STEP, 3), self.root_pos.shape
+        assert self.rotations.shape == (FRAMES_PER_STEP, NUM_JOINTS, 4), self.rotations.shape
+        assert self.face.shape == (FRAMES_PER_STEP, NUM_BLENDSHAPES), self.face.shape
+
+    def to_clip(self) -> MotionClip:
+        return MotionClip(self.root_pos, self.rotations)
+
+
+@dataclass(frozen=True)
+class GeneratorInfo:
+    name: str
+    version: str
+    joint_names: tuple[str, ...]
+    blendshape_names: tuple[str, ...]
+    samples_per_step: int = SAMPLES_PER_STEP
+
+
+@runtime_checkable
+class GeneratorSession(Protocol):
+    """One stream of motion. Not safe for concurrent `step` calls."""
+
+    @property
+    def steps_done(self) -> int: ...
+
+    async def step(self, audio: npt.NDArray[np.float32], control: Control | None = None) -> MotionChunk:
+        """Generate the next 8 frames from one step (6400 samples) of 24 kHz mono audio."""
+        ...
+
+    async def rollback(self, n_steps: int) -> None:
+        """Undo the last ``n_steps`` steps exactly (state as before them)."""
+        ...
+
+    async def close(self) -> None: ...
+
+
+@runtime_checkable
+class MotionGenerator(Protocol):
+    @property
+    def info(self) -> GeneratorInfo: ...
+
+    async def open(self, config: GeneratorConfig | None = None) -> GeneratorSession: ...
+
+    async def encode_exemplar(self, name: str, clip: MotionClip) -> Exemplar:
+        """Tokenize a reference clip once; callers cache the result per action."""
+        ...
+
+    async def aclose(self) -> None: ...
+
+
+def check_step_audio(audio: npt.NDArray[np.float32]) -> npt.NDArray[np.float32]:
+    """Validate one step of audio; returns it as contiguous float32."""
+    a = np.ascontiguousarray(audio, dtype=np.float32)
+    if a.shape != (SAMPLES_PER_STEP,):
+        raise ValueError(
+            f"a generator step takes {SAMPLES_PER_STEP} samples of 24 kHz mono audio, "
+            f"got shape {a.shape}"
+        )
+    return a
