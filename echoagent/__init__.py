@@ -10,6 +10,7 @@ from __future__ import annotations
 
 __version__ = "0.1.0"
 
+from echoagent.agent import VoiceAgent
 from echoagent.constants import (
     FPS,
     FRAMES_PER_STEP,
@@ -66,6 +67,7 @@ __all__ = [
     "ProtocolError",
     "RemoteProtocolError",
     "ToolError",
+    "VoiceAgent",
     "WeightsError",
     "__version__",
 ]
