@@ -1,0 +1,102 @@
+"""Small helpers shared by the translators and the adapter runtime (no I/O)."""
+
+from __future__ import annotations
+
+import base64
+import binascii
+import json
+import logging
+import os
+from typing import Any
+
+from echoagent.errors import ConfigurationError
+from echoagent.events import AgentError
+
+
+class Malformed(Exception):
+    """A frame field has the wrong shape; the translator turns it into an AgentError."""
+
+
+def loads_object(frame: str | bytes) -> dict[str, Any] | AgentError:
+    """Parse a text frame into a JSON object, or describe why not."""
+    try:
+        data = json.loads(frame)
+    except (ValueError, UnicodeDecodeError) as exc:
+        return AgentError(f"frame is not valid JSON: {exc}", code="invalid_json", raw=_clip(frame))
+    if not isinstance(data, dict):
+        return AgentError(
+            f"frame is JSON {type(data).__name__}, expected an object",
+            code="malformed_message",
+            raw=_clip(frame),
+        )
+    return data
+
+
+def dumps(obj: dict[str, Any]) -> str:
+    """Compact JSON without nulls: on OpenAI's ``session.update`` a null clears a field,
+    and ElevenLabs asks for omitted fields rather than nulls."""
+    return json.dumps(drop_none(obj), separators=(",", ":"), ensure_ascii=False)
+
+
+def drop_none(value: Any) -> Any:
+    if isinstance(value, dict):
+        return {k: drop_none(v) for k, v in value.items() if v is not None}
+    if isinstance(value, list):
+        return [drop_none(v) for v in value]
+    return value
+
+
+def get_obj(msg: dict[str, Any], key: str) -> dict[str, Any]:
+    val = msg.get(key)
+    if not isinstance(val, dict):
+        raise Malformed(f"{key!r} must be an object, got {type(val).__name__}")
+    return val
+
+
+def get_str(obj: dict[str, Any], key: str, default: str | None = None) -> str:
+    val = obj.get(key, default)
+    if not isinstance(val, str):
+        raise Malformed(f"{key!r} must be a string, got {type(val).__name__}")
+    return val
+
+
+def opt_str(obj: dict[str, Any], key: str) -> str | None:
+    val = obj.get(key)
+    if val is None:
+        return None
+    if not isinstance(val, str):
+        raise Malformed(f"{key!r} must be a string, got {type(val).__name__}")
+    return val
+
+
+def b64decode(data: Any, field: str) -> bytes:
+    if not isinstance(data, str):
+        raise Malformed(f"{field!r} must be a base64 string, got {type(data).__name__}")
+    try:
+        return base64.b64decode(data, validate=True)
+    except (binascii.Error, ValueError) as exc:
+        raise Malformed(f"{field!r} is not valid base64: {exc}") from exc
+
+
+def b64encode(data: bytes) -> str:
+    return base64.b64encode(data).decode("ascii")
+
+
+def env_or(value: str | None, var: str, default: str | None = None) -> str | None:
+    if value:
+        return value
+    return os.environ.get(var) or default
+
+
+def require(value: str | None, var: str, what: str) -> str:
+    if not value:
+        raise ConfigurationError(f"{what} is missing: pass it explicitly or set the {var} environment variable")
+    return value
+
+
+def _clip(frame: str | bytes, limit: int = 200) -> str | bytes:
+    return frame[:limit]
+
+
+def log_skip(log: logging.Logger, what: str, *args: Any) -> None:
+    log.debug("skipped " + what, *args)

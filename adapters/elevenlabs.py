@@ -1,0 +1,622 @@
+"""ElevenLabs Agents (Conversational AI) over its conversation websocket.
+
+`ElevenLabsTranslator` is the sans-I/O protocol core: wire frames in, `echoagent.events`
+out; commands in, wire frames out. `ElevenLabsAgent` is that translator on the shared
+websocket transport, and is what users hold. The rules followed here come from the
+official SDKs (see ``/docs/adapters.md``):
+
+* the client speaks first with ``conversation_initiation_client_data``;
+* audio is in the format the ``conversation_initiation_metadata`` message names
+  (``pcm_8000`` ... ``pcm_48000``, ``ulaw_8000``) and is converted to 24 kHz float32;
+* barge-in follows the Python/Node SDK rule: after an ``interruption`` with event id N,
+  every ``audio`` whose event id is <= N is stale and dropped;
+* ``ping`` is answered at once with a ``pong`` echoing its ``event_id``;
+* only ``client_tool_call`` asks us to run a tool (``agent_tool_request`` and friends are
+  notifications); the answer's ``result`` is always a string (an object closes the socket
+  with 1008).
+"""
+
+from __future__ import annotations
+
+import logging
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from typing import Any
+from urllib.parse import urlencode, urlsplit
+
+import httpx
+import numpy as np
+import numpy.typing as npt
+
+from adapters._common import (
+    Malformed,
+    b64decode,
+    b64encode,
+    dumps,
+    env_or,
+    get_obj,
+    get_str,
+    loads_object,
+    opt_str,
+    require,
+)
+from adapters._runtime import AgentRuntime, payload_to_text
+from adapters.transport import (
+    ConnectTarget,
+    ReconnectPolicy,
+    TransportOptions,
+    WebSocketTransport,
+    http_to_ws,
+)
+from echoagent.audio.pcm import (
+    PcmStreamDecoder,
+    float32_to_pcm16_bytes,
+    parse_format_name,
+    ulaw_encode,
+)
+from echoagent.audio.resample import StreamingResampler
+from echoagent.errors import (
+    AudioFormatError,
+    AuthenticationError,
+    ConnectionError_,
+    LocalProtocolError,
+    RemoteProtocolError,
+)
+from echoagent.events import (
+    AgentAudio,
+    AgentError,
+    AgentTranscript,
+    AudioFormat,
+    Event,
+    Interruption,
+    RawEvent,
+    SessionStarted,
+    ToolCall,
+    TurnEnded,
+    UserTranscript,
+)
+
+log = logging.getLogger(__name__)
+
+PROVIDER = "elevenlabs"
+DEFAULT_BASE_URL = "https://api.elevenlabs.io"
+WS_PATH = "/v1/convai/conversation"
+SIGNED_URL_PATH = "/v1/convai/conversation/get-signed-url"
+DEFAULT_FORMAT = "pcm_16000"  # what JS assumes when the metadata omits a format
+SDK_SOURCE = "echoagent"
+SDK_VERSION = "0.1.0"
+
+# Sent by the server, no typed equivalent, never acted upon (tool notifications included:
+# executing on agent_tool_request runs the tool twice, Android SDK #76).
+_PASSTHROUGH = frozenset(
+    {
+        "agent_tool_request",
+        "agent_tool_response",
+        "agent_tool_response_full_payload",
+        "mcp_tool_call",
+        "mcp_connection_status",
+        "asr_initiation_metadata",
+        "context_usage",
+        "guardrail_triggered",
+        "rich_content",
+        "agent_typing",
+        "external_agent_connected",
+        "external_agent_disconnected",
+        "agent_response_metadata",
+        "client_error",
+        "dtmf_request",
+    }
+)
+_QUIET = frozenset(
+    {
+        "vad_score",
+        "internal_turn_probability",
+        "internal_tentative_agent_response",
+        "agent_reasoning_response_part",
+    }
+)
+# Close codes after which ElevenLabs will refuse again (contract/input errors).
+FATAL_CLOSE_CODES = frozenset({1002, 1008})
+
+
+@dataclass(slots=True)
+class ElevenLabsConfig:
+    """How to reach an ElevenLabs agent and what to tell it at the start.
+
+    Unset values come from the environment: ``ELEVENLABS_AGENT_ID``,
+    ``ELEVENLABS_API_KEY`` (only needed for private agents, ``requires_auth=True``) and
+    ``ELEVENLABS_BASE_URL`` (default ``https://api.elevenlabs.io``).
+    """
+
+    agent_id: str | None = None
+    api_key: str | None = None
+    base_url: str | None = None
+    requires_auth: bool = False  # private agent: fetch a signed URL with the API key first
+    signed_url: str | None = None  # a signed URL your backend already fetched (single use)
+    conversation_config_override: dict[str, Any] | None = None
+    dynamic_variables: dict[str, str | int | float | bool] | None = None
+    custom_llm_extra_body: dict[str, Any] | None = None
+    user_id: str | None = None
+    text_only: bool = False
+    environment: str | None = None
+    extra_initiation: dict[str, Any] = field(default_factory=dict)
+    reconnect: ReconnectPolicy | None = None
+    transport: TransportOptions | None = None
+    http_timeout: float = 10.0
+
+
+@dataclass(frozen=True, slots=True)
+class ResolvedElevenLabs:
+    base_url: str
+    agent_id: str | None
+    api_key: str | None
+
+
+def resolve_config(config: ElevenLabsConfig) -> ResolvedElevenLabs:
+    """Fill from the environment; raise ConfigurationError naming the missing variable."""
+    base = (env_or(config.base_url, "ELEVENLABS_BASE_URL", DEFAULT_BASE_URL) or DEFAULT_BASE_URL).rstrip("/")
+    http_to_ws(base)  # validates the scheme early
+    api_key = env_or(config.api_key, "ELEVENLABS_API_KEY")
+    if config.signed_url:
+        return ResolvedElevenLabs(base, config.agent_id, api_key)
+    agent_id = require(env_or(config.agent_id, "ELEVENLABS_AGENT_ID"), "ELEVENLABS_AGENT_ID", "the ElevenLabs agent id")
+    if config.requires_auth:
+        api_key = require(api_key, "ELEVENLABS_API_KEY", "the ElevenLabs API key (needed for a private agent)")
+    return ResolvedElevenLabs(base, agent_id, api_key)
+
+
+def public_agent_url(base_url: str, agent_id: str, environment: str | None = None) -> str:
+    query: dict[str, str] = {"agent_id": agent_id, "source": SDK_SOURCE, "version": SDK_VERSION}
+    if environment:
+        query["environment"] = environment
+    return http_to_ws(base_url.rstrip("/")) + WS_PATH + "?" + urlencode(query)
+
+
+def _add_source(url: str, environment: str | None) -> str:
+    """Signed URLs are opaque; append the informational params the SDKs add."""
+    extra: dict[str, str] = {"source": SDK_SOURCE, "version": SDK_VERSION}
+    if environment and "environment=" not in url:
+        extra["environment"] = environment
+    sep = "&" if urlsplit(url).query else "?"
+    return url + sep + urlencode(extra)
+
+
+async def get_signed_url(
+    agent_id: str,
+    *,
+    api_key: str | None = None,
+    base_url: str | None = None,
+    client: httpx.AsyncClient | None = None,
+    timeout: float = 10.0,
+    include_conversation_id: bool | None = None,
+) -> str:
+    """``GET /v1/convai/conversation/get-signed-url`` with ``xi-api-key``: a one-use
+    ``wss://`` URL for a private agent. Raises AuthenticationError, ConnectionError_ or
+    RemoteProtocolError."""
+    key = require(env_or(api_key, "ELEVENLABS_API_KEY"), "ELEVENLABS_API_KEY", "the ElevenLabs API key")
+    base = (env_or(base_url, "ELEVENLABS_BASE_URL", DEFAULT_BASE_URL) or DEFAULT_BASE_URL).rstrip("/")
+    params: dict[str, str] = {"agent_id": agent_id}
+    if include_conversation_id is not None:
+        params["include_conversation_id"] = "true" if include_conversation_id else "false"
+    url = base + SIGNED_URL_PATH
+    own = client is None
+    http = client or httpx.AsyncClient(timeout=timeout)
+    try:
+        resp = await http.get(url, params=params, headers={"xi-api-key": key})
+    except httpx.HTTPError as exc:
+        raise ConnectionError_(f"signed-URL request to {url} failed: {exc}") from exc
+    finally:
+        if own:
+            await http.aclose()
+    if resp.status_code in (401, 403):
+        raise AuthenticationError(f"ElevenLabs refused the API key (HTTP {resp.status_code})")
+    if resp.status_code != 200:
+        raise ConnectionError_(f"signed-URL request failed: HTTP {resp.status_code} {resp.text[:200]}")
+    try:
+        body = resp.json()
+        signed = body["signed_url"]
+    except (ValueError, KeyError, TypeError) as exc:
+        raise RemoteProtocolError("signed-URL response has no 'signed_url'") from exc
+    if not isinstance(signed, str) or not signed.startswith(("ws://", "wss://")):
+        raise RemoteProtocolError(f"signed_url is not a websocket URL: {signed!r}")
+    return signed
+
+
+def build_initiation(config: ElevenLabsConfig) -> dict[str, Any]:
+    """The ``conversation_initiation_client_data`` message (fields left out when unset)."""
+    override = dict(config.conversation_config_override or {})
+    if config.text_only:
+        conv = dict(override.get("conversation") or {})
+        conv.setdefault("text_only", True)  # schema location, not Py's top-level key
+        override["conversation"] = conv
+    msg: dict[str, Any] = {"type": "conversation_initiation_client_data"}
+    if override:
+        msg["conversation_config_override"] = override
+    if config.custom_llm_extra_body:
+        msg["custom_llm_extra_body"] = config.custom_llm_extra_body
+    if config.dynamic_variables:
+        msg["dynamic_variables"] = config.dynamic_variables
+    if config.user_id:
+        msg["user_id"] = config.user_id
+    if config.environment:
+        msg["environment"] = config.environment
+    msg["source_info"] = {"source": SDK_SOURCE, "version": SDK_VERSION}
+    msg.update(config.extra_initiation)
+    return msg
+
+
+def _event_id(value: Any) -> int | None:
+    """The SDKs parse with int()/parseInt, so tolerate numeric strings."""
+    if value is None:
+        return None
+    if isinstance(value, bool):
+        raise Malformed("event_id must be an integer, got a boolean")
+    if isinstance(value, int):
+        return value
+    if isinstance(value, float) and value.is_integer():
+        return int(value)
+    if isinstance(value, str):
+        try:
+            return int(value.strip())
+        except ValueError:
+            pass
+    raise Malformed(f"event_id must be an integer, got {value!r:.40}")
+
+
+class ElevenLabsTranslator:
+    """Sans-I/O ElevenLabs protocol state machine.
+
+    ``receive(frame) -> list[Event]``; automatic replies (``pong``) queue up for
+    ``data_to_send()``; commands return the frames to send. One instance spans
+    reconnects: ``start()`` begins a new conversation and resets per-connection state.
+    """
+
+    provider = PROVIDER
+
+    def __init__(self, config: ElevenLabsConfig | None = None) -> None:
+        self.config = config or ElevenLabsConfig()
+        self._outbox: list[str] = []
+        self._answered: set[str] = set()
+        self._stale_calls: set[str] = set()
+        self._warned_types: set[str] = set()
+        self._reset_connection()
+
+    # --- connection state -------------------------------------------------------------
+
+    def _reset_connection(self) -> None:
+        self.conversation_id: str | None = None
+        self.agent_output_format = parse_format_name(DEFAULT_FORMAT)
+        self.user_input_format = parse_format_name(DEFAULT_FORMAT)
+        self.metadata_received = False
+        self.last_interrupt_id = 0
+        self.last_audio_event_id: int | None = None
+        self.pending_calls: dict[str, ToolCall] = {}
+        self.dropped_audio_events = 0
+        self._decoder: PcmStreamDecoder | None = None
+        self._decoder_event: int | None = None
+        self._input_resampler: StreamingResampler | None = None
+        self._input_key: tuple[int, int] | None = None
+
+    def start(self) -> list[str]:
+        """Frames to send right after the socket opens (also after a reconnect, which is
+        a new ElevenLabs conversation: event ids restart and old tool calls are void)."""
+        self._stale_calls.update(self.pending_calls)
+        self._reset_connection()
+        self._outbox.clear()
+        return [dumps(build_initiation(self.config))]
+
+    def data_to_send(self) -> list[str]:
+        out, self._outbox = self._outbox, []
+        return out
+
+    # --- incoming ---------------------------------------------------------------------
+
+    def receive(self, frame: str | bytes) -> list[Event]:
+        """Translate one frame. Never raises: malformed input becomes an AgentError."""
+        msg = loads_object(frame)
+        if isinstance(msg, AgentError):
+            return [msg]
+        try:
+            return self._dispatch(msg)
+        except Malformed as exc:
+            mtype = msg.get("type")
+            return [AgentError(f"malformed {mtype!r} message: {exc}", code="malformed_message", raw=_summary(msg))]
+        except AudioFormatError as exc:
+            return [AgentError(f"undecodable audio: {exc}", code="audio_format", raw=_summary(msg))]
+        except Exception as exc:  # the safety net: a translator bug must not kill the session
+            log.exception("ElevenLabs translator failed on a %r message", msg.get("type"))
+            return [AgentError(f"internal translator error: {exc!r}", code="translator_error", raw=_summary(msg))]
+
+    def _dispatch(self, msg: dict[str, Any]) -> list[Event]:
+        mtype = msg.get("type")
+        if not isinstance(mtype, str):
+            raise Malformed("message has no string 'type'")
+        if mtype == "audio":
+            return self._on_audio(get_obj(msg, "audio_event"))
+        if mtype == "ping":
+            return self._on_ping(get_obj(msg, "ping_event"))
+        if mtype == "conversation_initiation_metadata":
+            return self._on_metadata(get_obj(msg, "conversation_initiation_metadata_event"))
+        if mtype == "interruption":
+            raw = msg.get("interruption_event")
+            return self._on_interruption(raw if isinstance(raw, dict) else {})
+        if mtype == "client_tool_call":
+            return self._on_tool_call(get_obj(msg, "client_tool_call"))
+        if mtype == "agent_response":
+            ev = get_obj(msg, "agent_response_event")
+            return [AgentTranscript(get_str(ev, "agent_response").strip(), final=True)]
+        if mtype == "agent_response_correction":
+            ev = get_obj(msg, "agent_response_correction_event")
+            text = get_str(ev, "corrected_agent_response").strip()
+            return [AgentTranscript(text, final=True, corrected=True)]
+        if mtype == "agent_chat_response_part":
+            part = get_obj(msg, "text_response_part")
+            text = opt_str(part, "text") or ""
+            return [AgentTranscript(text, final=False)] if text else []
+        if mtype == "user_transcript":
+            ev = get_obj(msg, "user_transcription_event")
+            return [UserTranscript(get_str(ev, "user_transcript").strip(), final=True)]
+        if mtype == "tentative_user_transcript":
+            ev = get_obj(msg, "tentative_user_transcription_event")
+            return [UserTranscript(get_str(ev, "user_transcript").strip(), final=False)]
+        if mtype == "agent_response_complete":
+            # Payload UNVERIFIED; not guaranteed to fire, so it only flushes and reports.
+            return [*self._flush_decoder(), TurnEnded()]
+        if mtype == "error":
+            return [self._on_error(msg)]
+        if mtype in _PASSTHROUGH:
+            body = {k: v for k, v in msg.items() if k != "type"}
+            return [RawEvent(mtype, body)]
+        if mtype in _QUIET:
+            return []
+        if mtype not in self._warned_types:
+            self._warned_types.add(mtype)
+            log.info("ignoring unknown ElevenLabs message type %r", mtype)
+        return []
+
+    def _on_metadata(self, ev: dict[str, Any]) -> list[Event]:
+        self.conversation_id = opt_str(ev, "conversation_id")
+        events: list[Event] = []
+        for attr, key in (("agent_output_format", "agent_output_audio_format"), ("user_input_format", "user_input_audio_format")):
+            name = opt_str(ev, key) or DEFAULT_FORMAT
+            try:
+                setattr(self, attr, parse_format_name(name))
+            except AudioFormatError as exc:
+                events.append(AgentError(f"unsupported {key} {name!r}: {exc}", code="audio_format", fatal=True))
+        self.metadata_received = True
+        self._decoder = None
+        events.insert(
+            0,
+            SessionStarted(
+                agent_output_format=self.agent_output_format,
+                user_input_format=self.user_input_format,
+                conversation_id=self.conversation_id,
+                provider=PROVIDER,
+            ),
+        )
+        return events
+
+    def _on_audio(self, ev: dict[str, Any]) -> list[Event]:
+        event_id = _event_id(ev.get("event_id"))
+        if event_id is not None and event_id <= self.last_interrupt_id:
+            self.dropped_audio_events += 1  # a stale chunk of the interrupted turn
+            return []
+        data = b64decode(ev.get("audio_base_64", ""), "audio_base_64")
+        events: list[Event] = []
+        if event_id != self._decoder_event:
+            # A new turn: hand over the previous turn's resampler tail under its own id.
+            events.extend(self._flush_decoder())
+            self._decoder_event = event_id
+        if event_id is not None:
+            self.last_audio_event_id = event_id
+        if not data:
+            return events  # WebRTC-style alignment-only message
+        if self._decoder is None:
+            self._decoder = PcmStreamDecoder(self.agent_output_format)
+        pcm = self._decoder.push(data)
+        if pcm.size:
+            events.append(AgentAudio(pcm, event_id=event_id))
+        return events
+
+    def _flush_decoder(self) -> list[Event]:
+        dec, self._decoder = self._decoder, None
+        if dec is None:
+            return []
+        tail = dec.flush()
+        return [AgentAudio(tail, event_id=self._decoder_event)] if tail.size else []
+
+    def _on_interruption(self, ev: dict[str, Any]) -> list[Event]:
+        cut = _event_id(ev.get("event_id"))
+        if cut is None:  # no id: everything received so far is stale
+            cut = self.last_audio_event_id or 0
+        self.last_interrupt_id = max(self.last_interrupt_id, cut)
+        self._decoder = None  # discard the resampler's tail of the cut speech
+        self._decoder_event = None
+        reason = opt_str(ev, "reason") or "user_speech"
+        return [Interruption(reason=reason, last_event_id=cut)]
+
+    def _on_ping(self, ev: dict[str, Any]) -> list[Event]:
+        raw_id = ev.get("event_id")
+        event_id = _event_id(raw_id)
+        if event_id is None:
+            raise Malformed("ping without event_id")
+        self._outbox.append(dumps({"type": "pong", "event_id": event_id}))
+        return []
+
+    def _on_tool_call(self, ev: dict[str, Any]) -> list[Event]:
+        call_id = get_str(ev, "tool_call_id")
+        name = get_str(ev, "tool_name")
+        if not call_id or not name:
+            raise Malformed("client_tool_call needs a tool_call_id and a tool_name")
+        if call_id in self.pending_calls or call_id in self._answered:
+            log.info("duplicate client_tool_call %s ignored", call_id)
+            return []
+        params = ev.get("parameters", {})
+        arguments: dict[str, Any] | str
+        if params is None:
+            arguments = {}
+        elif isinstance(params, dict):
+            arguments = params
+        else:
+            arguments = str(params)  # dispatch answers this with an error
+        call = ToolCall(call_id=call_id, name=name, arguments=arguments)
+        self.pending_calls[call_id] = call
+        return [call]
+
+    def _on_error(self, msg: dict[str, Any]) -> AgentError:
+        ev = msg.get("error_event")
+        if not isinstance(ev, dict):
+            ev = {}
+        code = ev.get("code")
+        etype = ev.get("error_type")
+        message = ev.get("message") or ev.get("reason") or "ElevenLabs reported an error"
+        fatal = isinstance(code, int) and code in (1002, 1008, 1011)
+        return AgentError(
+            str(message),
+            code=str(etype) if etype else (str(code) if code is not None else None),
+            fatal=fatal,
+            raw=_summary(msg),
+        )
+
+    # --- outgoing ---------------------------------------------------------------------
+
+    def tool_result(self, call_id: str, ok: bool, payload: str | Mapping[str, Any]) -> list[str]:
+        """``client_tool_result``: ``result`` always a string, ``is_error = not ok``.
+        Raises LocalProtocolError for a second answer or a call never received; a call
+        from a previous connection is skipped (that conversation is gone)."""
+        if call_id in self._answered:
+            raise LocalProtocolError(f"tool call {call_id!r} was already answered")
+        if call_id in self._stale_calls:
+            log.warning("not answering tool call %s: it belongs to a previous connection", call_id)
+            return []
+        if call_id not in self.pending_calls:
+            raise LocalProtocolError(f"unknown tool call id {call_id!r}")
+        del self.pending_calls[call_id]
+        self._answered.add(call_id)
+        msg = {
+            "type": "client_tool_result",
+            "tool_call_id": call_id,
+            "result": payload_to_text(payload),
+            "is_error": not ok,
+        }
+        return [dumps(msg)]
+
+    def user_audio(self, pcm: npt.NDArray[np.float32], sample_rate: int = 24_000) -> list[str]:
+        """``{"user_audio_chunk": b64}`` in the negotiated input format (no ``type``)."""
+        x = np.asarray(pcm, dtype=np.float32).reshape(-1)
+        fmt = self.user_input_format
+        key = (sample_rate, fmt.sample_rate)
+        if sample_rate != fmt.sample_rate:
+            if self._input_resampler is None or self._input_key != key:
+                self._input_resampler = StreamingResampler(sample_rate, fmt.sample_rate)
+                self._input_key = key
+            x = self._input_resampler.push(x)
+        if x.size == 0:
+            return []
+        data = ulaw_encode(x) if fmt.encoding == "ulaw" else float32_to_pcm16_bytes(x)
+        return [dumps({"user_audio_chunk": b64encode(data)})]
+
+    def user_text(self, text: str) -> list[str]:
+        return [dumps({"type": "user_message", "text": text})]
+
+    def contextual_update(self, text: str, context_id: str | None = None) -> list[str]:
+        return [dumps({"type": "contextual_update", "text": text, "context_id": context_id})]
+
+    def user_activity(self) -> list[str]:
+        return [dumps({"type": "user_activity"})]
+
+    def feedback(self, score: str | None, event_id: int | None = None) -> list[str]:
+        eid = event_id if event_id is not None else self.last_audio_event_id
+        if eid is None:
+            raise LocalProtocolError("feedback needs an agent event id; no agent audio yet")
+        return [_dumps_keep_null({"type": "feedback", "score": score, "event_id": eid})]
+
+    def played(self, item_id: str | None, audio_end_ms: int) -> list[str]:
+        """ElevenLabs has no truncate: the server tracks interruptions itself."""
+        return []
+
+    def interrupt_locally(self) -> list[Event]:
+        """A client-side stop (tap to interrupt): drop the rest of the current turn's audio
+        (maintainer advice on packages PR #18). The server keeps generating."""
+        cut = self.last_audio_event_id or 0
+        return self._on_interruption({"event_id": cut, "reason": "client"})
+
+
+def _dumps_keep_null(obj: dict[str, Any]) -> str:
+    import json
+
+    return json.dumps(obj, separators=(",", ":"))
+
+
+def _summary(msg: dict[str, Any]) -> dict[str, Any]:
+    """The message without bulky audio, for AgentError.raw."""
+    out: dict[str, Any] = {}
+    for key, val in msg.items():
+        if isinstance(val, dict) and "audio_base_64" in val:
+            val = {k: v for k, v in val.items() if k != "audio_base_64"}
+        out[key] = val if not isinstance(val, str) or len(val) < 500 else val[:500] + "..."
+    return out
+
+
+class ElevenLabsAgent(AgentRuntime):
+    """An ElevenLabs conversation as a `echoagent.agent.VoiceAgent`.
+
+    ::
+
+        async with ElevenLabsAgent(ElevenLabsConfig(agent_id="agent_...")) as agent:
+            async for event in agent:
+                ...
+    """
+
+    def __init__(self, config: ElevenLabsConfig | None = None) -> None:
+        self.config = config or ElevenLabsConfig()
+        self.resolved = resolve_config(self.config)
+        self.translator: ElevenLabsTranslator = ElevenLabsTranslator(self.config)
+        options = self.config.transport or TransportOptions()
+        if self.config.reconnect is not None:
+            options.reconnect = self.config.reconnect
+        self._signed_url_used = False
+        super().__init__(self.translator, WebSocketTransport(self._target, options))
+
+    def _retry_close_code(self, code: int | None) -> bool:
+        return code not in FATAL_CLOSE_CODES and super()._retry_close_code(code)
+
+    async def _target(self) -> ConnectTarget:
+        cfg, res = self.config, self.resolved
+        if cfg.signed_url and not self._signed_url_used:
+            self._signed_url_used = True  # one use; a reconnect must fetch a new one
+            return ConnectTarget(_add_source(cfg.signed_url, cfg.environment))
+        if cfg.requires_auth or (cfg.signed_url and res.api_key):
+            if res.agent_id is None:
+                raise LocalProtocolError("reconnecting a signed-URL session needs agent_id")
+            url = await get_signed_url(
+                res.agent_id, api_key=res.api_key, base_url=res.base_url, timeout=cfg.http_timeout
+            )
+            return ConnectTarget(_add_source(url, cfg.environment))
+        if res.agent_id is None:
+            raise LocalProtocolError("the signed URL was already used and there is no agent_id")
+        return ConnectTarget(public_agent_url(res.base_url, res.agent_id, cfg.environment))
+
+    @property
+    def conversation_id(self) -> str | None:
+        return self.translator.conversation_id
+
+    async def send_contextual_update(self, text: str, context_id: str | None = None) -> None:
+        """Background information for the agent's LLM that does not interrupt it."""
+        await self._send_frames(self.translator.contextual_update(text, context_id))
+
+    async def send_user_activity(self) -> None:
+        """Reset the agent's turn timeout while the user is silent but present."""
+        await self._send_frames(self.translator.user_activity())
+
+
+__all__ = [
+    "DEFAULT_BASE_URL",
+    "ElevenLabsAgent",
+    "ElevenLabsConfig",
+    "ElevenLabsTranslator",
+    "build_initiation",
+    "get_signed_url",
+    "public_agent_url",
+    "resolve_config",
+]

@@ -1,0 +1,417 @@
+"""The causal motion tokenizer: 30 fps motion features -> 7.5 Hz RVQ tokens per body part.
+
+The paper's design (Sec. 3.1, Fig. 3) at CPU size. Each body part (upper body, lower
+body with the root motion, hands) has its own encoder, residual VQ (6 layers) and
+decoder:
+
+    features (B, T, D) ─normalise─▶ part columns (B, T, D_p) ─Linear─▶ (B, T, C)
+      ─▶ causal attention blocks (mask: the past `window` frames, RoPE)
+      ─▶ dual-path 4x downsampling (mean-pool branch + frame-concat MLP branch, summed)
+      ─▶ causal attention blocks at 7.5 Hz (window // 4 latents) ─▶ latent (B, T/4, L)
+      ─▶ RVQ (6 x 512) ─▶ codes (B, T/4, 6)
+    decoder: latent blocks ─▶ dual-path 4x upsampling (replication + channel-expansion
+      MLP) ─▶ frame-rate blocks ─▶ part features; parts are scattered back into D columns.
+
+Latent ``j`` depends only on frames ``<= 4j + 3``; decoded frame ``4j + k`` only on
+latents ``<= j``. Every block only looks a bounded distance back (the look-back window),
+so streaming keeps a short history of inputs and recomputes over it: exactly the batch
+result for the new positions, with no cache invalidation logic.
+
+``arch="conv"`` swaps the attention blocks for causal dilated convolutions (Table 1's
+causal-conv baseline, same RVQ, same losses); ``parts=("all",)`` uses one codebook stack
+over all features (the "no body parts" variant).
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass, field
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+import numpy.typing as npt
+import torch
+import torch.nn.functional as F
+from torch import nn
+
+from echoagent.generator.rvq import ResidualVQ
+
+if TYPE_CHECKING:
+    from echoagent.motion.clip import MotionClip
+
+BODY_PARTS = ("upper", "lower", "hands")
+
+
+@dataclass(frozen=True)
+class MotionTokenizerConfig:
+    feature_dim: int = 316
+    parts: tuple[str, ...] = BODY_PARTS  # or ("all",): one codebook stack for everything
+    arch: str = "attention"  # "attention" (the paper) or "conv" (causal-conv baseline)
+    dim: int = 96  # channels of every block
+    heads: int = 4
+    enc_layers: int = 2  # frame-rate blocks before downsampling
+    lat_layers: int = 1  # 7.5 Hz blocks after downsampling (and before upsampling)
+    dec_layers: int = 2  # frame-rate blocks after upsampling
+    window: int = 16  # look-back p in frames (latent-rate blocks use window // downsample)
+    downsample: int = 4  # 30 fps -> 7.5 Hz
+    latent_dim: int = 64
+    codebook_size: int = 512
+    num_quantizers: int = 6
+    conv_kernel: int = 3  # "conv" arch: kernel of the dilated causal convs
+    mlp_ratio: int = 2
+    part_dims: dict[str, int] = field(default_factory=dict)  # filled from the feature layout
+
+    def to_dict(self) -> dict[str, Any]:
+        d = asdict(self)
+        d["parts"] = list(self.parts)
+        return d
+
+    @staticmethod
+    def from_dict(d: dict[str, Any]) -> MotionTokenizerConfig:
+        d = dict(d)
+        d["parts"] = tuple(d["parts"])
+        return MotionTokenizerConfig(**d)
+
+    @property
+    def latent_window(self) -> int:
+        return max(1, self.window // self.downsample)
+
+    def _lookback(self, n_layers: int, window: int) -> int:
+        if self.arch == "attention":
+            return n_layers * (window - 1)
+        return sum((self.conv_kernel - 1) * 2**i for i in range(n_layers))
+
+    @property
+    def encoder_history_frames(self) -> int:
+        """Past frames (a multiple of `downsample`) a new chunk's codes depend on."""
+        f = self._lookback(self.enc_layers, self.window)
+        f += self.downsample * self._lookback(self.lat_layers, self.latent_window)
+        return -(-f // self.downsample) * self.downsample
+
+    @property
+    def decoder_history_latents(self) -> int:
+        """Past latents a new latent's decoded frames depend on."""
+        frames = self._lookback(self.dec_layers, self.window)
+        return self._lookback(self.lat_layers, self.latent_window) + -(-frames // self.downsample)
+
+
+def default_part_indices(feature_dim: int, parts: tuple[str, ...]) -> dict[str, list[int]]:
+    """Column indices of each part, from `echoagent.motion.features` (or all columns)."""
+    if parts == ("all",):
+        return {"all": list(range(feature_dim))}
+    from echoagent.motion.features import PART_FEATURE_INDICES
+
+    return {p: [int(i) for i in PART_FEATURE_INDICES[p]] for p in parts}
+
+
+# --- blocks -----------------------------------------------------------------------------
+def _rope(x: torch.Tensor) -> torch.Tensor:
+    """Rotary position embedding over the time axis of x (B, H, T, Dh): relative, so a
+    block's output does not depend on where the sequence started (needed for streaming)."""
+    t, dh = x.shape[-2], x.shape[-1]
+    half = dh // 2
+    freqs = 1.0 / (10000.0 ** (torch.arange(half, dtype=torch.float32, device=x.device) / half))
+    ang = torch.arange(t, dtype=torch.float32, device=x.device)[:, None] * freqs[None]  # (T, half)
+    cos, sin = ang.cos().to(x.dtype), ang.sin().to(x.dtype)
+    x1, x2 = x[..., :half], x[..., half : 2 * half]
+    return torch.cat([x1 * cos - x2 * sin, x1 * sin + x2 * cos, x[..., 2 * half :]], dim=-1)
+
+
+def band_mask(t: int, window: int, device: torch.device | None = None) -> torch.Tensor:
+    """(T, T) bool, True where query i may attend key j: i - window < j <= i."""
+    i = torch.arange(t, device=device)[:, None]
+    j = torch.arange(t, device=device)[None, :]
+    return (j <= i) & (j > i - window)
+
+
+class AttentionBlock(nn.Module):
+    """Pre-norm transformer block with look-back-limited causal self-attention."""
+
+    def __init__(self, dim: int, heads: int, window: int, mlp_ratio: int) -> None:
+        super().__init__()
+        assert dim % heads == 0
+        self.heads = heads
+        self.window = window
+        self.norm1 = nn.LayerNorm(dim)
+        self.qkv = nn.Linear(dim, 3 * dim)
+        self.out = nn.Linear(dim, dim)
+        self.norm2 = nn.LayerNorm(dim)
+        self.mlp = nn.Sequential(
+            nn.Linear(dim, mlp_ratio * dim), nn.GELU(), nn.Linear(mlp_ratio * dim, dim)
+        )
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        b, t, c = x.shape  # (B, T, C)
+        q, k, v = self.qkv(self.norm1(x)).view(b, t, 3, self.heads, c // self.heads).unbind(2)
+        q, k, v = (z.transpose(1, 2) for z in (q, k, v))  # (B, H, T, Dh)
+        q, k = _rope(q), _rope(k)
+        mask = band_mask(t, self.window, x.device)
+        y = F.scaled_dot_product_attention(q, k, v, attn_mask=mask)  # (B, H, T, Dh)
+        x = x + self.out(y.transpose(1, 2).reshape(b, t, c))
+        return x + self.mlp(self.norm2(x))
+
+
+class ConvBlock(nn.Module):
+    """Causal dilated conv residual block (the causal-conv baseline)."""
+
+    def __init__(self, dim: int, kernel: int, dilation: int, mlp_ratio: int) -> None:
+        super().__init__()
+        self.pad = (kernel - 1) * dilation
+        self.norm = nn.LayerNorm(dim)
+        self.conv = nn.Conv1d(dim, mlp_ratio * dim, kernel, dilation=dilation)
+        self.proj = nn.Linear(mlp_ratio * dim, dim)
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        h = F.pad(self.norm(x).transpose(1, 2), (self.pad, 0))  # (B, C, pad + T)
+        h = F.gelu(self.conv(h)).transpose(1, 2)  # (B, T, mlp*C)
+        return x + self.proj(h)
+
+
+def _blocks(cfg: MotionTokenizerConfig, n: int, window: int) -> nn.Sequential:
+    if cfg.arch == "attention":
+        return nn.Sequential(
+            *(AttentionBlock(cfg.dim, cfg.heads, window, cfg.mlp_ratio) for _ in range(n))
+        )
+    if cfg.arch == "conv":
+        return nn.Sequential(
+            *(ConvBlock(cfg.dim, cfg.conv_kernel, 2**i, cfg.mlp_ratio) for i in range(n))
+        )
+    raise ValueError(f"unknown motion tokenizer arch {cfg.arch!r} (attention, conv)")
+
+
+class DualPathDown(nn.Module):
+    """(B, T, C) -> (B, T/f, C): mean-pool branch + frame-concat MLP branch (DC-AE style)."""
+
+    def __init__(self, dim: int, factor: int) -> None:
+        super().__init__()
+        self.factor = factor
+        self.pool_proj = nn.Linear(dim, dim)
+        self.concat_mlp = nn.Sequential(
+            nn.Linear(factor * dim, dim), nn.GELU(), nn.Linear(dim, dim)
+        )
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        b, t, c = x.shape
+        groups = x.reshape(b, t // self.factor, self.factor, c)  # (B, T/f, f, C)
+        pooled = self.pool_proj(groups.mean(dim=2))
+        concat = self.concat_mlp(groups.reshape(b, t // self.factor, self.factor * c))
+        return pooled + concat
+
+
+class DualPathUp(nn.Module):
+    """(B, T', C) -> (B, T' f, C): temporal replication + channel-expansion MLP."""
+
+    def __init__(self, dim: int, factor: int) -> None:
+        super().__init__()
+        self.factor = factor
+        self.rep_proj = nn.Linear(dim, dim)
+        self.expand_mlp = nn.Sequential(
+            nn.Linear(dim, dim), nn.GELU(), nn.Linear(dim, factor * dim)
+        )
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        b, t, c = x.shape
+        rep = self.rep_proj(x).repeat_interleave(self.factor, dim=1)  # (B, T f, C)
+        exp = self.expand_mlp(x).reshape(b, t * self.factor, c)
+        return rep + exp
+
+
+class PartCodec(nn.Module):
+    """Encoder, RVQ and decoder of one body part."""
+
+    def __init__(self, cfg: MotionTokenizerConfig, in_dim: int) -> None:
+        super().__init__()
+        self.enc_in = nn.Linear(in_dim, cfg.dim)
+        self.enc_frames = _blocks(cfg, cfg.enc_layers, cfg.window)
+        self.down = DualPathDown(cfg.dim, cfg.downsample)
+        self.enc_latents = _blocks(cfg, cfg.lat_layers, cfg.latent_window)
+        self.enc_out = nn.Sequential(nn.LayerNorm(cfg.dim), nn.Linear(cfg.dim, cfg.latent_dim))
+        self.rvq = ResidualVQ(cfg.latent_dim, cfg.codebook_size, cfg.num_quantizers)
+        self.dec_in = nn.Linear(cfg.latent_dim, cfg.dim)
+        self.dec_latents = _blocks(cfg, cfg.lat_layers, cfg.latent_window)
+        self.up = DualPathUp(cfg.dim, cfg.downsample)
+        self.dec_frames = _blocks(cfg, cfg.dec_layers, cfg.window)
+        self.dec_out = nn.Sequential(nn.LayerNorm(cfg.dim), nn.Linear(cfg.dim, in_dim))
+
+    def encode_latent(self, x: torch.Tensor) -> torch.Tensor:
+        """(B, T, D_p) normalised part features -> (B, T/4, L)."""
+        h = self.enc_frames(self.enc_in(x))
+        return self.enc_out(self.enc_latents(self.down(h)))
+
+    def decode_latent(self, z: torch.Tensor) -> torch.Tensor:
+        """(B, T/4, L) quantized latent -> (B, T, D_p) normalised part features."""
+        h = self.up(self.dec_latents(self.dec_in(z)))
+        return self.dec_out(self.dec_frames(h))
+
+
+@dataclass
+class DecodeState:
+    """Streaming decoder state: the most recent codes (h, P, Q), h <= history."""
+
+    codes: torch.Tensor
+    frames_out: int = 0
+
+
+@dataclass
+class EncodeState:
+    """Streaming encoder state: the most recent raw features (h, D), h <= history."""
+
+    features: torch.Tensor
+    frames_in: int = 0
+
+
+class MotionTokenizer(nn.Module):
+    """Causal attention RVQ-VAE over motion features, one codec per body part."""
+
+    def __init__(
+        self,
+        config: MotionTokenizerConfig | None = None,
+        part_indices: dict[str, list[int]] | None = None,
+    ) -> None:
+        super().__init__()
+        cfg = config or MotionTokenizerConfig()
+        if part_indices is None:
+            part_indices = default_part_indices(cfg.feature_dim, cfg.parts)
+        assert tuple(part_indices) == cfg.parts, (tuple(part_indices), cfg.parts)
+        dims = {p: len(ix) for p, ix in part_indices.items()}
+        if cfg.part_dims and cfg.part_dims != dims:
+            raise ValueError(f"config part_dims {cfg.part_dims} do not match indices {dims}")
+        self.config = cfg = MotionTokenizerConfig(**{**cfg.__dict__, "part_dims": dims})
+        for p, ix in part_indices.items():
+            # Stored in the state dict so weights carry the layout they were trained on.
+            self.register_buffer(f"idx_{p}", torch.tensor(ix, dtype=torch.long))
+        self.register_buffer("feat_mean", torch.zeros(cfg.feature_dim))
+        self.register_buffer("feat_std", torch.ones(cfg.feature_dim))
+        self.codecs = nn.ModuleDict({p: PartCodec(cfg, dims[p]) for p in cfg.parts})
+
+    feat_mean: torch.Tensor
+    feat_std: torch.Tensor
+
+    def part_index(self, part: str) -> torch.Tensor:
+        idx: torch.Tensor = getattr(self, f"idx_{part}")
+        return idx
+
+    @property
+    def num_parts(self) -> int:
+        return len(self.config.parts)
+
+    def set_normalization(self, mean: torch.Tensor, std: torch.Tensor) -> None:
+        self.feat_mean.copy_(mean)
+        self.feat_std.copy_(std)
+
+    def normalize(self, features: torch.Tensor) -> torch.Tensor:
+        return (features - self.feat_mean) / self.feat_std
+
+    def denormalize(self, x: torch.Tensor) -> torch.Tensor:
+        return x * self.feat_std + self.feat_mean
+
+    def _check_frames(self, t: int) -> None:
+        if t % self.config.downsample:
+            raise ValueError(f"frame count must be a multiple of {self.config.downsample}, got {t}")
+
+    # --- batch ------------------------------------------------------------------------
+    def encode_latents(self, features: torch.Tensor) -> list[torch.Tensor]:
+        """features (B, T, D) -> per part pre-quantization latents [(B, T/4, L)]."""
+        self._check_frames(features.shape[1])
+        x = self.normalize(features)
+        return [
+            self.codecs[p].encode_latent(x[..., self.part_index(p)]) for p in self.config.parts
+        ]
+
+    @torch.no_grad()
+    def encode(self, features: torch.Tensor) -> torch.Tensor:
+        """features (B, T, D) -> codes (B, T/4, P, Q) int64, parts in `config.parts` order."""
+        latents = self.encode_latents(features)
+        codes = [self.codecs[p].rvq.encode(z) for p, z in zip(self.config.parts, latents)]
+        return torch.stack(codes, dim=2)
+
+    def decode_normalized(self, quantized: list[torch.Tensor]) -> torch.Tensor:
+        """per part quantized latents [(B, T', L)] -> normalised features (B, 4 T', D)."""
+        b, t = quantized[0].shape[:2]
+        out = quantized[0].new_zeros(b, t * self.config.downsample, self.config.feature_dim)
+        for p, z in zip(self.config.parts, quantized):
+            out[..., self.part_index(p)] = self.codecs[p].decode_latent(z)
+        return out
+
+    @torch.no_grad()
+    def decode(self, codes: torch.Tensor) -> torch.Tensor:
+        """codes (B, T', P, q) with q <= Q -> features (B, 4 T', D)."""
+        assert codes.shape[2] == self.num_parts, codes.shape
+        quantized = [
+            self.codecs[p].rvq.decode(codes[:, :, i]) for i, p in enumerate(self.config.parts)
+        ]
+        return self.denormalize(self.decode_normalized(quantized))
+
+    def forward(self, features: torch.Tensor) -> dict[str, torch.Tensor]:
+        """Training pass: features (B, T, D) -> recon (normalised), target, commit, codes."""
+        latents = self.encode_latents(features)
+        quantized, codes = [], []
+        commit = features.new_zeros(())
+        for p, z in zip(self.config.parts, latents):
+            q, c, loss = self.codecs[p].rvq(z)
+            quantized.append(q)
+            codes.append(c)
+            commit = commit + loss
+        recon = self.decode_normalized(quantized)
+        return {
+            "recon": recon,
+            "target": self.normalize(features),
+            "commit": commit,
+            "codes": torch.stack(codes, dim=2),
+        }
+
+    # --- streaming --------------------------------------------------------------------
+    def init_encode_state(self) -> EncodeState:
+        return EncodeState(self.feat_mean.new_zeros(0, self.config.feature_dim))
+
+    @torch.no_grad()
+    def encode_step(
+        self, state: EncodeState, features: torch.Tensor
+    ) -> tuple[torch.Tensor, EncodeState]:
+        """(state, features (k*4, D)) -> (codes (k, P, Q), new state); equals `encode`."""
+        self._check_frames(features.shape[0])
+        buf = torch.cat([state.features, features.to(state.features.dtype)])
+        codes = self.encode(buf[None])[0]
+        n_new = features.shape[0] // self.config.downsample
+        keep = self.config.encoder_history_frames
+        new = EncodeState(buf[buf.shape[0] - keep :].clone() if keep else buf[:0].clone(),
+                          state.frames_in + features.shape[0])
+        return codes[codes.shape[0] - n_new :], new
+
+    def init_decode_state(self) -> DecodeState:
+        cfg = self.config
+        return DecodeState(torch.zeros(0, self.num_parts, cfg.num_quantizers, dtype=torch.long))
+
+    @torch.no_grad()
+    def decode_step(
+        self, state: DecodeState, codes: torch.Tensor
+    ) -> tuple[torch.Tensor, DecodeState]:
+        """(state, codes (k, P, Q)) -> (features (4k, D), new state); equals `decode`."""
+        assert codes.ndim == 3 and codes.shape[1] == self.num_parts, codes.shape
+        buf = torch.cat([state.codes, codes.to(torch.long)])
+        feats = self.decode(buf[None])[0]  # (4 h, D)
+        n_frames = codes.shape[0] * self.config.downsample
+        keep = self.config.decoder_history_latents
+        new = DecodeState(buf[buf.shape[0] - keep :].clone() if keep else buf[:0].clone(),
+                          state.frames_out + n_frames)
+        return feats[feats.shape[0] - n_frames :], new
+
+    # --- clips ------------------------------------------------------------------------
+    @torch.no_grad()
+    def encode_clip(self, clip: MotionClip) -> torch.Tensor:
+        """All codes of a clip (trimmed to a multiple of 4 frames): (T/4, P, Q)."""
+        from echoagent.motion.features import clip_to_features
+
+        feats = np.asarray(clip_to_features(clip), dtype=np.float32)
+        t = feats.shape[0] - feats.shape[0] % self.config.downsample
+        if t == 0:
+            raise ValueError(f"a clip needs at least {self.config.downsample} frames")
+        x = torch.from_numpy(feats[:t]).to(self.feat_mean.dtype)
+        return self.encode(x[None])[0]
+
+    @torch.no_grad()
+    def encode_exemplar(self, clip: MotionClip) -> npt.NDArray[np.int64]:
+        """First-RVQ-layer codes of a reference clip: (T/4, P) int64 (exemplar control)."""
+        return self.encode_clip(clip)[..., 0].cpu().numpy().astype(np.int64)
+
+    def num_params(self) -> int:
+        return sum(p.numel() for p in self.parameters())
