@@ -4,3 +4,34 @@ One module per voice-agent protocol (`adapters.elevenlabs`, `adapters.openai_rea
 each a sans-I/O translator plus the shared websocket transport (`adapters.transport`), and
 fake servers for tests (`adapters.testing`). Adapters emit `echoagent.events`.
 """
+
+from __future__ import annotations
+
+from adapters.elevenlabs import (
+    ElevenLabsAgent,
+    ElevenLabsConfig,
+    ElevenLabsTranslator,
+    get_signed_url,
+)
+from adapters.openai_realtime import (
+    OpenAIRealtimeAgent,
+    OpenAIRealtimeConfig,
+    OpenAIRealtimeTranslator,
+    create_client_secret,
+    tools_from_registry,
+)
+from adapters.transport import ReconnectPolicy, TransportOptions
+
+__all__ = [
+    "ElevenLabsAgent",
+    "ElevenLabsConfig",
+    "ElevenLabsTranslator",
+    "OpenAIRealtimeAgent",
+    "OpenAIRealtimeConfig",
+    "OpenAIRealtimeTranslator",
+    "ReconnectPolicy",
+    "TransportOptions",
+    "create_client_secret",
+    "get_signed_url",
+    "tools_from_registry",
+]

@@ -90,7 +90,9 @@ def env_or(value: str | None, var: str, default: str | None = None) -> str | Non
 
 def require(value: str | None, var: str, what: str) -> str:
     if not value:
-        raise ConfigurationError(f"{what} is missing: pass it explicitly or set the {var} environment variable")
+        raise ConfigurationError(
+            f"{what} is missing: pass it explicitly or set the {var} environment variable"
+        )
     return value
 
 

@@ -15,7 +15,7 @@ import logging
 import time
 from collections import deque
 from collections.abc import Mapping
-from typing import Any, Protocol
+from typing import Any, Protocol, Self
 
 import numpy as np
 import numpy.typing as npt
@@ -51,7 +51,9 @@ class Translator(Protocol):
 
     def data_to_send(self) -> list[str]: ...
 
-    def tool_result(self, call_id: str, ok: bool, payload: str | Mapping[str, Any]) -> list[str]: ...
+    def tool_result(
+        self, call_id: str, ok: bool, payload: str | Mapping[str, Any]
+    ) -> list[str]: ...
 
     def user_audio(self, pcm: npt.NDArray[np.float32], sample_rate: int = 24_000) -> list[str]: ...
 
@@ -87,7 +89,7 @@ class AgentRuntime:
         """Close with a normal close frame; iteration then ends with `Disconnected`."""
         await self.transport.close(1000, "client closed")
 
-    async def __aenter__(self) -> AgentRuntime:
+    async def __aenter__(self) -> Self:
         await self.connect()
         return self
 
@@ -99,7 +101,7 @@ class AgentRuntime:
 
     # --- events -----------------------------------------------------------------------
 
-    def __aiter__(self) -> AgentRuntime:
+    def __aiter__(self) -> Self:
         return self
 
     async def __anext__(self) -> Event:
@@ -143,7 +145,9 @@ class AgentRuntime:
             await self._send_frames(self._translator.start())
         except EchoAgentError as exc:
             self._finished = True
-            self._pending.append(AgentError(f"reconnect failed: {exc}", code="reconnect_failed", fatal=True))
+            self._pending.append(
+                AgentError(f"reconnect failed: {exc}", code="reconnect_failed", fatal=True)
+            )
             self._pending.append(Disconnected(reason=str(exc), will_reconnect=False))
             return
         self._pending.append(Reconnected(attempt=attempt))
@@ -171,7 +175,9 @@ class AgentRuntime:
         except ConnectionError_ as exc:
             log.warning("tool result for %s not delivered: %s", call_id, exc)
 
-    async def send_user_audio(self, pcm: npt.NDArray[np.float32], sample_rate: int = 24_000) -> None:
+    async def send_user_audio(
+        self, pcm: npt.NDArray[np.float32], sample_rate: int = 24_000
+    ) -> None:
         """Microphone audio (mono float32). Dropped while disconnected, like a muted mic."""
         if not self.transport.connected:
             return

@@ -22,7 +22,7 @@ import logging
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Any
-from urllib.parse import urlencode, urlsplit
+from urllib.parse import parse_qs, urlencode, urlsplit
 
 import httpx
 import numpy as np
@@ -66,7 +66,6 @@ from echoagent.events import (
     AgentAudio,
     AgentError,
     AgentTranscript,
-    AudioFormat,
     Event,
     Interruption,
     RawEvent,
@@ -154,14 +153,24 @@ class ResolvedElevenLabs:
 
 def resolve_config(config: ElevenLabsConfig) -> ResolvedElevenLabs:
     """Fill from the environment; raise ConfigurationError naming the missing variable."""
-    base = (env_or(config.base_url, "ELEVENLABS_BASE_URL", DEFAULT_BASE_URL) or DEFAULT_BASE_URL).rstrip("/")
+    base = (
+        env_or(config.base_url, "ELEVENLABS_BASE_URL", DEFAULT_BASE_URL) or DEFAULT_BASE_URL
+    ).rstrip("/")
     http_to_ws(base)  # validates the scheme early
     api_key = env_or(config.api_key, "ELEVENLABS_API_KEY")
     if config.signed_url:
-        return ResolvedElevenLabs(base, config.agent_id, api_key)
-    agent_id = require(env_or(config.agent_id, "ELEVENLABS_AGENT_ID"), "ELEVENLABS_AGENT_ID", "the ElevenLabs agent id")
+        # The signed URL's query names the agent; keep it for fetching a new URL on reconnect.
+        from_url = parse_qs(urlsplit(config.signed_url).query).get("agent_id", [None])[0]
+        return ResolvedElevenLabs(base, config.agent_id or from_url, api_key)
+    agent_id = require(
+        env_or(config.agent_id, "ELEVENLABS_AGENT_ID"),
+        "ELEVENLABS_AGENT_ID",
+        "the ElevenLabs agent id",
+    )
     if config.requires_auth:
-        api_key = require(api_key, "ELEVENLABS_API_KEY", "the ElevenLabs API key (needed for a private agent)")
+        api_key = require(
+            api_key, "ELEVENLABS_API_KEY", "the ElevenLabs API key (needed for a private agent)"
+        )
     return ResolvedElevenLabs(base, agent_id, api_key)
 
 
@@ -193,8 +202,12 @@ async def get_signed_url(
     """``GET /v1/convai/conversation/get-signed-url`` with ``xi-api-key``: a one-use
     ``wss://`` URL for a private agent. Raises AuthenticationError, ConnectionError_ or
     RemoteProtocolError."""
-    key = require(env_or(api_key, "ELEVENLABS_API_KEY"), "ELEVENLABS_API_KEY", "the ElevenLabs API key")
-    base = (env_or(base_url, "ELEVENLABS_BASE_URL", DEFAULT_BASE_URL) or DEFAULT_BASE_URL).rstrip("/")
+    key = require(
+        env_or(api_key, "ELEVENLABS_API_KEY"), "ELEVENLABS_API_KEY", "the ElevenLabs API key"
+    )
+    base = (env_or(base_url, "ELEVENLABS_BASE_URL", DEFAULT_BASE_URL) or DEFAULT_BASE_URL).rstrip(
+        "/"
+    )
     params: dict[str, str] = {"agent_id": agent_id}
     if include_conversation_id is not None:
         params["include_conversation_id"] = "true" if include_conversation_id else "false"
@@ -211,7 +224,9 @@ async def get_signed_url(
     if resp.status_code in (401, 403):
         raise AuthenticationError(f"ElevenLabs refused the API key (HTTP {resp.status_code})")
     if resp.status_code != 200:
-        raise ConnectionError_(f"signed-URL request failed: HTTP {resp.status_code} {resp.text[:200]}")
+        raise ConnectionError_(
+            f"signed-URL request failed: HTTP {resp.status_code} {resp.text[:200]}"
+        )
     try:
         body = resp.json()
         signed = body["signed_url"]
@@ -320,12 +335,24 @@ class ElevenLabsTranslator:
             return self._dispatch(msg)
         except Malformed as exc:
             mtype = msg.get("type")
-            return [AgentError(f"malformed {mtype!r} message: {exc}", code="malformed_message", raw=_summary(msg))]
+            return [
+                AgentError(
+                    f"malformed {mtype!r} message: {exc}",
+                    code="malformed_message",
+                    raw=_summary(msg),
+                )
+            ]
         except AudioFormatError as exc:
             return [AgentError(f"undecodable audio: {exc}", code="audio_format", raw=_summary(msg))]
         except Exception as exc:  # the safety net: a translator bug must not kill the session
             log.exception("ElevenLabs translator failed on a %r message", msg.get("type"))
-            return [AgentError(f"internal translator error: {exc!r}", code="translator_error", raw=_summary(msg))]
+            return [
+                AgentError(
+                    f"internal translator error: {exc!r}",
+                    code="translator_error",
+                    raw=_summary(msg),
+                )
+            ]
 
     def _dispatch(self, msg: dict[str, Any]) -> list[Event]:
         mtype = msg.get("type")
@@ -377,12 +404,19 @@ class ElevenLabsTranslator:
     def _on_metadata(self, ev: dict[str, Any]) -> list[Event]:
         self.conversation_id = opt_str(ev, "conversation_id")
         events: list[Event] = []
-        for attr, key in (("agent_output_format", "agent_output_audio_format"), ("user_input_format", "user_input_audio_format")):
+        for attr, key in (
+            ("agent_output_format", "agent_output_audio_format"),
+            ("user_input_format", "user_input_audio_format"),
+        ):
             name = opt_str(ev, key) or DEFAULT_FORMAT
             try:
                 setattr(self, attr, parse_format_name(name))
             except AudioFormatError as exc:
-                events.append(AgentError(f"unsupported {key} {name!r}: {exc}", code="audio_format", fatal=True))
+                events.append(
+                    AgentError(
+                        f"unsupported {key} {name!r}: {exc}", code="audio_format", fatal=True
+                    )
+                )
         self.metadata_received = True
         self._decoder = None
         events.insert(

@@ -17,6 +17,7 @@ import logging
 import random
 from collections.abc import Awaitable, Callable, Iterator, Mapping
 from dataclasses import dataclass, field
+from typing import Literal
 
 import anyio
 import websockets
@@ -90,7 +91,7 @@ class TransportOptions:
     max_size: int = MAX_MESSAGE_BYTES
     reconnect: ReconnectPolicy | None = None
     # None ignores HTTP(S)_PROXY variables; True honours them; a string names a proxy.
-    proxy: str | bool | None = None
+    proxy: str | Literal[True] | None = None
 
 
 TargetFactory = Callable[[], Awaitable[ConnectTarget]]
@@ -147,7 +148,9 @@ class WebSocketTransport:
         except InvalidURI as exc:
             raise ConfigurationError(f"invalid websocket URL {_redact(target.url)!r}") from exc
         except (InvalidHandshake, WebSocketException) as exc:
-            raise ConnectionError_(f"websocket handshake with {_redact(target.url)} failed: {exc}") from exc
+            raise ConnectionError_(
+                f"websocket handshake with {_redact(target.url)} failed: {exc}"
+            ) from exc
         except (OSError, TimeoutError) as exc:
             raise ConnectionError_(f"could not connect to {_redact(target.url)}: {exc}") from exc
         self._ws = ws
@@ -176,7 +179,9 @@ class WebSocketTransport:
                 last = exc
                 continue
             return attempt
-        raise ConnectionError_(f"gave up reconnecting after {policy.max_attempts} attempts") from last
+        raise ConnectionError_(
+            f"gave up reconnecting after {policy.max_attempts} attempts"
+        ) from last
 
     async def send(self, frame: str) -> None:
         ws = self._ws

@@ -44,10 +44,426 @@ def _root(
 
 
 # --- tools (echoagent.tools) ----------------------------------------------------------
+tools_app = typer.Typer(help="The tools the agent's LLM can call, and the actions they offer.")
+app.add_typer(tools_app, name="tools")
+
+
+def _tools_registry() -> echoagent.tools.ToolRegistry:
+    """The default registry; plugin warnings go to stderr as one line each."""
+    import warnings
+
+    from echoagent.tools import default_registry
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        registry = default_registry()
+    for message in registry.warnings:
+        typer.secho(f"warning: {message}", err=True, fg=typer.colors.YELLOW)
+    return registry
+
+
+@tools_app.command("list")
+def tools_list() -> None:
+    """List the tools and actions: name, kind (tool, gesture or posture), source plugin."""
+    from rich.console import Console
+    from rich.table import Table
+
+    registry = _tools_registry()
+    table = Table("name", "kind", "plugin", "description")
+    for spec in registry:
+        table.add_row(spec.name, "tool", spec.plugin, spec.description.split(". ")[0])
+    for action in registry.actions:
+        table.add_row(action.name, action.kind, action.plugin, action.description)
+    Console(width=160).print(table)
+
+
+@tools_app.command("export")
+def tools_export(
+    format: Annotated[
+        str,
+        typer.Option(
+            "--format",
+            "-f",
+            help="openai-realtime | openai-chat | openai-responses | elevenlabs | anthropic | mcp",
+        ),
+    ],
+    out: Annotated[
+        str | None, typer.Option("--out", "-o", help="Write to this file instead of stdout.")
+    ] = None,
+) -> None:
+    """Print (or write) every tool in one provider's format, ready to paste."""
+    from pathlib import Path
+
+    from echoagent.tools import EXPORT_FORMATS, export_json
+
+    if format not in EXPORT_FORMATS:
+        raise _fail(f"unknown format {format!r}; choose one of: {', '.join(EXPORT_FORMATS)}")
+    text = export_json(format, _tools_registry())
+    if out is None:
+        typer.echo(text, nl=False)
+    else:
+        Path(out).write_text(text, encoding="utf-8")
+        typer.echo(f"wrote {out}", err=True)
+
+
+@tools_app.command("call")
+def tools_call(
+    name: Annotated[str, typer.Argument(help="Tool name, e.g. send_action.")],
+    arguments: Annotated[
+        str, typer.Argument(help='Arguments as JSON text, e.g. \'{"action": "thinking"}\'.')
+    ] = "{}",
+    timeout: Annotated[float, typer.Option(help="Handler timeout in seconds.")] = 10.0,
+) -> None:
+    """Dispatch one call against a headless avatar; print what the agent would get back.
+
+    The output is exactly the result text sent to the agent. Exit code 1 means it is an
+    error result; 2 means the tool does not exist."""
+    from echoagent.events import ToolCall
+    from echoagent.tools import HeadlessAvatar, ToolContext, dispatch_sync
+
+    registry = _tools_registry()
+    if name not in registry:
+        raise _fail(f"unknown tool {name!r}; available: {', '.join(registry.names())}")
+    context = ToolContext(avatar=HeadlessAvatar(registry.actions))
+    call = ToolCall(call_id="cli", name=name, arguments=arguments)
+    result = dispatch_sync(registry, call, context=context, timeout=timeout)
+    typer.echo(result.content)
+    if not result.ok:
+        raise typer.Exit(1)
+
+
 # --- corpus (echoagent.corpus) --------------------------------------------------------
+corpus_app = typer.Typer(help="The procedural training corpus of paired audio and motion.")
+app.add_typer(corpus_app, name="corpus")
+
+
+@corpus_app.command("build")
+def corpus_build(
+    hours: Annotated[float, typer.Option("--hours", help="How many hours of clips.")],
+    out: Annotated[str, typer.Option("--out", "-o", help="Output directory.")],
+    seed: Annotated[int, typer.Option("--seed", help="Corpus seed.")] = 0,
+    workers: Annotated[int, typer.Option("--workers", help="Worker processes.")] = 1,
+    include_wave: Annotated[
+        bool, typer.Option("--include-wave", help="Do not hold out the 'wave' action.")
+    ] = False,
+) -> None:
+    """Generate shards + manifest.json of seeded speech, music, idle and action clips."""
+    from rich.progress import BarColumn, Progress, TextColumn, TimeRemainingColumn
+
+    from echoagent.corpus import build_corpus
+    from echoagent.errors import EchoAgentError
+
+    exclude = () if include_wave else ("wave",)
+    with Progress(TextColumn("corpus"), BarColumn(), TextColumn("{task.fields[done]}"),
+                  TimeRemainingColumn(), transient=False) as bar:
+        task = bar.add_task("build", total=hours * 3600.0, done="")
+
+        def report(done: float, total: float) -> None:
+            bar.update(task, completed=done, done=f"{done / 60:.1f}/{total / 60:.1f} min")
+
+        try:
+            manifest = build_corpus(out, hours, seed=seed, exclude_actions=exclude,
+                                    workers=workers, progress=report)
+        except EchoAgentError as err:
+            raise _fail(str(err)) from err
+    typer.echo(f"wrote {manifest}")
+
+
+@corpus_app.command("show")
+def corpus_show(corpus_dir: Annotated[str, typer.Argument(help="A built corpus directory.")]) -> None:
+    """Counts and seconds per kind, and the shards."""
+    from rich.console import Console
+    from rich.table import Table
+
+    from echoagent.corpus import read_manifest
+    from echoagent.errors import EchoAgentError
+
+    try:
+        m = read_manifest(corpus_dir)
+    except EchoAgentError as err:
+        raise _fail(str(err)) from err
+    table = Table("kind", "clips", "seconds")
+    for kind, n in m["counts"].items():
+        table.add_row(kind, str(n), f"{m['seconds'][kind]:.1f}")
+    table.add_row("total", str(m["clips"]), f"{m['total_seconds']:.1f}")
+    console = Console()
+    console.print(table)
+    console.print(f"seed {m['seed']}, {len(m['shards'])} shard(s), held out: "
+                  f"{', '.join(m['exclude_actions']) or 'nothing'}")
+
+
+@corpus_app.command("export-clip")
+def corpus_export_clip(
+    corpus_dir: Annotated[str, typer.Argument(help="A built corpus directory.")],
+    index: Annotated[int, typer.Option("--index", "-i", help="Clip number (0-based).")] = 0,
+    out_bvh: Annotated[str | None, typer.Option("--out-bvh", help="Write the motion here.")] = None,
+    out_wav: Annotated[str | None, typer.Option("--out-wav", help="Write the audio here.")] = None,
+    out_png: Annotated[
+        str | None, typer.Option("--out-png", help="Stick-figure preview (needs matplotlib).")
+    ] = None,
+) -> None:
+    """Write one clip's motion (BVH), audio (WAV) and/or a preview PNG, to check by eye."""
+    import json
+
+    from echoagent.corpus import load_clip
+    from echoagent.errors import EchoAgentError
+
+    try:
+        clip = load_clip(corpus_dir, index)
+        if out_bvh:
+            from echoagent.motion.bvh import write_bvh
+
+            write_bvh(out_bvh, clip.motion)
+            typer.echo(f"wrote {out_bvh}")
+        if out_wav:
+            from echoagent.audio.wav import write_wav
+            from echoagent.constants import SAMPLE_RATE
+
+            write_wav(out_wav, clip.audio, SAMPLE_RATE)
+            typer.echo(f"wrote {out_wav}")
+        if out_png:
+            from echoagent.corpus.preview import render_preview
+
+            marks = clip.meta.get("beat_times") or clip.meta.get("syllable_times") or []
+            render_preview(clip.motion, out_png, audio=clip.audio, marks=marks,
+                           title=f"clip {index}: {clip.kind} {clip.meta.get('action', '')}"
+                                 f"{clip.meta.get('genre', '')}")
+            typer.echo(f"wrote {out_png}")
+    except EchoAgentError as err:
+        raise _fail(str(err)) from err
+    summary = {k: v for k, v in clip.meta.items() if not isinstance(v, list)}
+    typer.echo(json.dumps(dict(summary, seconds=round(clip.seconds, 3))))
+
+
 # --- eval (echoagent.eval) ------------------------------------------------------------
+@app.command("eval")
+def eval_motion(
+    motion: Annotated[str, typer.Option("--motion", help="Recorded motion (.bvh or .npz).")],
+    audio: Annotated[
+        str | None, typer.Option("--audio", help="The audio the motion was made from (.wav).")
+    ] = None,
+    reference: Annotated[
+        str | None,
+        typer.Option("--reference", help="A directory of real motion (.bvh/.npz) for FID."),
+    ] = None,
+    action: Annotated[
+        list[str] | None,
+        typer.Option("--action", help="Check an action was done: NAME@SECONDS (repeatable)."),
+    ] = None,
+    as_json: Annotated[bool, typer.Option("--json", help="Print the report as JSON.")] = False,
+) -> None:
+    """Motion-quality metrics for a recording: FID_k/FID_g (with --reference), BA_D and
+    BA_G (with --audio), L1 diversity, idleness, and action adherence (with --action)."""
+    import json
+    import math
+
+    from echoagent.errors import EchoAgentError
+    from echoagent.eval.report import evaluate_files
+
+    try:
+        report = evaluate_files(motion, audio, reference, action)
+    except EchoAgentError as err:
+        raise _fail(str(err)) from err
+    data = report.to_dict()
+    if as_json:
+        typer.echo(json.dumps(data, indent=2))
+        return
+    from rich.console import Console
+    from rich.table import Table
+
+    table = Table("metric", "value")
+    for key, value in data.items():
+        if key == "actions":
+            for spec, score in value.items():
+                verdict = "done" if score >= 0.5 else "NOT done"
+                table.add_row(f"action {spec}", f"{score:.2f} ({verdict})")
+        elif value is not None:
+            shown = f"{value:.4g}" if isinstance(value, float) and math.isfinite(value) else value
+            table.add_row(key, str(shown))
+    Console(width=100).print(table)
+
+
 # --- train / bench (echoagent.generator) ----------------------------------------------
+_TRAIN_STAGES = ("audio-tokenizer", "motion-tokenizer", "generator")  # echoagent.generator.train
+
+
+@app.command("train")
+def train(
+    stage: Annotated[str, typer.Argument(help="audio-tokenizer, motion-tokenizer or generator.")],
+    out: Annotated[
+        str | None,
+        typer.Option("--out", help="Weights directory (default: the package's own weights)."),
+    ] = None,
+    corpus: Annotated[
+        str | None, typer.Option("--corpus", help="A corpus built by `echoagent corpus build`.")
+    ] = None,
+    data: Annotated[
+        str | None, typer.Option("--data", help="A directory of paired NAME.bvh + NAME.wav.")
+    ] = None,
+    joint_map: Annotated[
+        str | None,
+        typer.Option("--joint-map", help="JSON/YAML file: BVH joint name -> echoagent joint."),
+    ] = None,
+    steps: Annotated[int | None, typer.Option("--steps", help="Training steps.")] = None,
+    resume: Annotated[
+        bool, typer.Option("--resume", help="Continue from the last checkpoint.")
+    ] = False,
+    seed: Annotated[int, typer.Option("--seed", help="Seed of init and data order.")] = 0,
+    batch_size: Annotated[int | None, typer.Option("--batch-size")] = None,
+    lr: Annotated[float | None, typer.Option("--lr")] = None,
+    variant: Annotated[
+        str | None, typer.Option("--variant", help="Model preset (e.g. tiny, conv, attention).")
+    ] = None,
+    ckpt_dir: Annotated[
+        str | None, typer.Option("--ckpt-dir", help="Checkpoints (default OUT/ckpt/STAGE).")
+    ] = None,
+    ckpt_every: Annotated[int, typer.Option("--ckpt-every")] = 250,
+    threads: Annotated[int | None, typer.Option("--threads", help="torch CPU threads.")] = None,
+) -> None:
+    """Train a model of the reference generator; writes fp16 weights + manifest to OUT."""
+    from pathlib import Path
+
+    from echoagent.errors import EchoAgentError
+
+    if stage not in _TRAIN_STAGES:
+        raise _fail(f"unknown stage {stage!r}; one of {', '.join(_TRAIN_STAGES)}")
+    if corpus is None and data is None:
+        raise _fail("give --corpus DIR (from `echoagent corpus build`) or --data DIR")
+    from echoagent.generator.train import TrainOptions, run_stage
+
+    weights_dir = Path(echoagent.__file__).resolve().parent / "generator" / "weights"
+    options = TrainOptions(
+        out=Path(out) if out else weights_dir,
+        corpus=Path(corpus) if corpus else None,
+        data=Path(data) if data else None,
+        joint_map=joint_map,
+        steps=steps,
+        resume=resume,
+        seed=seed,
+        batch_size=batch_size,
+        lr=lr,
+        variant=variant,
+        ckpt_dir=Path(ckpt_dir) if ckpt_dir else None,
+        ckpt_every=ckpt_every,
+        threads=threads,
+    )
+    try:
+        result = run_stage(stage, options)
+    except EchoAgentError as err:
+        raise _fail(str(err), code=1) from err
+    typer.echo(f"{stage}: {result.steps} steps in {result.seconds:.0f}s")
+    for key, value in result.eval.items():
+        typer.echo(f"  eval {key}: {value:.4g}")
+    for path in result.weights:
+        typer.echo(f"  wrote {path}")
+
+
+@app.command("bench")
+def bench(
+    preset: Annotated[str, typer.Option("--preset", help="tiny (shipped) or paper.")] = "tiny",
+    pattern: Annotated[
+        str | None, typer.Option("--pattern", help="parallel or flattened (default: the weights').")
+    ] = None,
+    device: Annotated[str, typer.Option("--device", help="cpu or cuda.")] = "cpu",
+    steps: Annotated[int, typer.Option("--steps", help="Measured steps (>= 50 for the table).")] = 60,
+    warmup: Annotated[int, typer.Option("--warmup")] = 5,
+    sessions: Annotated[
+        str, typer.Option("--sessions", help="Comma-separated concurrent session counts.")
+    ] = "1,4",
+    weights: Annotated[
+        str | None,
+        typer.Option("--weights", help="A weights directory, or 'random' for random init."),
+    ] = None,
+    threads: Annotated[int | None, typer.Option("--threads", help="torch CPU threads.")] = None,
+    json_out: Annotated[str | None, typer.Option("--json", help="Also write JSON here.")] = None,
+) -> None:
+    """Per-stage latency per 266.7 ms step (the paper's Table 6) on this machine."""
+    import json
+    from pathlib import Path
+
+    from echoagent.errors import EchoAgentError
+
+    try:
+        counts = tuple(int(x) for x in sessions.split(",") if x.strip())
+    except ValueError:
+        raise _fail(f"--sessions takes numbers like 1,4,8; got {sessions!r}") from None
+    if not counts or min(counts) < 1:
+        raise _fail("--sessions needs at least one count >= 1")
+    if pattern not in (None, "parallel", "flattened"):
+        raise _fail(f"unknown --pattern {pattern!r}; use parallel or flattened")
+    if preset not in ("tiny", "paper"):
+        raise _fail(f"unknown --preset {preset!r}; use tiny or paper")
+    if device.startswith("cuda"):
+        import torch
+
+        if not torch.cuda.is_available():
+            raise _fail("--device cuda: no CUDA GPU is available here", code=1)
+    from echoagent.generator.bench import run_bench
+
+    try:
+        report = run_bench(preset, pattern=pattern, device=device, steps=steps, warmup=warmup,
+                           sessions=counts, weights=weights, threads=threads)
+    except (EchoAgentError, ValueError) as err:
+        raise _fail(str(err), code=1) from err
+    typer.echo(report.markdown())
+    if json_out:
+        Path(json_out).write_text(json.dumps(report.to_dict(), indent=2) + "\n")
+
+
 # --- serve (echoagent.server) ---------------------------------------------------------
+@app.command("serve")
+def serve(
+    host: Annotated[str, typer.Option(help="Address to bind; anything but loopback needs a token.")] = "127.0.0.1",
+    port: Annotated[int, typer.Option(help="TCP port (0 picks a free one).")] = 8765,
+    token: Annotated[
+        str | None, typer.Option(help="Bearer token clients must send (default: $ECHOAGENT_TOKEN).")
+    ] = None,
+    generator: Annotated[
+        str, typer.Option(help="'local' (the shipped reference model) or 'fake' (for tests).")
+    ] = "local",
+    weights: Annotated[str | None, typer.Option(help="A weights directory for 'local'.")] = None,
+    device: Annotated[str, typer.Option(help="Torch device for 'local'.")] = "cpu",
+    max_sessions: Annotated[int, typer.Option(help="Concurrent sessions allowed.")] = 64,
+    idle_timeout: Annotated[float, typer.Option(help="Seconds before an idle session is closed.")] = 120.0,
+) -> None:
+    """Serve the motion generator over websockets (protocol: docs/protocol.md)."""
+    import logging
+
+    import anyio
+
+    from echoagent.errors import EchoAgentError
+    from echoagent.server import MotionServer, ServerLimits, serve_until_signalled, token_from_env
+
+    logging.basicConfig(level=logging.INFO, format="%(asctime)s %(name)s %(message)s")
+    if generator == "fake":
+        from echoagent.testing import FakeGenerator
+
+        gen: echoagent.MotionGenerator = FakeGenerator()
+    elif generator == "local":
+        from echoagent.generator.local import LocalGenerator
+
+        gen = LocalGenerator(weights, device=device)
+    else:
+        raise _fail(f"unknown generator {generator!r}; use 'local' or 'fake'")
+    try:
+        if generator == "local":
+            gen.engine()  # type: ignore[attr-defined]  # load now: fail before listening
+        server = MotionServer(
+            gen, host=host, port=port, token=token_from_env(token),
+            limits=ServerLimits(max_sessions=max_sessions, idle_timeout=idle_timeout),
+        )
+
+        def ready(url: str) -> None:
+            typer.echo(f"echoagent motion server on {url} (generator {gen.info.name}); "
+                       "Ctrl-C to stop")
+
+        anyio.run(serve_until_signalled, server, ready)
+    except EchoAgentError as err:
+        raise _fail(str(err)) from err
+    except OSError as err:
+        raise _fail(f"cannot listen on {host}:{port}: {err}", 1) from err
+
+
 # --- simulate (echoagent.sim) ---------------------------------------------------------
 
 

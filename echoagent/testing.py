@@ -1,8 +1,9 @@
 """Shipped fakes for testing apps built on echoagent (and echoagent itself).
 
 - `FakeGenerator`: an in-memory `MotionGenerator`. Deterministic for a seed; motion energy
-  follows audio energy (it idles and settles in silence); an exemplar visibly raises the
-  arms (left / right / both, by the action's name); `rollback` is exact.
+  follows audio energy (it idles and settles in silence); an exemplar visibly changes the
+  pose: hand actions raise the arms (left / right / both, by the action's name), any other
+  action leans the chest forward; `rollback` is exact.
 - `FakeVoiceAgent`: a scripted `VoiceAgent`: a queue of events (plus pauses and "wait for
   the tool result" marks) and a record of everything sent back.
 - `tone`, `motion_energy`: small helpers for audio in and motion out.
@@ -46,17 +47,7 @@ from echoagent.motion.skeleton import HIPS_HEIGHT, JOINT_INDEX, JOINT_NAMES, NUM
 FloatArray = npt.NDArray[np.float32]
 
 # ARKit names, in case the face module is not importable (it is the source of truth).
-_ARKIT_FALLBACK = (
-    "eyeBlinkLeft eyeLookDownLeft eyeLookInLeft eyeLookOutLeft eyeLookUpLeft eyeSquintLeft "
-    "eyeWideLeft eyeBlinkRight eyeLookDownRight eyeLookInRight eyeLookOutRight eyeLookUpRight "
-    "eyeSquintRight eyeWideRight jawForward jawLeft jawRight jawOpen mouthClose mouthFunnel "
-    "mouthPucker mouthLeft mouthRight mouthSmileLeft mouthSmileRight mouthFrownLeft "
-    "mouthFrownRight mouthDimpleLeft mouthDimpleRight mouthStretchLeft mouthStretchRight "
-    "mouthRollLower mouthRollUpper mouthShrugLower mouthShrugUpper mouthPressLeft "
-    "mouthPressRight mouthLowerDownLeft mouthLowerDownRight mouthUpperUpLeft mouthUpperUpRight "
-    "browDownLeft browDownRight browInnerUp browOuterUpLeft browOuterUpRight cheekPuff "
-    "cheekSquintLeft cheekSquintRight noseSneerLeft noseSneerRight tongueOut"
-).split()
+_ARKIT_FALLBACK = ["eyeBlinkLeft", "eyeLookDownLeft", "eyeLookInLeft", "eyeLookOutLeft", "eyeLookUpLeft", "eyeSquintLeft", "eyeWideLeft", "eyeBlinkRight", "eyeLookDownRight", "eyeLookInRight", "eyeLookOutRight", "eyeLookUpRight", "eyeSquintRight", "eyeWideRight", "jawForward", "jawLeft", "jawRight", "jawOpen", "mouthClose", "mouthFunnel", "mouthPucker", "mouthLeft", "mouthRight", "mouthSmileLeft", "mouthSmileRight", "mouthFrownLeft", "mouthFrownRight", "mouthDimpleLeft", "mouthDimpleRight", "mouthStretchLeft", "mouthStretchRight", "mouthRollLower", "mouthRollUpper", "mouthShrugLower", "mouthShrugUpper", "mouthPressLeft", "mouthPressRight", "mouthLowerDownLeft", "mouthLowerDownRight", "mouthUpperUpLeft", "mouthUpperUpRight", "browDownLeft", "browDownRight", "browInnerUp", "browOuterUpLeft", "browOuterUpRight", "cheekPuff", "cheekSquintLeft", "cheekSquintRight", "noseSneerLeft", "noseSneerRight", "tongueOut"]
 
 
 def blendshape_names() -> tuple[str, ...]:
@@ -164,10 +155,14 @@ class FakeGeneratorSession:
         rms = np.sqrt(np.mean(frames**2, axis=1))
         exemplar = control.exemplar if control is not None else None
         want_left = want_right = 0.0
+        lean = 0.0
         if exemplar is not None:
             name = exemplar.name.lower()
-            want_left = 0.0 if "right" in name and "left" not in name else 1.0
-            want_right = 0.0 if "left" in name and "right" not in name else 1.0
+            if any(w in name for w in ("hand", "raise", "point", "wave", "both", "up")):
+                want_left = 0.0 if "right" in name and "left" not in name else 1.0
+                want_right = 0.0 if "left" in name and "right" not in name else 1.0
+            else:  # a mood or a head gesture: the upper body leans forward instead
+                lean = 0.3
         rot = np.zeros((FRAMES_PER_STEP, NUM_JOINTS, 4), dtype=np.float64)
         rot[..., 0] = 1.0
         root = np.zeros((FRAMES_PER_STEP, 3), dtype=np.float64)
@@ -184,6 +179,8 @@ class FakeGeneratorSession:
             for j, axis, scale, phase in _SWAY_JOINTS:
                 ph = phase + 0.37 * seed
                 angle = breath + energy * 0.35 * scale * math.sin(2 * math.pi * 2.1 * t + ph)
+                if j == _J["chest"]:
+                    angle += lean
                 rot[i, j] = _axis_quat(axis, np.array(angle))
             la = _IDLE_ARM + left * (_RAISED_ARM - _IDLE_ARM) + energy * 0.25 * math.sin(7 * t)
             ra = _IDLE_ARM + right * (_RAISED_ARM - _IDLE_ARM) + energy * 0.25 * math.sin(7 * t + 1)

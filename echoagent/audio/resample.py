@@ -61,8 +61,22 @@ class _Filter:
         out = np.zeros(max(0, n1 - n0), dtype=np.float32)
         if n1 <= n0:
             return out
-        windows = sliding_window_view(buf, self.width)  # (len - width + 1, width), no copy
         up, down = self.up, self.down
+        block = max(8192, 64 * up)
+        if out.size > block:
+            # bound the temporary (outputs x taps) copies the strided products make
+            for b0 in range(n0, n1, block):
+                b1 = min(n1, b0 + block)
+                out[b0 - n0 : b1 - n0] = self.compute(buf, buf_start, b0, b1)
+            return out
+        if out.size < 8 * up:
+            # few outputs per phase (streaming chunks with a big `up`, e.g. 22.05 kHz ->
+            # 24 kHz has 160 phases): one gather beats a Python loop over the phases
+            n = np.arange(n0, n1)
+            starts = (n * down) // up - self.half + 1 - buf_start
+            rows = buf[starts[:, None] + np.arange(self.width)[None, :]]
+            return np.einsum("ij,ij->i", rows, self.taps[n % up]).astype(np.float32)
+        windows = sliding_window_view(buf, self.width)  # (len - width + 1, width), no copy
         for p in range(up):
             # outputs with n % up == p in [n0, n1)
             first = n0 + ((p - n0) % up)

@@ -36,11 +36,11 @@ SIDES = ("l", "r")
 STANCE_X = 0.11
 STANCE_YAW = np.radians(7.0)
 ANKLE_HEIGHT = 0.06
-REST_ROOT_Y = HIPS_HEIGHT - 0.012
+REST_ROOT_Y = HIPS_HEIGHT - 0.004
 
 # Relaxed rest values (radians) of every angle channel that is not zero at rest.
 REST: dict[str, float] = {
-    "arm_abd": np.radians(-77.0),
+    "arm_abd": np.radians(-80.0),
     "arm_flex": np.radians(4.0),
     "arm_twist": np.radians(0.0),
     "elbow": np.radians(14.0),

@@ -1,8 +1,8 @@
-"""Vectorised quaternion helpers (w, x, y, z) for building corpus motion fast.
+"""Elementary axis rotations over whole curves, plus the shared rotation kernels.
 
-The corpus assembles ~50 joint rotations per frame from elementary axis rotations; these
-few numpy kernels do that over whole clips at once. General-purpose rotation code lives in
-`echoagent.motion.rotations`; these match its conventions (scalar-first, Hamilton product).
+The corpus assembles ~50 joint rotations per frame from rotations about one local axis;
+building those directly (cos/sin of half the angle) is the cheap special case of
+`echoagent.motion.rotations.axis_angle_to_quat`. Products and the rest come from there.
 """
 
 from __future__ import annotations
@@ -10,7 +10,14 @@ from __future__ import annotations
 import numpy as np
 import numpy.typing as npt
 
+from echoagent.motion.rotations import quat_between, quat_conj, quat_mul, quat_rotate
+
 F64 = npt.NDArray[np.float64]
+
+mul = quat_mul
+inv = quat_conj  # unit quaternions only
+rotate = quat_rotate
+from_to = quat_between
 
 
 def _axis(angle: F64 | float, k: int) -> F64:
@@ -33,40 +40,5 @@ def rz(angle: F64 | float) -> F64:
     return _axis(angle, 3)
 
 
-def mul(a: F64, b: F64) -> F64:
-    """Hamilton product a * b (apply b first, then a)."""
-    aw, ax, ay, az = a[..., 0], a[..., 1], a[..., 2], a[..., 3]
-    bw, bx, by, bz = b[..., 0], b[..., 1], b[..., 2], b[..., 3]
-    return np.stack([
-        aw * bw - ax * bx - ay * by - az * bz,
-        aw * bx + ax * bw + ay * bz - az * by,
-        aw * by - ax * bz + ay * bw + az * bx,
-        aw * bz + ax * by - ay * bx + az * bw,
-    ], -1)
-
-
-def inv(q: F64) -> F64:
-    out = q.copy()
-    out[..., 1:] = -out[..., 1:]
-    return out
-
-
-def rotate(q: F64, v: F64) -> F64:
-    """Rotate vectors v (..., 3) by unit quaternions q (..., 4)."""
-    w = q[..., :1]
-    u = q[..., 1:]
-    t = 2.0 * np.cross(u, v)
-    return v + w * t + np.cross(u, t)
-
-
 def normalize(q: F64) -> F64:
     return q / np.linalg.norm(q, axis=-1, keepdims=True)
-
-
-def from_to(a: F64, b: F64) -> F64:
-    """The shortest rotation taking direction a to direction b (not for opposite vectors)."""
-    a = a / np.linalg.norm(a, axis=-1, keepdims=True)
-    b = b / np.linalg.norm(b, axis=-1, keepdims=True)
-    w = 1.0 + np.sum(a * b, axis=-1, keepdims=True)
-    q = np.concatenate([w, np.cross(a, b)], -1)
-    return normalize(q)

@@ -1,1 +1,36 @@
-"""echoagent.eval."""
+"""echoagent.eval: motion-quality metrics (FID_k/FID_g, BA_D, BA_G, diversity, idleness)
+and action-adherence detectors, plus `evaluate` behind `echoagent eval`.
+
+Light: numpy only (no torch)."""
+
+from echoagent.eval.actions import ACTION_DETECTORS, action_score, detect_action
+from echoagent.eval.metrics import (
+    beat_align_dance,
+    beat_align_gesture,
+    fid_g,
+    fid_k,
+    frechet_distance,
+    geometric_features,
+    idleness,
+    kinetic_features,
+    l1_diversity,
+)
+from echoagent.eval.report import EvalReport, evaluate, evaluate_files
+
+__all__ = [
+    "ACTION_DETECTORS",
+    "EvalReport",
+    "action_score",
+    "beat_align_dance",
+    "beat_align_gesture",
+    "detect_action",
+    "evaluate",
+    "evaluate_files",
+    "fid_g",
+    "fid_k",
+    "frechet_distance",
+    "geometric_features",
+    "idleness",
+    "kinetic_features",
+    "l1_diversity",
+]

@@ -243,6 +243,11 @@ class PartCodec(nn.Module):
         return self.dec_out(self.dec_frames(h))
 
 
+def _tail(x: torch.Tensor, n: int) -> torch.Tensor:
+    """The last ``n`` rows of x (all of x when shorter), as a fresh tensor."""
+    return x[max(0, x.shape[0] - n) :].clone()
+
+
 @dataclass
 class DecodeState:
     """Streaming decoder state: the most recent codes (h, P, Q), h <= history."""
@@ -321,14 +326,14 @@ class MotionTokenizer(nn.Module):
     def encode(self, features: torch.Tensor) -> torch.Tensor:
         """features (B, T, D) -> codes (B, T/4, P, Q) int64, parts in `config.parts` order."""
         latents = self.encode_latents(features)
-        codes = [self.codecs[p].rvq.encode(z) for p, z in zip(self.config.parts, latents)]
+        codes = [self.codecs[p].rvq.encode(z) for p, z in zip(self.config.parts, latents, strict=True)]
         return torch.stack(codes, dim=2)
 
     def decode_normalized(self, quantized: list[torch.Tensor]) -> torch.Tensor:
         """per part quantized latents [(B, T', L)] -> normalised features (B, 4 T', D)."""
         b, t = quantized[0].shape[:2]
         out = quantized[0].new_zeros(b, t * self.config.downsample, self.config.feature_dim)
-        for p, z in zip(self.config.parts, quantized):
+        for p, z in zip(self.config.parts, quantized, strict=True):
             out[..., self.part_index(p)] = self.codecs[p].decode_latent(z)
         return out
 
@@ -346,7 +351,7 @@ class MotionTokenizer(nn.Module):
         latents = self.encode_latents(features)
         quantized, codes = [], []
         commit = features.new_zeros(())
-        for p, z in zip(self.config.parts, latents):
+        for p, z in zip(self.config.parts, latents, strict=True):
             q, c, loss = self.codecs[p].rvq(z)
             quantized.append(q)
             codes.append(c)
@@ -373,8 +378,7 @@ class MotionTokenizer(nn.Module):
         codes = self.encode(buf[None])[0]
         n_new = features.shape[0] // self.config.downsample
         keep = self.config.encoder_history_frames
-        new = EncodeState(buf[buf.shape[0] - keep :].clone() if keep else buf[:0].clone(),
-                          state.frames_in + features.shape[0])
+        new = EncodeState(_tail(buf, keep), state.frames_in + features.shape[0])
         return codes[codes.shape[0] - n_new :], new
 
     def init_decode_state(self) -> DecodeState:
@@ -391,8 +395,7 @@ class MotionTokenizer(nn.Module):
         feats = self.decode(buf[None])[0]  # (4 h, D)
         n_frames = codes.shape[0] * self.config.downsample
         keep = self.config.decoder_history_latents
-        new = DecodeState(buf[buf.shape[0] - keep :].clone() if keep else buf[:0].clone(),
-                          state.frames_out + n_frames)
+        new = DecodeState(_tail(buf, keep), state.frames_out + n_frames)
         return feats[feats.shape[0] - n_frames :], new
 
     # --- clips ------------------------------------------------------------------------

@@ -14,7 +14,7 @@ from functools import lru_cache
 import numpy as np
 import numpy.typing as npt
 
-from echoagent.motion.rotations import matrix_to_quat, quat_conj, quat_mul, quat_to_matrix
+from echoagent.motion.rotations import quat_conj, quat_mul, quat_rotate
 from echoagent.motion.skeleton import SKELETON, Skeleton
 
 Array = npt.NDArray[np.floating]
@@ -67,21 +67,45 @@ def fk_matrices(
     return pos, glob
 
 
+def _fk_quat(
+    root_pos: npt.ArrayLike, rotations: npt.ArrayLike, skeleton: Skeleton
+) -> tuple[Array, Array]:
+    """FK on quaternions: cheaper than matrices in numpy (no 3x3 matmul loops)."""
+    q = np.asarray(rotations)
+    if q.dtype not in (np.float32, np.float64):
+        q = q.astype(np.float64)
+    root = np.asarray(root_pos, dtype=q.dtype)
+    lead = q.shape[:-2]
+    _check(root, skeleton, q.shape[-2])
+    offsets = np.asarray(skeleton.offsets, dtype=q.dtype)
+    glob = np.empty_like(q)
+    pos = np.empty((*lead, skeleton.num_joints, 3), dtype=q.dtype)
+    glob[..., 0, :] = q[..., 0, :]
+    pos[..., 0, :] = np.broadcast_to(root, (*lead, 3))
+    for js, ps in _levels(tuple(skeleton.parents)):
+        gp = glob[..., ps, :]
+        glob[..., js, :] = quat_mul(gp, q[..., js, :])
+        pos[..., js, :] = pos[..., ps, :] + quat_rotate(gp, offsets[js])
+    return pos, glob
+
+
 def forward_kinematics(
     root_pos: npt.ArrayLike, rotations: npt.ArrayLike, skeleton: Skeleton = SKELETON
 ) -> Array:
     """World joint positions ``(..., J, 3)`` from root positions ``(..., 3)`` and local
-    quaternions ``(..., J, 4)`` (w, x, y, z)."""
-    pos, _ = fk_matrices(root_pos, quat_to_matrix(rotations), skeleton)
-    return pos
+    unit quaternions ``(..., J, 4)`` (w, x, y, z)."""
+    return _fk_quat(root_pos, rotations, skeleton)[0]
 
 
 def forward_kinematics_with_rotations(
     root_pos: npt.ArrayLike, rotations: npt.ArrayLike, skeleton: Skeleton = SKELETON
 ) -> tuple[Array, Array]:
-    """``(positions (..., J, 3), global quaternions (..., J, 4))``, quaternions w >= 0."""
-    pos, glob = fk_matrices(root_pos, quat_to_matrix(rotations), skeleton)
-    return pos, matrix_to_quat(glob)
+    """``(positions (..., J, 3), global quaternions (..., J, 4))``.
+
+    Global quaternions are plain products of the inputs (no sign canonicalisation), so
+    they stay continuous in time when the inputs are.
+    """
+    return _fk_quat(root_pos, rotations, skeleton)
 
 
 def global_to_local(global_rot: npt.ArrayLike, skeleton: Skeleton = SKELETON) -> Array:

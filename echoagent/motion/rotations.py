@@ -52,6 +52,18 @@ def _common(*xs: ArrayLike) -> tuple[Array, ...]:
     return tuple(a.astype(dtype, copy=False) for a in arrs)
 
 
+def _cross(a: Array, b: Array) -> Array:
+    """Cross product on the last axis (np.cross is several times slower on small axes)."""
+    a0, a1, a2 = a[..., 0], a[..., 1], a[..., 2]
+    b0, b1, b2 = b[..., 0], b[..., 1], b[..., 2]
+    return np.stack([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0], axis=-1)
+
+
+def _norm(a: Array) -> Array:
+    """Euclidean norm over the last axis, keepdims."""
+    return np.sqrt(np.sum(a * a, axis=-1, keepdims=True))
+
+
 # --------------------------------------------------------------------------- quaternions
 
 
@@ -66,7 +78,7 @@ def quat_identity(shape: int | Sequence[int] = (), dtype: npt.DTypeLike = np.flo
 def quat_normalize(q: ArrayLike, eps: float = 1e-12) -> Array:
     """Unit quaternions (a zero quaternion becomes the identity, not NaN)."""
     q = _f(q)
-    n = np.linalg.norm(q, axis=-1, keepdims=True)
+    n = _norm(q)
     out = q / np.maximum(n, eps)
     bad = n[..., 0] < eps
     if np.any(bad):
@@ -115,8 +127,8 @@ def quat_rotate(q: ArrayLike, v: ArrayLike) -> Array:
     w = q[..., :1]
     u = q[..., 1:]
     # v' = v + 2w (u x v) + 2 u x (u x v): no matrix, no full quaternion product.
-    t = 2.0 * np.cross(u, v)
-    return v + w * t + np.cross(u, t)
+    t = 2.0 * _cross(u, v)
+    return v + w * t + _cross(u, t)
 
 
 def quat_dot(a: ArrayLike, b: ArrayLike) -> Array:
@@ -171,16 +183,16 @@ def quat_between(u: ArrayLike, v: ArrayLike, eps: float = 1e-9) -> Array:
     Antiparallel inputs rotate by pi about an axis perpendicular to ``u``.
     """
     u, v = _common(u, v)
-    u = u / np.maximum(np.linalg.norm(u, axis=-1, keepdims=True), eps)
-    v = v / np.maximum(np.linalg.norm(v, axis=-1, keepdims=True), eps)
+    u = u / np.maximum(_norm(u), eps)
+    v = v / np.maximum(_norm(v), eps)
     w = 1.0 + np.sum(u * v, axis=-1, keepdims=True)
-    xyz = np.cross(u, v)
+    xyz = _cross(u, v)
     # Antiparallel: pick any axis perpendicular to u.
     anti = w[..., 0] < eps
     if np.any(anti):
-        alt = np.cross(u, np.array([1.0, 0.0, 0.0], dtype=u.dtype))
-        weak = np.linalg.norm(alt, axis=-1, keepdims=True) < 1e-6
-        alt = np.where(weak, np.cross(u, np.array([0.0, 1.0, 0.0], dtype=u.dtype)), alt)
+        alt = _cross(u, np.array([1.0, 0.0, 0.0], dtype=u.dtype))
+        weak = _norm(alt) < 1e-6
+        alt = np.where(weak, _cross(u, np.array([0.0, 1.0, 0.0], dtype=u.dtype)), alt)
         xyz = np.where(anti[..., None], alt, xyz)
         w = np.where(anti[..., None], 0.0, w)
     return quat_normalize(np.concatenate([w, xyz], axis=-1))
@@ -190,21 +202,27 @@ def quat_between(u: ArrayLike, v: ArrayLike, eps: float = 1e-9) -> Array:
 
 
 def quat_to_matrix(q: ArrayLike) -> Array:
-    """Rotation matrices ``(..., 3, 3)`` of quaternions (normalised first)."""
-    q = quat_normalize(q)
+    """Rotation matrices ``(..., 3, 3)`` of quaternions (any norm; zero gives identity)."""
+    q = _f(q)
     w, x, y, z = q[..., 0], q[..., 1], q[..., 2], q[..., 3]
-    xx, yy, zz = x * x, y * y, z * z
-    xy, xz, yz = x * y, x * z, y * z
-    wx, wy, wz = w * x, w * y, w * z
-    m = np.stack(
-        [
-            1 - 2 * (yy + zz), 2 * (xy - wz), 2 * (xz + wy),
-            2 * (xy + wz), 1 - 2 * (xx + zz), 2 * (yz - wx),
-            2 * (xz - wy), 2 * (yz + wx), 1 - 2 * (xx + yy),
-        ],
-        axis=-1,
-    )
-    return m.reshape(*q.shape[:-1], 3, 3)
+    n2 = w * w + x * x + y * y + z * z
+    # 2 / |q|^2 folds the normalisation into the products (no sqrt, no extra pass).
+    s = np.where(n2 > 0, 2.0 / np.where(n2 > 0, n2, 1.0), 0.0).astype(q.dtype, copy=False)
+    xs, ys, zs = x * s, y * s, z * s
+    xx, yy, zz = x * xs, y * ys, z * zs
+    xy, xz, yz = x * ys, x * zs, y * zs
+    wx, wy, wz = w * xs, w * ys, w * zs
+    m = np.empty((*q.shape[:-1], 3, 3), dtype=q.dtype)
+    m[..., 0, 0] = 1 - (yy + zz)
+    m[..., 0, 1] = xy - wz
+    m[..., 0, 2] = xz + wy
+    m[..., 1, 0] = xy + wz
+    m[..., 1, 1] = 1 - (xx + zz)
+    m[..., 1, 2] = yz - wx
+    m[..., 2, 0] = xz - wy
+    m[..., 2, 1] = yz + wx
+    m[..., 2, 2] = 1 - (xx + yy)
+    return m
 
 
 def matrix_to_quat(m: ArrayLike) -> Array:
@@ -214,26 +232,29 @@ def matrix_to_quat(m: ArrayLike) -> Array:
     (4w^2, 4x^2, 4y^2 or 4z^2) is largest, which keeps it accurate near 180 degrees.
     """
     m = _f(m)
-    m00, m01, m02 = m[..., 0, 0], m[..., 0, 1], m[..., 0, 2]
-    m10, m11, m12 = m[..., 1, 0], m[..., 1, 1], m[..., 1, 2]
-    m20, m21, m22 = m[..., 2, 0], m[..., 2, 1], m[..., 2, 2]
-    # Each candidate equals 4*q_k * (w, x, y, z) for pivot component k.
-    cand = np.stack(
-        [
-            np.stack([1 + m00 + m11 + m22, m21 - m12, m02 - m20, m10 - m01], axis=-1),
-            np.stack([m21 - m12, 1 + m00 - m11 - m22, m01 + m10, m02 + m20], axis=-1),
-            np.stack([m02 - m20, m01 + m10, 1 - m00 + m11 - m22, m12 + m21], axis=-1),
-            np.stack([m10 - m01, m02 + m20, m12 + m21, 1 - m00 - m11 + m22], axis=-1),
-        ],
-        axis=-2,
-    )  # (..., 4 candidates, 4)
+    lead = m.shape[:-2]
+    flat = m.reshape(-1, 9)
+    m00, m01, m02, m10, m11, m12, m20, m21, m22 = flat.T
     pivots = np.stack(
         [1 + m00 + m11 + m22, 1 + m00 - m11 - m22, 1 - m00 + m11 - m22, 1 - m00 - m11 + m22],
         axis=-1,
     )
     best = np.argmax(pivots, axis=-1)
-    q = np.take_along_axis(cand, best[..., None, None], axis=-2)[..., 0, :]
-    return quat_canonical(quat_normalize(q))
+    q = np.empty((flat.shape[0], 4), dtype=m.dtype)
+    # Each case fills 4 q_k * (w, x, y, z) for its pivot component k, on its rows only.
+    cases = (
+        lambda i: (pivots[i, 0], m21[i] - m12[i], m02[i] - m20[i], m10[i] - m01[i]),
+        lambda i: (m21[i] - m12[i], pivots[i, 1], m01[i] + m10[i], m02[i] + m20[i]),
+        lambda i: (m02[i] - m20[i], m01[i] + m10[i], pivots[i, 2], m12[i] + m21[i]),
+        lambda i: (m10[i] - m01[i], m02[i] + m20[i], m12[i] + m21[i], pivots[i, 3]),
+    )
+    for k, case in enumerate(cases):
+        idx = np.nonzero(best == k)[0]
+        if idx.size:
+            q[idx] = np.stack(case(idx), axis=-1)
+    q /= _norm(q)
+    q *= np.where(q[:, :1] < 0, -1.0, 1.0).astype(q.dtype)
+    return q.reshape(*lead, 4)
 
 
 def matrix_to_6d(m: ArrayLike) -> Array:
@@ -246,10 +267,10 @@ def sixd_to_matrix(d6: ArrayLike, eps: float = 1e-12) -> Array:
     """Rotation matrices from 6D features by Gram-Schmidt (columns b1, b2, b1 x b2)."""
     d6 = _f(d6)
     a1, a2 = d6[..., :3], d6[..., 3:6]
-    b1 = a1 / np.maximum(np.linalg.norm(a1, axis=-1, keepdims=True), eps)
+    b1 = a1 / np.maximum(_norm(a1), eps)
     a2 = a2 - np.sum(b1 * a2, axis=-1, keepdims=True) * b1
-    b2 = a2 / np.maximum(np.linalg.norm(a2, axis=-1, keepdims=True), eps)
-    b3 = np.cross(b1, b2)
+    b2 = a2 / np.maximum(_norm(a2), eps)
+    b3 = _cross(b1, b2)
     return np.stack([b1, b2, b3], axis=-1)
 
 
@@ -267,7 +288,7 @@ def sixd_to_quat(d6: ArrayLike) -> Array:
 def axis_angle_to_quat(rotvec: ArrayLike) -> Array:
     """Quaternions of rotation vectors ``(..., 3)`` (axis * angle, radians)."""
     r = _f(rotvec)
-    angle = np.linalg.norm(r, axis=-1, keepdims=True)
+    angle = _norm(r)
     half = 0.5 * angle
     # sin(half) / angle == 0.5 * sinc(half / pi): smooth through angle = 0.
     scale = 0.5 * np.sinc(half / np.pi)
@@ -278,7 +299,7 @@ def quat_to_axis_angle(q: ArrayLike) -> Array:
     """Rotation vectors ``(..., 3)`` with angle in ``[0, pi]`` (shortest rotation)."""
     q = quat_canonical(quat_normalize(q))
     v = q[..., 1:]
-    n = np.linalg.norm(v, axis=-1, keepdims=True)
+    n = _norm(v)
     w = q[..., :1]
     angle = 2.0 * np.arctan2(n, w)
     small = n < 1e-8
@@ -290,7 +311,7 @@ def quat_to_axis_angle(q: ArrayLike) -> Array:
 def axis_angle(axis: ArrayLike, angle: ArrayLike) -> Array:
     """Quaternion of a rotation by ``angle`` (radians) about ``axis`` (normalised here)."""
     axis, angle = _common(axis, angle)
-    axis = axis / np.linalg.norm(axis, axis=-1, keepdims=True)
+    axis = axis / _norm(axis)
     return axis_angle_to_quat(axis * np.asarray(angle)[..., None])
 
 

@@ -8,7 +8,7 @@ changes how the avatar holds itself and persists until another posture replaces 
 from __future__ import annotations
 
 import re
-from collections.abc import Iterator, Mapping
+from collections.abc import Iterable, Iterator, Mapping
 from dataclasses import dataclass
 from types import MappingProxyType
 from typing import Literal
@@ -65,7 +65,7 @@ class Action:
 class ActionLibrary:
     """An ordered, explicit collection of actions (registration order is enum order)."""
 
-    def __init__(self, actions: Iterator[Action] | tuple[Action, ...] | list[Action] = ()) -> None:
+    def __init__(self, actions: Iterable[Action] = ()) -> None:
         self._actions: dict[str, Action] = {}
         for action in actions:
             self.add(action)
@@ -114,7 +114,7 @@ class ActionLibrary:
         return MappingProxyType(self._actions)
 
     def copy(self) -> ActionLibrary:
-        return ActionLibrary(list(self._actions.values()))
+        return ActionLibrary(self._actions.values())
 
     def __repr__(self) -> str:
         return f"ActionLibrary({', '.join(self._actions)})"

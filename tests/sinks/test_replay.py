@@ -40,7 +40,7 @@ def test_page_is_self_contained(tmp_path):
     page = _page(tmp_path).read_text()
     # no network: no external scripts, stylesheets or fetches
     assert not re.search(r"""(src|href)=["']https?://""", page)
-    assert "cdn" not in page.lower()
+    assert "http://" not in page and "https://" not in page  # (base64 never contains ':')
     assert "fetch(" not in page
     # the embedded JSON survives a transcript containing </script>
     data = page.split('<script id="echoagent-data" type="application/json">')[1].split("</script>")[0]

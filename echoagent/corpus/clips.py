@@ -1,0 +1,247 @@
+"""`generate_clip`: one seeded corpus clip of paired audio and motion.
+
+Kinds:
+- ``speech``: babble with co-speech gestures (beats on stressed syllables, nods, shifts);
+- ``music``: drums/bass/chords with dance locked to the beats;
+- ``idle``: room tone with idle motion (breathing, sway, glances);
+- ``action_episode``: an action performed mid-audio (speech by default), plus an exemplar
+  (a *different* seeded variation of the same action) on `CorpusClip.exemplar`;
+- ``exemplar``: one variation of an action alone, over room tone.
+
+Audio is float32 at 24 kHz with exactly ``motion.num_frames * 800`` samples; motion is
+30 fps. Everything is a pure function of (kind, seed, options).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+import numpy.typing as npt
+
+from echoagent.audio.music import GENRES, render_music
+from echoagent.audio.speech import synthesize_babble
+from echoagent.constants import FPS, SAMPLE_RATE, SAMPLES_PER_FRAME
+from echoagent.motion.clip import MotionClip
+
+from ._layers import SpeechTiming, add_cospeech, add_dance, add_idle
+from ._pose import Channels, to_motion
+from .actions import ACTION_FAMILIES
+
+F32 = npt.NDArray[np.float32]
+
+KINDS: tuple[str, ...] = ("speech", "music", "idle", "action_episode", "exemplar")
+DEFAULT_EXCLUDE: tuple[str, ...] = ("wave",)  # held out: the example plugin's action
+_KIND_CODE = {k: i + 1 for i, k in enumerate(KINDS)}
+
+
+@dataclass(frozen=True, eq=False)
+class CorpusClip:
+    """Paired audio and motion. `exemplar` is set for ``action_episode`` clips only: a
+    different seeded variation of `meta["action"]`, the control input of exemplar training."""
+
+    kind: str
+    audio: F32  # (N,) float32, 24 kHz, N == motion.num_frames * 800
+    motion: MotionClip  # 30 fps
+    meta: dict[str, Any]
+    exemplar: MotionClip | None = field(default=None)
+
+    @property
+    def seconds(self) -> float:
+        return self.motion.num_frames / self.motion.fps
+
+
+def _rng(seed: int, kind: str, salt: int = 0) -> np.random.Generator:
+    return np.random.default_rng(np.random.SeedSequence([int(seed), _KIND_CODE[kind], salt]))
+
+
+def _times(x: npt.ArrayLike) -> list[float]:
+    return [round(float(v), 4) for v in np.asarray(x).ravel()]
+
+
+def _fit(audio: npt.NDArray[Any], n: int) -> F32:
+    a = np.asarray(audio, dtype=np.float32)
+    if len(a) >= n:
+        return a[:n].copy()
+    return np.concatenate([a, np.zeros(n - len(a), dtype=np.float32)])
+
+
+def frame_loudness(audio: F32) -> npt.NDArray[np.float64]:
+    """Per-frame loudness in [0, 1]: RMS over each 800-sample frame, on a 40 dB scale."""
+    n = len(audio) // SAMPLES_PER_FRAME
+    frames = audio[: n * SAMPLES_PER_FRAME].reshape(n, SAMPLES_PER_FRAME).astype(np.float64)
+    rms = np.sqrt(np.mean(frames**2, axis=1) + 1e-12)
+    db = 20 * np.log10(rms / (np.max(rms) + 1e-12))
+    return np.clip((db + 40.0) / 40.0, 0.0, 1.0)
+
+
+def room_tone(num_samples: int, rng: np.random.Generator) -> F32:
+    """Quiet room noise: pinkish noise, sometimes a faint mains hum."""
+    w = rng.standard_normal(num_samples + 64)
+    # Pinkish: a few leaky integrators of white noise at different rates.
+    x = np.zeros(num_samples)
+    for a, g in ((0.99, 0.05), (0.9, 0.15), (0.5, 0.4)):
+        k = np.power(a, np.arange(64))
+        x += g * np.convolve(w, k, mode="valid")[:num_samples]
+    x /= np.std(x) + 1e-12
+    level = 10 ** (rng.uniform(-58, -42) / 20)
+    out = x * level
+    if rng.random() < 0.3:
+        t = np.arange(num_samples) / SAMPLE_RATE
+        hz = float(rng.choice([50.0, 60.0]))
+        out += 10 ** (rng.uniform(-62, -50) / 20) * np.sin(2 * np.pi * hz * t)
+    return out.astype(np.float32)
+
+
+def _num_frames(rng: np.random.Generator, seconds: float | None) -> int:
+    s = float(rng.uniform(8.0, 20.0)) if seconds is None else float(seconds)
+    if s <= 0:
+        raise ValueError(f"seconds must be positive, got {s}")
+    return max(8, int(round(s * FPS)))
+
+
+def _speech_layer(ch: Channels, rng: np.random.Generator, seed: int, T: int,
+                  meta: dict[str, Any]) -> F32:
+    speech = synthesize_babble(T / FPS, seed=int(rng.integers(0, 2**31)))
+    audio = _fit(speech.audio, T * SAMPLES_PER_FRAME)
+    loud = frame_loudness(audio)
+    timing = SpeechTiming(speech.syllable_times, speech.stressed, speech.pauses, loud)
+    add_idle(ch, rng, energy=0.8)
+    add_cospeech(ch, rng, timing, energy=float(rng.uniform(0.7, 1.15)))
+    meta.update(
+        syllable_times=_times(speech.syllable_times),
+        stressed=[bool(b) for b in speech.stressed],
+        onset_times=_times(speech.syllable_times),
+        word_starts=_times(speech.word_starts),
+        word_ends=_times(speech.word_ends),
+        pauses=[[round(a, 4), round(b, 4)] for a, b in speech.pauses],
+    )
+    return audio
+
+
+def _music_layer(ch: Channels, rng: np.random.Generator, T: int, meta: dict[str, Any],
+                 genre: str | None, bpm: float | None) -> F32:
+    g = genre if genre is not None else str(rng.choice(sorted(GENRES)))
+    if g not in GENRES:
+        raise ValueError(f"unknown genre {g!r}; known: {sorted(GENRES)}")
+    lo, hi = GENRES[g].bpm_range
+    b = float(bpm) if bpm is not None else round(float(rng.uniform(max(70, lo), min(150, hi))), 1)
+    music = render_music(g, b, T / FPS, seed=int(rng.integers(0, 2**31)))
+    audio = _fit(music.audio, T * SAMPLES_PER_FRAME)
+    add_idle(ch, rng, energy=0.5, glances=False, weight_shifts=False)
+    add_dance(ch, rng, music.beat_times, music.downbeat_times, g, b)
+    meta.update(genre=g, bpm=b, beat_times=_times(music.beat_times),
+                downbeat_times=_times(music.downbeat_times))
+    return audio
+
+
+def _idle_layer(ch: Channels, rng: np.random.Generator, T: int) -> F32:
+    add_idle(ch, rng, energy=float(rng.uniform(0.6, 1.2)))
+    return room_tone(T * SAMPLES_PER_FRAME, rng)
+
+
+def _pick_action(rng: np.random.Generator, exclude: tuple[str, ...],
+                 builtin_share: float = 0.6) -> str:
+    builtin = [n for n, f in ACTION_FAMILIES.items() if f.builtin and n not in exclude]
+    extra = [n for n, f in ACTION_FAMILIES.items() if not f.builtin and n not in exclude]
+    pool = builtin if (rng.random() < builtin_share or not extra) else extra
+    if not pool:
+        raise ValueError("every action is excluded")
+    return str(rng.choice(pool))
+
+
+def exemplar_clip(action: str, seed: int) -> MotionClip:
+    """One seeded variation of an action family member, performed alone: 2-3 s for a
+    gesture; for a posture ~2 s of holding it (already in the posture at frame 0)."""
+    fam = ACTION_FAMILIES.get(action)
+    if fam is None:
+        raise KeyError(f"unknown action {action!r}; known: {sorted(ACTION_FAMILIES)}")
+    rng = np.random.default_rng(np.random.SeedSequence([int(seed), 0xE4E, _action_code(action)]))
+    if fam.kind == "posture":
+        T = int(round(2.0 * FPS))
+        ch = Channels(T)
+        add_idle(ch, rng, energy=0.5, glances=False, weight_shifts=False)
+        fam.apply(ch, rng, -2.0, T / FPS)
+        return to_motion(ch)
+    lo, hi = fam.seconds
+    dur = float(rng.uniform(lo, hi))
+    total = float(np.clip(dur + 0.35, 2.0, 3.0))
+    T = int(round(total * FPS))
+    ch = Channels(T)
+    add_idle(ch, rng, energy=0.5, glances=False, weight_shifts=False)
+    t0 = float(rng.uniform(0.1, 0.25))
+    fam.apply(ch, rng, t0, min(T / FPS - 0.05, t0 + dur))
+    return to_motion(ch)
+
+
+def _action_code(action: str) -> int:
+    return int.from_bytes(action.encode()[:8].ljust(8, b"\0"), "little") % (2**31)
+
+
+def generate_clip(kind: str, seed: int, seconds: float | None = None, **opts: Any) -> CorpusClip:
+    """One corpus clip. `seconds` defaults to a seeded length in [8, 20] s (exemplar: the
+    action's own length). Options:
+
+    - music: ``genre`` (one of `GENRES`), ``bpm``;
+    - action_episode: ``action`` (default: seeded pick, 60 % built-ins), ``audio``
+      ("speech" | "music" | "idle", default mostly speech), ``exemplar_seed``;
+    - action_episode / exemplar: ``exclude_actions`` (default ``("wave",)``: held out);
+    - exemplar: ``action``.
+    """
+    if kind not in KINDS:
+        raise ValueError(f"unknown corpus kind {kind!r}; known: {KINDS}")
+    rng = _rng(seed, kind)
+    exclude = tuple(opts.get("exclude_actions", DEFAULT_EXCLUDE))
+    meta: dict[str, Any] = {"kind": kind, "seed": int(seed)}
+
+    if kind == "exemplar":
+        action = opts.get("action") or _pick_action(rng, exclude, 0.5)
+        motion = exemplar_clip(action, seed)
+        audio = room_tone(motion.num_frames * SAMPLES_PER_FRAME, rng)
+        fam = ACTION_FAMILIES[action]
+        meta.update(action=action, action_kind=fam.kind, action_start_frame=0,
+                    action_end_frame=motion.num_frames)
+        return CorpusClip(kind, audio, motion, meta)
+
+    T = _num_frames(rng, seconds)
+    ch = Channels(T)
+    if kind == "speech":
+        audio = _speech_layer(ch, rng, seed, T, meta)
+    elif kind == "music":
+        audio = _music_layer(ch, rng, T, meta, opts.get("genre"), opts.get("bpm"))
+    elif kind == "idle":
+        audio = _idle_layer(ch, rng, T)
+    else:  # action_episode
+        source = opts.get("audio") or str(rng.choice(["speech", "music", "idle"],
+                                                     p=[0.7, 0.15, 0.15]))
+        if source == "speech":
+            audio = _speech_layer(ch, rng, seed, T, meta)
+        elif source == "music":
+            audio = _music_layer(ch, rng, T, meta, opts.get("genre"), opts.get("bpm"))
+        elif source == "idle":
+            audio = _idle_layer(ch, rng, T)
+        else:
+            raise ValueError(f"unknown episode audio {source!r}")
+        action = opts.get("action") or _pick_action(rng, exclude)
+        if action not in ACTION_FAMILIES:
+            raise KeyError(f"unknown action {action!r}; known: {sorted(ACTION_FAMILIES)}")
+        fam = ACTION_FAMILIES[action]
+        dur_s = T / FPS
+        length = float(rng.uniform(*fam.seconds))
+        if fam.kind == "posture":
+            t0 = float(rng.uniform(0.15, 0.6)) * dur_s
+            t1 = dur_s
+        else:
+            length = min(length, 0.8 * dur_s)
+            t0 = float(rng.uniform(min(1.0, 0.1 * dur_s), max(1.0, dur_s - length - 0.8)))
+            t1 = t0 + length
+        fam.apply(ch, rng, t0, t1)
+        ex_seed = int(opts.get("exemplar_seed", int(rng.integers(0, 2**31))))
+        exemplar = exemplar_clip(action, ex_seed)
+        meta.update(audio=source, action=action, action_kind=fam.kind,
+                    action_start_frame=int(round(t0 * FPS)),
+                    action_end_frame=min(T, int(round(t1 * FPS))),
+                    exemplar_seed=ex_seed)
+        return CorpusClip(kind, audio, to_motion(ch), meta, exemplar)
+    return CorpusClip(kind, audio, to_motion(ch), meta)

@@ -1,0 +1,280 @@
+"""The streaming engine: one 266.7 ms step of audio in, 8 frames + 8x52 face weights out.
+
+Per step (paper Sec. 4 / Table 6 stages):
+
+1. **audio encoder**: the causal audio tokenizer turns 6400 new samples into 20 frames x
+   2 codes (it keeps its own short history);
+2. **audio-to-motion model**: for each of the step's two latents, the new audio codes are
+   prefilled into the LM's KV cache and the latent's 18 motion codes are decoded (the
+   codebook pattern decides how: 18 sequential passes, or one pass + a depth head). No
+   recomputation of the context: the cache is a preallocated ring written in place, and
+   the 4 s window slides by masking;
+3. **motion decoder**: the streaming tokenizer decoder turns 2 x 18 codes into 8 feature
+   frames, integrated to root positions + local rotations;
+4. **IK**: the hand/torso penetration fix (`echoagent.motion.ik.PenetrationFix`);
+5. **face**: the face animator turns the same audio into 8 x 52 ARKit weights.
+
+The context starts empty (as every training window does), so the first packet comes
+after one step. Sampling is seeded per session. `rollback(n)` restores the state before
+the last ``n`` steps exactly: the KV ring is large enough that resetting its length
+pointer suffices; everything else small is snapshotted per step.
+"""
+
+from __future__ import annotations
+
+import time
+from collections import deque
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+import numpy.typing as npt
+import torch
+
+from echoagent.constants import FRAMES_PER_STEP
+from echoagent.generator.base import Control, Exemplar, GeneratorConfig, MotionChunk
+from echoagent.generator.lm import KVCache, MotionLM, Sampler
+
+STAGES = ("audio_encoder", "model", "decoder", "ik", "face")
+
+
+def _load_ik() -> Any | None:
+    try:
+        from echoagent.motion.ik import PenetrationFix
+    except ImportError:  # the IK module is optional at import time
+        return None
+    return PenetrationFix()
+
+
+def _apply_ik(ik: Any, root_pos: np.ndarray, rotations: np.ndarray) -> np.ndarray:
+    """Run the penetration fix on one step; returns corrected local rotations."""
+    if hasattr(ik, "apply"):
+        out = ik.apply(root_pos, rotations)
+    else:
+        out = ik(root_pos, rotations)
+    if isinstance(out, tuple):
+        out = out[-1]
+    if hasattr(out, "rotations"):
+        out = out.rotations
+    return np.asarray(out, dtype=np.float32)
+
+
+@dataclass
+class _Snapshot:
+    """Everything a step changes except the KV ring contents."""
+
+    length: int
+    pending: torch.Tensor | None
+    rng: torch.Tensor
+    audio_state: torch.Tensor
+    decode_state: Any
+    integrator: Any
+    face: Any
+    exemplar: Exemplar | None
+    steps_done: int
+
+
+@dataclass
+class SessionState:
+    config: GeneratorConfig
+    cache: KVCache
+    generator: torch.Generator
+    audio_state: torch.Tensor
+    decode_state: Any
+    integrator: Any
+    face: Any | None
+    ik: Any | None
+    pending: torch.Tensor | None = None
+    exemplar: Exemplar | None = None
+    steps_done: int = 0
+    history: deque[_Snapshot] = field(default_factory=deque)
+    prefix_cache: dict[int, tuple[Exemplar, tuple[torch.Tensor, ...]]] = field(
+        default_factory=dict
+    )
+
+
+class StreamingEngine:
+    """Owns the models; creates, steps and rolls back sessions (not thread safe per
+    session; different sessions may step concurrently from different threads)."""
+
+    def __init__(
+        self,
+        lm: MotionLM,
+        audio_tokenizer: Any,
+        motion_tokenizer: Any,
+        device: str | torch.device = "cpu",
+    ) -> None:
+        self.device = torch.device(device)
+        self.lm = lm.to(self.device).eval()
+        self.audio_tokenizer = audio_tokenizer.to(self.device).eval()
+        self.motion_tokenizer = motion_tokenizer.to(self.device).eval()
+        self.pattern = lm.pattern
+        lay = lm.cfg.layout
+        if lay.audio_codebook != audio_tokenizer.config.codebook_size:
+            raise ValueError("LM audio codebook size does not match the audio tokenizer")
+        if lay.motion_codebook != motion_tokenizer.config.codebook_size:
+            raise ValueError("LM motion codebook size does not match the motion tokenizer")
+
+    # --- sessions ---------------------------------------------------------------------
+    def new_session(self, config: GeneratorConfig | None = None) -> SessionState:
+        from echoagent.motion.face import FaceAnimator
+        from echoagent.motion.features import FeatureIntegrator
+
+        cfg = config or GeneratorConfig()
+        if cfg.context_seconds <= 0:
+            raise ValueError(f"context_seconds must be positive, got {cfg.context_seconds}")
+        # The trained window is the most a session can use; a shorter one is allowed.
+        latents = min(self.lm.cfg.context_latents, max(1, round(cfg.context_seconds * 7.5)))
+        gen = torch.Generator(device="cpu").manual_seed(int(cfg.seed))
+        return SessionState(
+            config=cfg,
+            cache=self.lm.new_cache(1, cfg.max_rollback_steps, context_latents=latents),
+            generator=gen,
+            audio_state=self.audio_tokenizer.init_state().to(self.device),
+            decode_state=self.motion_tokenizer.init_decode_state(),
+            integrator=FeatureIntegrator(),
+            face=FaceAnimator(seed=cfg.seed) if cfg.face else None,
+            ik=_load_ik() if cfg.ik else None,
+        )
+
+    def _snapshot(self, s: SessionState) -> _Snapshot:
+        return _Snapshot(
+            length=int(s.cache.length[0]),
+            pending=s.pending,
+            rng=s.generator.get_state(),
+            audio_state=s.audio_state,
+            decode_state=s.decode_state,
+            integrator=s.integrator.state(),
+            face=s.face.state() if s.face is not None else None,
+            exemplar=s.exemplar,
+            steps_done=s.steps_done,
+        )
+
+    def rollback(self, s: SessionState, n_steps: int) -> None:
+        if n_steps < 0:
+            raise ValueError(f"cannot roll back {n_steps} steps")
+        if n_steps == 0:
+            return
+        if n_steps > len(s.history):
+            raise ValueError(
+                f"can roll back at most {len(s.history)} steps now "
+                f"(max_rollback_steps={s.config.max_rollback_steps}), asked for {n_steps}"
+            )
+        for _ in range(n_steps - 1):
+            s.history.pop()
+        snap = s.history.pop()
+        s.cache.length[0] = snap.length  # later ring slots are stale and masked out
+        s.pending = snap.pending
+        s.generator.set_state(snap.rng)
+        s.audio_state = snap.audio_state
+        s.decode_state = snap.decode_state
+        s.integrator.set_state(snap.integrator)
+        if s.face is not None:
+            s.face.set_state(snap.face)
+        self._set_exemplar(s, snap.exemplar)
+        s.steps_done = snap.steps_done
+
+    def _reset_context(self, s: SessionState) -> None:
+        s.cache.reset_rows(slice(None))
+        s.pending = None
+        s.decode_state = self.motion_tokenizer.init_decode_state()
+        s.exemplar = None
+
+    def _set_exemplar(self, s: SessionState, ex: Exemplar | None) -> None:
+        if ex is s.exemplar and (ex is not None or not bool(s.cache.pmask.any())):
+            return
+        if ex is None:
+            s.cache.pmask[0] = False
+        else:
+            cached = s.prefix_cache.get(id(ex))
+            if cached is None or cached[0] is not ex:
+                kvm = self.lm.prefix_kv(np.asarray(ex.tokens, dtype=np.int64))
+                if len(s.prefix_cache) > 32:
+                    s.prefix_cache.clear()
+                s.prefix_cache[id(ex)] = (ex, kvm)
+            else:
+                kvm = cached[1]  # type: ignore[assignment]
+            self.lm.set_prefix(s.cache, 0, kvm)  # type: ignore[arg-type]
+        s.exemplar = ex
+
+    # --- stepping ---------------------------------------------------------------------
+    @torch.no_grad()
+    def step(
+        self, s: SessionState, audio: npt.NDArray[np.float32], control: Control | None = None
+    ) -> MotionChunk:
+        """One step for one session; ``audio`` is (6400,) float32 at 24 kHz."""
+        ctl = control or Control()
+        s.history.append(self._snapshot(s))
+        while len(s.history) > s.config.max_rollback_steps:
+            s.history.popleft()
+        timings: dict[str, float] = {}
+        t0 = time.perf_counter()
+
+        if ctl.reset:
+            self._reset_context(s)
+        self._set_exemplar(s, ctl.exemplar)
+
+        # 1. audio encoder
+        a = torch.from_numpy(np.ascontiguousarray(audio, dtype=np.float32)).to(self.device)
+        audio_codes, s.audio_state = self.audio_tokenizer.encode_step(s.audio_state, a)
+        audio_codes = audio_codes.cpu().numpy().astype(np.int64)  # (20, 2)
+        t1 = time.perf_counter()
+        timings["audio_encoder"] = (t1 - t0) * 1e3
+
+        # 2. audio-to-motion model
+        motion = self.generate_codes(s, audio_codes)  # (2, Q, P)
+        t2 = time.perf_counter()
+        timings["model"] = (t2 - t1) * 1e3
+
+        # 3. motion decoder (codes -> features -> poses)
+        codes_pq = torch.from_numpy(motion.transpose(0, 2, 1).copy())  # (2, P, Q)
+        feats, s.decode_state = self.motion_tokenizer.decode_step(s.decode_state, codes_pq)
+        root_pos, rotations = s.integrator.push(feats.cpu().numpy())
+        t3 = time.perf_counter()
+        timings["decoder"] = (t3 - t2) * 1e3
+
+        # 4. IK post-process
+        if s.ik is not None:
+            rotations = _apply_ik(s.ik, root_pos, rotations)
+        t4 = time.perf_counter()
+        timings["ik"] = (t4 - t3) * 1e3
+
+        # 5. face
+        if s.face is not None:
+            face = np.asarray(s.face.step(audio), dtype=np.float32)
+        else:
+            face = np.zeros((FRAMES_PER_STEP, 52), dtype=np.float32)
+        t5 = time.perf_counter()
+        timings["face"] = (t5 - t4) * 1e3
+        timings["total"] = (t5 - t0) * 1e3
+
+        s.steps_done += 1
+        return MotionChunk(
+            root_pos=np.ascontiguousarray(root_pos, dtype=np.float32),
+            rotations=np.ascontiguousarray(rotations, dtype=np.float32),
+            face=face,
+            timings=timings,
+        )
+
+    def generate_codes(self, s: SessionState, audio_codes: np.ndarray) -> np.ndarray:
+        """LM only: audio codes (20, 2) of one step -> motion codes (2, Q, P)."""
+        lay = self.lm.cfg.layout
+        sampler = Sampler([s.generator], s.config.temperature, s.config.top_k)
+        out = []
+        for i in range(lay.latents_per_step):
+            block = audio_codes[i * lay.audio_frames : (i + 1) * lay.audio_frames]
+            ids = torch.from_numpy(self.pattern.audio_block(block))[None].to(self.device)
+            codes, s.pending = self.lm.decode_latent(s.cache, s.pending, ids, sampler)
+            out.append(codes[0].cpu().numpy())
+        return np.stack(out)
+
+    def encode_exemplar(self, name: str, clip: Any) -> Exemplar:
+        tokens = self.motion_tokenizer.encode_exemplar(clip)  # (T/4, P)
+        return Exemplar(name=name, tokens=np.asarray(tokens, dtype=np.int64))
+
+    def memory_bytes(self, s: SessionState) -> int:
+        """Bytes of tensors a session owns (KV ring, prefix, histories)."""
+        c = s.cache
+        n = sum(t.numel() * t.element_size() for t in (c.k, c.v, c.kpos, c.pk, c.pv, c.pmask))
+        n += s.audio_state.numel() * 4 + len(s.history) * s.audio_state.numel() * 4
+        return int(n)

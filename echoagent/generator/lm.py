@@ -1,0 +1,598 @@
+"""The audio-to-motion generator: a decoder-only transformer over audio + motion codes.
+
+Architecture (the Qwen2.5 family's block, scaled): pre-norm RMSNorm, rotary position
+embeddings, SwiGLU MLP, grouped-query attention (``n_kv_heads`` < ``n_heads``), untied
+input embeddings and output heads (one head per motion stream). The codebook pattern
+(`echoagent.generator.patterns`) decides how codes become positions; this module turns
+positions into motion logits.
+
+Attention has two kinds of keys:
+
+* the *context*: a sliding window of the last ``context_latents`` latents (4 s). Training
+  uses a band mask over longer sequences; streaming keeps a ring-buffer KV cache, so the
+  two compute the same function (tested);
+* the *prefix*: exemplar control tokens (first-layer motion codes of a reference clip).
+  Prefix keys sit at RoPE positions 0..P-1 and every query reads them with its query
+  rotated to the fixed position ``prefix_capacity``, so the prefix is seen at the same
+  relative distance forever, however long the stream runs. The prefix attends only to
+  itself, so its keys are computed once per exemplar.
+
+Hierarchical loss scaling: the cross-entropy of RVQ layer q is weighted by
+``loss_decay ** q`` (normalised), so coarse structure is learnt before detail.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import asdict, dataclass, field, replace
+from typing import Any
+
+import numpy as np
+import torch
+import torch.nn.functional as F
+from torch import nn
+
+from echoagent.generator.patterns import CodeLayout, Pattern, get_pattern
+
+
+@dataclass(frozen=True)
+class LMConfig:
+    dim: int = 256
+    n_layers: int = 4
+    n_heads: int = 4
+    n_kv_heads: int = 2  # grouped-query attention: heads share K/V in groups
+    mlp_hidden: int = 768  # SwiGLU inner width
+    rope_theta: float = 10_000.0
+    norm_eps: float = 1e-5
+    pattern: str = "parallel"  # "parallel" (fast, shipped) or "flattened" (the paper's)
+    layout: CodeLayout = field(default_factory=CodeLayout)
+    context_latents: int = 30  # 4 s sliding context at 7.5 Hz
+    max_exemplar_latents: int = 24  # longer exemplars are cut (3.2 s)
+    depth_hidden: int = 384  # parallel pattern: depth head MLP width
+    loss_decay: float = 0.7  # hierarchical loss scaling: weight of layer q ~ decay**q
+
+    def to_dict(self) -> dict[str, Any]:
+        return asdict(self)
+
+    @classmethod
+    def from_dict(cls, d: dict[str, Any]) -> LMConfig:
+        d = dict(d)
+        if isinstance(d.get("layout"), dict):
+            d["layout"] = CodeLayout(**d["layout"])
+        return cls(**d)
+
+    @property
+    def head_dim(self) -> int:
+        return self.dim // self.n_heads
+
+
+PRESETS: dict[str, LMConfig] = {
+    # Trained and shipped: real time on a 2-core CPU.
+    "tiny": LMConfig(),
+    # The Qwen2.5-0.5B shape (random init): GPU benchmarks and training at scale.
+    "paper": LMConfig(
+        dim=896,
+        n_layers=24,
+        n_heads=14,
+        n_kv_heads=2,
+        mlp_hidden=4864,
+        rope_theta=1_000_000.0,
+        norm_eps=1e-6,
+        depth_hidden=2048,
+    ),
+}
+
+
+def preset(name: str, **overrides: Any) -> LMConfig:
+    if name not in PRESETS:
+        raise ValueError(f"unknown generator preset {name!r}; choose from {sorted(PRESETS)}")
+    return replace(PRESETS[name], **overrides)
+
+
+# --- building blocks ------------------------------------------------------------------
+
+
+class RMSNorm(nn.Module):
+    def __init__(self, dim: int, eps: float) -> None:
+        super().__init__()
+        self.eps = eps
+        self.weight = nn.Parameter(torch.ones(dim))
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        return x * torch.rsqrt(x.pow(2).mean(-1, keepdim=True) + self.eps) * self.weight
+
+
+class Rope:
+    """Rotary embeddings; angles computed in float64 so huge stream positions stay exact."""
+
+    def __init__(self, head_dim: int, theta: float) -> None:
+        assert head_dim % 2 == 0
+        self.inv_freq = theta ** (-torch.arange(0, head_dim, 2, dtype=torch.float64) / head_dim)
+
+    def angles(self, pos: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        """pos (B, C) int -> cos, sin (B, C, 1, D/2) float32."""
+        ang = pos.to(torch.float64)[..., None] * self.inv_freq.to(pos.device)
+        return torch.cos(ang).float()[:, :, None], torch.sin(ang).float()[:, :, None]
+
+    @staticmethod
+    def apply(x: torch.Tensor, cs: tuple[torch.Tensor, torch.Tensor]) -> torch.Tensor:
+        """x (B, C, H, D) rotated by cos/sin (B, C, 1, D/2)."""
+        cos, sin = cs
+        x1, x2 = x.chunk(2, dim=-1)
+        return torch.cat([x1 * cos - x2 * sin, x1 * sin + x2 * cos], dim=-1)
+
+
+class SwiGLU(nn.Module):
+    def __init__(self, dim: int, hidden: int) -> None:
+        super().__init__()
+        self.gate_up = nn.Linear(dim, 2 * hidden, bias=False)
+        self.down = nn.Linear(hidden, dim, bias=False)
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        gate, up = self.gate_up(x).chunk(2, dim=-1)
+        return self.down(F.silu(gate) * up)
+
+
+@dataclass
+class AttnContext:
+    """Everything one forward pass's attention layers share (computed once per pass)."""
+
+    rope_q: tuple[torch.Tensor, torch.Tensor]  # queries/new keys at their positions
+    rope_pre: tuple[torch.Tensor, torch.Tensor]  # queries as seen by the prefix
+    ctx_mask: torch.Tensor  # (B, C, R) bool: query c may read context key r
+    pre_mask: torch.Tensor | None  # (B, P) or per query (B, C, P) bool: visible prefix keys
+    # Per layer: write new K/V, return all context K/V (B, R, Hkv, D).
+    update: Callable[[int, torch.Tensor, torch.Tensor], tuple[torch.Tensor, torch.Tensor]]
+    prefix_kv: Callable[[int], tuple[torch.Tensor, torch.Tensor] | None]
+
+
+class Attention(nn.Module):
+    def __init__(self, cfg: LMConfig) -> None:
+        super().__init__()
+        self.h, self.hkv, self.d = cfg.n_heads, cfg.n_kv_heads, cfg.head_dim
+        assert self.h % self.hkv == 0
+        self.qkv = nn.Linear(cfg.dim, (self.h + 2 * self.hkv) * self.d, bias=False)
+        self.o = nn.Linear(self.h * self.d, cfg.dim, bias=False)
+
+    def project(self, x: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+        b, c, _ = x.shape
+        q, k, v = self.qkv(x).split([self.h * self.d, self.hkv * self.d, self.hkv * self.d], -1)
+        return (
+            q.view(b, c, self.h, self.d),
+            k.view(b, c, self.hkv, self.d),
+            v.view(b, c, self.hkv, self.d),
+        )
+
+    def attend(
+        self,
+        q: torch.Tensor,  # (B, C, H, D)
+        keys: list[tuple[torch.Tensor, torch.Tensor, torch.Tensor, torch.Tensor]],
+    ) -> torch.Tensor:
+        """Softmax over the union of key sets [(q_rotated, K, V, mask (B, C|1, R))]."""
+        b, c = q.shape[:2]
+        g = self.h // self.hkv
+        scale = 1.0 / math.sqrt(self.d)
+        scores, values = [], []
+        for qr, k, v, mask in keys:
+            qg = qr.view(b, c, self.hkv, g, self.d)
+            s = torch.einsum("bckgd,brkd->bkgcr", qg, k) * scale  # (B, Hkv, G, C, R)
+            scores.append(s.masked_fill(~mask[:, None, None], float("-inf")))
+            values.append(v)
+        sizes = [s.shape[-1] for s in scores]
+        p = torch.softmax(torch.cat(scores, dim=-1), dim=-1)
+        out = q.new_zeros(b, self.hkv, g, c, self.d)
+        for pi, v in zip(p.split(sizes, dim=-1), values, strict=True):
+            out = out + torch.einsum("bkgcr,brkd->bkgcd", pi, v)
+        return self.o(out.permute(0, 3, 1, 2, 4).reshape(b, c, self.h * self.d))
+
+
+class Block(nn.Module):
+    def __init__(self, cfg: LMConfig) -> None:
+        super().__init__()
+        self.attn_norm = RMSNorm(cfg.dim, cfg.norm_eps)
+        self.attn = Attention(cfg)
+        self.mlp_norm = RMSNorm(cfg.dim, cfg.norm_eps)
+        self.mlp = SwiGLU(cfg.dim, cfg.mlp_hidden)
+
+    def forward(self, x: torch.Tensor, layer: int, ctx: AttnContext) -> torch.Tensor:
+        """Context positions x (B, C, dim): attend to the prefix and the sliding window."""
+        q, k, v = self.attn.project(self.attn_norm(x))
+        k = Rope.apply(k, ctx.rope_q)
+        k_all, v_all = ctx.update(layer, k, v)
+        keys = [(Rope.apply(q, ctx.rope_q), k_all, v_all, ctx.ctx_mask)]
+        pkv = ctx.prefix_kv(layer)
+        if pkv is not None and ctx.pre_mask is not None:
+            pm = ctx.pre_mask if ctx.pre_mask.ndim == 3 else ctx.pre_mask[:, None, :]
+            keys.append((Rope.apply(q, ctx.rope_pre), pkv[0], pkv[1], pm))
+        x = x + self.attn.attend(q, keys)
+        return x + self.mlp(self.mlp_norm(x))
+
+    def forward_prefix(
+        self,
+        x: torch.Tensor,
+        rope: tuple[torch.Tensor, torch.Tensor],
+        mask: torch.Tensor,  # (B, P, P) bool
+    ) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+        """Prefix positions (B, P, dim) attend causally among themselves; returns x, K, V."""
+        q, k, v = self.attn.project(self.attn_norm(x))
+        q, k = Rope.apply(q, rope), Rope.apply(k, rope)
+        x = x + self.attn.attend(q, [(q, k, v, mask)])
+        return x + self.mlp(self.mlp_norm(x)), k, v
+
+
+class DepthHead(nn.Module):
+    """Parallel pattern: motion codes of one latent, layer by layer, parts in parallel.
+
+    z_q = h + e_q + sum_{q' < q, p} E[q', p](code)   then   u_q = norm(z_q + MLP(norm(z_q)))
+    """
+
+    def __init__(self, cfg: LMConfig) -> None:
+        super().__init__()
+        lay = cfg.layout
+        self.q, self.p, self.k = lay.motion_layers, lay.motion_parts, lay.motion_codebook
+        self.layer_emb = nn.Parameter(torch.zeros(self.q, cfg.dim))
+        self.code_emb = nn.Embedding(self.q * self.p * self.k, cfg.dim)
+        self.register_buffer(
+            "offsets",
+            (torch.arange(self.q * self.p) * self.k).view(self.q, self.p),
+            persistent=False,
+        )
+        self.norm_in = RMSNorm(cfg.dim, cfg.norm_eps)
+        self.mlp = SwiGLU(cfg.dim, cfg.depth_hidden)
+        self.norm_out = RMSNorm(cfg.dim, cfg.norm_eps)
+
+    offsets: torch.Tensor
+
+    def _out(self, z: torch.Tensor) -> torch.Tensor:
+        return self.norm_out(z + self.mlp(self.norm_in(z)))
+
+    def teacher(self, h: torch.Tensor, codes: torch.Tensor) -> torch.Tensor:
+        """h (B, T, dim), codes (B, T, Q, P) -> features (B, T, Q, dim)."""
+        e = self.code_emb(codes + self.offsets).sum(-2)  # (B, T, Q, dim)
+        before = torch.cumsum(e, dim=2) - e  # exclusive: layers < q
+        return self._out(h[:, :, None] + self.layer_emb + before)
+
+    def layer(self, h: torch.Tensor, before: torch.Tensor, q: int) -> torch.Tensor:
+        """One depth step: h, before (B, dim) -> features (B, dim) for layer q."""
+        return self._out(h + self.layer_emb[q] + before)
+
+    def embed_layer(self, codes: torch.Tensor, q: int) -> torch.Tensor:
+        """codes (B, P) of layer q -> summed embedding (B, dim)."""
+        return self.code_emb(codes + self.offsets[q]).sum(-2)
+
+
+# --- streaming state ------------------------------------------------------------------
+
+
+@dataclass
+class KVCache:
+    """Preallocated per-layer ring buffers, written in place; rows are sessions.
+
+    A slot holds the key of absolute position ``kpos``; position p lives in slot p % R.
+    R exceeds the attention window by enough positions that rolling back
+    ``max_rollback_steps`` steps only needs the ``length`` pointer reset: the keys those
+    steps overwrote are older than anything the restored window reads.
+    """
+
+    k: torch.Tensor  # (L, B, R, Hkv, D)
+    v: torch.Tensor  # (L, B, R, Hkv, D)
+    kpos: torch.Tensor  # (B, R) int64, -1 = empty
+    length: torch.Tensor  # (B,) int64: next position per row
+    pk: torch.Tensor  # (L, B, P, Hkv, D) exemplar prefix keys
+    pv: torch.Tensor
+    pmask: torch.Tensor  # (B, P) bool
+    window: int  # attention window in positions
+
+    @property
+    def ring(self) -> int:
+        return int(self.k.shape[2])
+
+    def reset_rows(self, rows: torch.Tensor | slice) -> None:
+        self.kpos[rows] = -1
+        self.length[rows] = 0
+        self.pmask[rows] = False
+
+
+class Sampler:
+    """Seeded temperature / top-k sampling, one `torch.Generator` per row."""
+
+    def __init__(self, generators: list[torch.Generator], temperature: float, top_k: int) -> None:
+        self.generators = generators
+        self.temperature = temperature
+        self.top_k = top_k
+
+    def __call__(self, logits: torch.Tensor) -> torch.Tensor:
+        """logits (B, N, K) -> codes (B, N) int64."""
+        if self.temperature <= 0:
+            return logits.argmax(-1)
+        x = logits.float() / self.temperature
+        if 0 < self.top_k < x.shape[-1]:
+            kth = torch.topk(x, self.top_k, dim=-1).values[..., -1:]
+            x = x.masked_fill(x < kth, float("-inf"))
+        probs = torch.softmax(x, dim=-1)
+        rows = [
+            torch.multinomial(probs[b], 1, generator=g)[:, 0]
+            for b, g in enumerate(self.generators)
+        ]
+        return torch.stack(rows)
+
+
+# --- the model ------------------------------------------------------------------------
+
+
+class MotionLM(nn.Module):
+    def __init__(self, cfg: LMConfig) -> None:
+        super().__init__()
+        self.cfg = cfg
+        self.pattern: Pattern = get_pattern(cfg.pattern, cfg.layout)
+        lay = cfg.layout
+        vocab = self.pattern.vocab
+        self.embed = nn.Embedding(vocab.size, cfg.dim, padding_idx=vocab.pad)
+        self.blocks = nn.ModuleList(Block(cfg) for _ in range(cfg.n_layers))
+        self.norm = RMSNorm(cfg.dim, cfg.norm_eps)
+        # Untied output heads, one per motion stream (q, p).
+        self.heads = nn.Parameter(
+            torch.empty(lay.motion_layers, lay.motion_parts, lay.motion_codebook, cfg.dim)
+        )
+        self.depth = DepthHead(cfg) if cfg.pattern == "parallel" else None
+        self.rope = Rope(cfg.head_dim, cfg.rope_theta)
+        w = torch.tensor([cfg.loss_decay**q for q in range(lay.motion_layers)])
+        self.register_buffer("layer_weights", w / w.sum() * lay.motion_layers, persistent=False)
+        self._init_weights()
+
+    layer_weights: torch.Tensor
+
+    def _init_weights(self) -> None:
+        std = 0.02
+        for name, p in self.named_parameters():
+            if p.ndim >= 2:
+                scale = std / math.sqrt(2 * self.cfg.n_layers) if name.endswith(
+                    ("o.weight", "down.weight")
+                ) else std
+                nn.init.normal_(p, std=scale)
+        with torch.no_grad():
+            self.embed.weight[self.pattern.vocab.pad].zero_()
+
+    def num_params(self) -> int:
+        return sum(p.numel() for p in self.parameters())
+
+    @property
+    def window(self) -> int:
+        return self.cfg.context_latents * self.pattern.positions_per_latent
+
+    @property
+    def prefix_capacity(self) -> int:
+        return self.cfg.max_exemplar_latents * self.pattern.prefix_positions_per_latent
+
+    def embed_ids(self, ids: torch.Tensor) -> torch.Tensor:
+        """ids (B, N, W) -> summed embeddings (B, N, dim)."""
+        return self.embed(ids).sum(-2)
+
+    # --- prefix -----------------------------------------------------------------------
+    def run_prefix(
+        self, ids: torch.Tensor, mask: torch.Tensor
+    ) -> list[tuple[torch.Tensor, torch.Tensor]]:
+        """Prefix ids (B, P, W), mask (B, P) -> per-layer prefix (K, V) (B, P, Hkv, D)."""
+        b, p = ids.shape[:2]
+        x = self.embed_ids(ids)
+        pos = torch.arange(p, device=ids.device)[None].expand(b, p)
+        rope = self.rope.angles(pos)
+        causal = torch.ones(p, p, dtype=torch.bool, device=ids.device).tril()
+        # Padded keys are hidden; every query keeps itself so no row is empty.
+        m = causal[None] & (mask[:, None, :] | torch.eye(p, dtype=torch.bool, device=ids.device))
+        out = []
+        for blk in self.blocks:
+            x, k, v = blk.forward_prefix(x, rope, m)
+            out.append((k, v))
+        return out
+
+    # --- training ---------------------------------------------------------------------
+    def forward(
+        self,
+        ids: torch.Tensor,  # (B, T * ppl, W) built by the pattern
+        targets: torch.Tensor,  # (B, T, Q, P) clean motion codes (depth head teacher forcing)
+        prefix_ids: torch.Tensor | None = None,  # (B, P, W)
+        prefix_mask: torch.Tensor | None = None,  # (B, P) bool
+        prefix_visible: torch.Tensor | None = None,  # (B, T) bool: latents that see it
+    ) -> torch.Tensor:
+        """Teacher-forced motion logits (B, T, Q, P, K).
+
+        ``prefix_visible`` shows the exemplar only to some latents (training episodes where
+        the action is "sent" mid-window, as a streaming session sees it); default: all.
+        """
+        b, n, _ = ids.shape
+        ppl = self.pattern.positions_per_latent
+        t = n // ppl
+        assert n == t * ppl, (n, ppl)
+        pos = torch.arange(n, device=ids.device)
+        kpos = pos[None].expand(b, n)
+        mask = self._ctx_mask(kpos, kpos)
+        prefix_kv: list[tuple[torch.Tensor, torch.Tensor]] | None = None
+        if prefix_ids is not None and prefix_ids.shape[1] > 0:
+            assert prefix_mask is not None
+            prefix_kv = self.run_prefix(prefix_ids, prefix_mask)
+        pre_mask = None
+        if prefix_kv is not None:
+            assert prefix_mask is not None
+            pre_mask = prefix_mask
+            if prefix_visible is not None:
+                vis = prefix_visible.repeat_interleave(ppl, dim=1)  # (B, N)
+                pre_mask = prefix_mask[:, None, :] & vis[:, :, None]  # (B, N, P)
+        ctx = AttnContext(
+            rope_q=self.rope.angles(kpos),
+            rope_pre=self.rope.angles(torch.full((b, 1), self.prefix_capacity)),
+            ctx_mask=mask,
+            pre_mask=pre_mask,
+            update=lambda layer, k, v: (k, v),
+            prefix_kv=(lambda layer: prefix_kv[layer]) if prefix_kv is not None else (
+                lambda layer: None
+            ),
+        )
+        x = self.embed_ids(ids)
+        for i, blk in enumerate(self.blocks):
+            x = blk(x, i, ctx)
+        h = self.norm(x).view(b, t, ppl, -1)
+        q_off = torch.from_numpy(self.pattern.query_offsets()).to(ids.device)
+        hq = h[:, :, q_off]  # (B, T, n_query, dim)
+        return self._logits_teacher(hq, targets)
+
+    def _logits_teacher(self, hq: torch.Tensor, targets: torch.Tensor) -> torch.Tensor:
+        lay = self.cfg.layout
+        b, t = hq.shape[:2]
+        if self.depth is not None:
+            feats = self.depth.teacher(hq[:, :, 0], targets)  # (B, T, Q, dim)
+            return torch.einsum("btqd,qpkd->btqpk", feats, self.heads)
+        feats = hq.view(b, t, lay.motion_layers, lay.motion_parts, -1)
+        return torch.einsum("btqpd,qpkd->btqpk", feats, self.heads)
+
+    def loss(
+        self, logits: torch.Tensor, targets: torch.Tensor, valid: torch.Tensor | None = None
+    ) -> tuple[torch.Tensor, torch.Tensor]:
+        """Hierarchically scaled cross-entropy over valid latents (B, T); returns
+        (loss, per-layer CE (Q,))."""
+        k = logits.shape[-1]
+        ce = F.cross_entropy(logits.reshape(-1, k), targets.reshape(-1), reduction="none")
+        ce = ce.view(targets.shape).mean(-1)  # (B, T, Q)
+        w = torch.ones(ce.shape[:2], device=ce.device) if valid is None else valid.float()
+        per_layer = (ce * w[..., None]).sum(dim=(0, 1)) / w.sum().clamp(min=1.0)  # (Q,)
+        return (per_layer * self.layer_weights).mean(), per_layer.detach()
+
+    def _ctx_mask(
+        self, qpos: torch.Tensor, kpos: torch.Tensor, window: int | None = None
+    ) -> torch.Tensor:
+        """qpos (B, C), kpos (B, R) -> (B, C, R): causal, within the window, non-empty."""
+        kp, qp = kpos[:, None, :], qpos[:, :, None]
+        return (kp >= 0) & (kp <= qp) & (kp > qp - (window or self.window))
+
+    # --- streaming --------------------------------------------------------------------
+    def new_cache(
+        self, batch: int, max_rollback_steps: int = 8, context_latents: int | None = None
+    ) -> KVCache:
+        cfg, lay = self.cfg, self.cfg.layout
+        ppl = self.pattern.positions_per_latent
+        per_step = lay.latents_per_step * ppl
+        window = min(cfg.context_latents, context_latents or cfg.context_latents) * ppl
+        ring = window + (max_rollback_steps + 1) * per_step + ppl
+        dev = self.heads.device
+        shape = (cfg.n_layers, batch, ring, cfg.n_kv_heads, cfg.head_dim)
+        pshape = (cfg.n_layers, batch, self.prefix_capacity, cfg.n_kv_heads, cfg.head_dim)
+        return KVCache(
+            k=torch.zeros(shape, device=dev),
+            v=torch.zeros(shape, device=dev),
+            kpos=torch.full((batch, ring), -1, dtype=torch.long, device=dev),
+            length=torch.zeros(batch, dtype=torch.long, device=dev),
+            pk=torch.zeros(pshape, device=dev),
+            pv=torch.zeros(pshape, device=dev),
+            pmask=torch.zeros(batch, self.prefix_capacity, dtype=torch.bool, device=dev),
+            window=window,
+        )
+
+    @torch.no_grad()
+    def prefix_kv(self, exemplar_codes: np.ndarray | None) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+        """First-layer codes (Te, P) -> (K, V (L, P_cap, Hkv, D), mask (P_cap,)) for one row."""
+        cfg = self.cfg
+        cap = self.prefix_capacity
+        dev = self.heads.device
+        k = torch.zeros(cfg.n_layers, cap, cfg.n_kv_heads, cfg.head_dim, device=dev)
+        v = torch.zeros_like(k)
+        mask = torch.zeros(cap, dtype=torch.bool, device=dev)
+        if exemplar_codes is None or len(exemplar_codes) == 0:
+            return k, v, mask
+        codes = np.asarray(exemplar_codes, dtype=np.int64)[: cfg.max_exemplar_latents]
+        ids = torch.from_numpy(self.pattern.prefix(codes)).to(dev)[None]  # (1, P, W)
+        p = ids.shape[1]
+        kv = self.run_prefix(ids, torch.ones(1, p, dtype=torch.bool, device=dev))
+        for i, (kk, vv) in enumerate(kv):
+            k[i, :p] = kk[0]
+            v[i, :p] = vv[0]
+        mask[:p] = True
+        return k, v, mask
+
+    def set_prefix(
+        self, cache: KVCache, row: int, kvm: tuple[torch.Tensor, torch.Tensor, torch.Tensor]
+    ) -> None:
+        cache.pk[:, row] = kvm[0]
+        cache.pv[:, row] = kvm[1]
+        cache.pmask[row] = kvm[2]
+
+    @torch.no_grad()
+    def prefill(self, cache: KVCache, ids: torch.Tensor) -> torch.Tensor:
+        """Append ids (B, C, W) to every row's stream; returns normed hidden (B, C, dim)."""
+        b, c, _ = ids.shape
+        ring = cache.ring
+        qpos = cache.length[:, None] + torch.arange(c, device=ids.device)  # (B, C)
+        slots = qpos % ring
+        rows = torch.arange(b, device=ids.device)[:, None]
+        cache.kpos[rows, slots] = qpos  # written before attention: new keys see each other
+        has_prefix = bool(cache.pmask.any())
+        ctx = AttnContext(
+            rope_q=self.rope.angles(qpos),
+            rope_pre=self.rope.angles(torch.full((b, 1), self.prefix_capacity)),
+            ctx_mask=self._ctx_mask(qpos, cache.kpos, cache.window),
+            pre_mask=cache.pmask if has_prefix else None,
+            update=lambda layer, k, v: self._write(cache, layer, rows, slots, k, v),
+            prefix_kv=lambda layer: (cache.pk[layer], cache.pv[layer]) if has_prefix else None,
+        )
+        x = self.embed_ids(ids)
+        for i, blk in enumerate(self.blocks):
+            x = blk(x, i, ctx)
+        cache.length += c
+        return self.norm(x)
+
+    @staticmethod
+    def _write(
+        cache: KVCache,
+        layer: int,
+        rows: torch.Tensor,
+        slots: torch.Tensor,
+        k: torch.Tensor,
+        v: torch.Tensor,
+    ) -> tuple[torch.Tensor, torch.Tensor]:
+        cache.k[layer][rows, slots] = k  # in place: no cache copies
+        cache.v[layer][rows, slots] = v
+        return cache.k[layer], cache.v[layer]
+
+    @torch.no_grad()
+    def decode_latent(
+        self,
+        cache: KVCache,
+        pending: torch.Tensor | None,  # (B, c0, W) motion ids of the last latent, not yet fed
+        audio_ids: torch.Tensor,  # (B, audio_positions, W)
+        sample: Callable[[torch.Tensor], torch.Tensor],
+    ) -> tuple[torch.Tensor, torch.Tensor]:
+        """Generate one latent: returns (codes (B, Q, P), new pending ids (B, c, W))."""
+        lay = self.cfg.layout
+        chunk = audio_ids if pending is None else torch.cat([pending, audio_ids], dim=1)
+        h = self.prefill(cache, chunk)[:, -1]  # (B, dim) output at the last audio position
+        b = h.shape[0]
+        vocab = self.pattern.vocab
+        if self.depth is not None:
+            before = torch.zeros_like(h)
+            layers = []
+            for q in range(lay.motion_layers):
+                feat = self.depth.layer(h, before, q)  # (B, dim)
+                logits = torch.einsum("bd,pkd->bpk", feat, self.heads[q])  # (B, P, K)
+                codes_q = sample(logits)  # (B, P)
+                layers.append(codes_q)
+                if q + 1 < lay.motion_layers:
+                    before = before + self.depth.embed_layer(codes_q, q)
+            codes = torch.stack(layers, dim=1)  # (B, Q, P)
+            new_pending = torch.from_numpy(
+                self.pattern.motion_block(codes.cpu().numpy())
+            ).to(h.device)
+            return codes, new_pending
+        # flattened: one transformer pass per motion code.
+        n = lay.motion_streams
+        heads = self.heads.view(n, lay.motion_codebook, -1)
+        out = torch.empty(b, n, dtype=torch.long, device=h.device)
+        offsets = vocab.motion_offset + torch.arange(n, device=h.device) * lay.motion_codebook
+        for i in range(n):
+            logits = (h @ heads[i].T)[:, None]  # (B, 1, K)
+            out[:, i] = sample(logits)[:, 0]
+            tok = (out[:, i] + offsets[i]).view(b, 1, 1)
+            if i + 1 < n:
+                h = self.prefill(cache, tok)[:, -1]
+            else:
+                new_pending = tok
+        return out.view(b, lay.motion_layers, lay.motion_parts), new_pending

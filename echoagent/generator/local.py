@@ -1,0 +1,197 @@
+"""`LocalGenerator`: the bundled reference model, in process.
+
+    generator = LocalGenerator()                        # shipped weights, CPU
+    session = await generator.open(GeneratorConfig(seed=1))
+    chunk = await session.step(audio_6400)              # MotionChunk (8 frames + face)
+
+Compute runs in a worker thread (``anyio.to_thread.run_sync``) so the event loop keeps
+serving sockets. Sessions are independent (each has its own KV cache, sampler, decoder,
+face and IK state); the same seed and the same inputs give the same motion.
+"""
+
+from __future__ import annotations
+
+import threading
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+import anyio
+import numpy as np
+import numpy.typing as npt
+
+from echoagent.generator.base import (
+    Control,
+    Exemplar,
+    GeneratorConfig,
+    GeneratorInfo,
+    MotionChunk,
+    check_step_audio,
+)
+from echoagent.motion.clip import MotionClip
+from echoagent.motion.skeleton import JOINT_NAMES
+
+if TYPE_CHECKING:
+    from echoagent.generator.engine import SessionState, StreamingEngine
+    from echoagent.generator.lm import MotionLM
+
+GENERATOR_WEIGHTS = "generator"
+VERSION = "0.1.0"
+
+
+def load_lm(directory: Path | str | None = None, name: str = GENERATOR_WEIGHTS) -> MotionLM:
+    """The shipped (or a user's) generator LM from a weights directory, in eval mode."""
+    from echoagent.generator.lm import LMConfig, MotionLM
+    from echoagent.generator.weights import load_state_into, load_weights
+
+    payload = load_weights(name, directory)
+    model = MotionLM(LMConfig.from_dict(payload["config"]))
+    load_state_into(model, payload["state_dict"], name)
+    return model.eval()
+
+
+def build_engine(
+    weights: Path | str | None = None,
+    *,
+    device: str = "cpu",
+    lm_name: str = GENERATOR_WEIGHTS,
+) -> StreamingEngine:
+    """A `StreamingEngine` from a weights directory (default: the shipped weights)."""
+    from echoagent.generator.engine import StreamingEngine
+    from echoagent.generator.weights import load_audio_tokenizer, load_motion_tokenizer
+
+    return StreamingEngine(
+        load_lm(weights, lm_name),
+        load_audio_tokenizer(weights),
+        load_motion_tokenizer(weights),
+        device=device,
+    )
+
+
+def random_engine(
+    preset: str = "tiny", *, pattern: str = "parallel", seed: int = 0, device: str = "cpu",
+    **overrides: Any,
+) -> StreamingEngine:
+    """An engine with random-init models of the shipped shapes (tests, GPU benchmarks)."""
+    import torch
+
+    from echoagent.generator.audio_tokenizer import AudioTokenizer
+    from echoagent.generator.engine import StreamingEngine
+    from echoagent.generator.lm import MotionLM
+    from echoagent.generator.lm import preset as lm_preset
+    from echoagent.generator.motion_tokenizer import MotionTokenizer
+
+    torch.manual_seed(seed)
+    return StreamingEngine(
+        MotionLM(lm_preset(preset, pattern=pattern, **overrides)),
+        AudioTokenizer(),
+        MotionTokenizer(),
+        device=device,
+    )
+
+
+class LocalSession:
+    """One motion stream of a `LocalGenerator`."""
+
+    def __init__(self, engine: StreamingEngine, state: SessionState) -> None:
+        self._engine = engine
+        self._state = state
+        self._lock = anyio.Lock()  # step/rollback are serialised per session
+        self._closed = False
+
+    @property
+    def steps_done(self) -> int:
+        return self._state.steps_done
+
+    @property
+    def config(self) -> GeneratorConfig:
+        return self._state.config
+
+    def _check_open(self) -> None:
+        if self._closed:
+            from echoagent.errors import GeneratorError
+
+            raise GeneratorError("this generator session is closed")
+
+    async def step(
+        self, audio: npt.NDArray[np.float32], control: Control | None = None
+    ) -> MotionChunk:
+        self._check_open()
+        a = check_step_audio(audio)
+        async with self._lock:
+            return await anyio.to_thread.run_sync(self._engine.step, self._state, a, control)
+
+    async def rollback(self, n_steps: int) -> None:
+        self._check_open()
+        async with self._lock:
+            await anyio.to_thread.run_sync(self._engine.rollback, self._state, n_steps)
+
+    async def close(self) -> None:
+        self._closed = True
+
+    def memory_bytes(self) -> int:
+        return self._engine.memory_bytes(self._state)
+
+
+class LocalGenerator:
+    """The in-process reference generator (implements `MotionGenerator`).
+
+    weights: a weights directory (default: the package's shipped weights);
+    device:  a torch device string ("cpu", "cuda");
+    threads: torch intra-op threads (None leaves torch's default);
+    engine:  a ready `StreamingEngine` (tests, benchmarks); overrides ``weights``.
+    The models load on first use, in a worker thread.
+    """
+
+    def __init__(
+        self,
+        weights: Path | str | None = None,
+        *,
+        device: str = "cpu",
+        threads: int | None = None,
+        engine: StreamingEngine | None = None,
+    ) -> None:
+        self._weights = weights
+        self._device = device
+        self._threads = threads
+        self._engine = engine
+        self._load_lock = threading.Lock()
+
+    @classmethod
+    def random_init(
+        cls, preset: str = "tiny", *, pattern: str = "parallel", seed: int = 0,
+        device: str = "cpu", **overrides: Any,
+    ) -> LocalGenerator:
+        return cls(engine=random_engine(preset, pattern=pattern, seed=seed, device=device,
+                                        **overrides))
+
+    @property
+    def info(self) -> GeneratorInfo:
+        from echoagent.motion.face import ARKIT_BLENDSHAPES
+
+        return GeneratorInfo(
+            name="echoagent-local", version=VERSION, joint_names=JOINT_NAMES,
+            blendshape_names=ARKIT_BLENDSHAPES,
+        )
+
+    def engine(self) -> StreamingEngine:
+        """The loaded engine (loads the weights on first call; blocking)."""
+        with self._load_lock:
+            if self._engine is None:
+                if self._threads is not None:
+                    import torch
+
+                    torch.set_num_threads(self._threads)
+                self._engine = build_engine(self._weights, device=self._device)
+            return self._engine
+
+    async def open(self, config: GeneratorConfig | None = None) -> LocalSession:
+        engine = await anyio.to_thread.run_sync(self.engine)
+        state = await anyio.to_thread.run_sync(engine.new_session, config or GeneratorConfig())
+        return LocalSession(engine, state)
+
+    async def encode_exemplar(self, name: str, clip: MotionClip) -> Exemplar:
+        engine = await anyio.to_thread.run_sync(self.engine)
+        return await anyio.to_thread.run_sync(engine.encode_exemplar, name, clip)
+
+    async def aclose(self) -> None:
+        self._engine = None

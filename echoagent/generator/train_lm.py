@@ -1,0 +1,546 @@
+"""Training the generator LM (the ``generator`` stage of ``echoagent train``).
+
+    echoagent train generator --corpus corpus --out echoagent/generator/weights
+
+Pipeline:
+
+1. the corpus clips are tokenized once with the trained tokenizers (audio: 75 Hz x 2,
+   motion: 7.5 Hz x 3 parts x 6 layers) and cached next to the checkpoints
+   (``tokens.npz``, keyed by the tokenizers' sha256), so resumed runs and variants reuse it;
+2. curriculum (paper Sec. 3.2): phase 1 is audio -> motion on random windows with
+   hierarchical token corruption of the motion context; phase 2 mixes in exemplar-control
+   episodes: a window around an action, whose exemplar (first-layer codes of *another*
+   performance of the same action) becomes visible to the latents from the action's
+   start, as a streaming session sees it when `send_action` fires. Windows without an
+   exemplar stay in the mix so unconditioned generation keeps working;
+3. a final evaluation on the held-out clips (teacher-forced CE per RVQ layer, layer-0
+   accuracy), then the weights are exported through `save_weights("generator", ...)`.
+
+Variants (``--variant``): ``tiny`` (the shipped model: parallel pattern, hierarchical
+corruption), ``tiny-nocorrupt`` (Table 2's ablation), ``tiny-uniform`` (uniform
+corruption), ``tiny-flattened`` (the paper's flattened pattern), ``paper`` (the
+Qwen2.5-0.5B shape; for GPUs).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import math
+from dataclasses import asdict, dataclass, field, replace
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from echoagent.errors import ConfigurationError
+from echoagent.generator.corruption import hierarchical_corrupt, uniform_corrupt
+from echoagent.generator.train import (
+    TrainLoop,
+    TrainOptions,
+    TrainResult,
+    default_ckpt_dir,
+    seed_everything,
+    step_decay,
+    write_eval,
+)
+
+STAGE = "generator"
+FRAMES_PER_LATENT = 4
+LATENT_HZ = 7.5
+
+
+@dataclass(frozen=True)
+class LMTrainConfig:
+    preset: str = "tiny"
+    pattern: str = "parallel"
+    corruption: str = "hierarchical"  # "hierarchical", "uniform" or "none"
+    corruption_max: float = 0.5  # each batch draws its rate uniformly in [0.1, max]
+    window_latents: int = 40  # 5.3 s training windows (> the 4 s attention window)
+    batch_size: int = 12
+    lr: float = 1.5e-3
+    weight_decay: float = 0.05
+    steps: int = 900  # sized for ~35 min on a shared 2-core CPU
+    warmup: int = 50
+    exemplar_phase: float = 0.5  # fraction of steps before exemplar episodes start
+    exemplar_fraction: float = 0.4  # share of a phase-2 batch that are exemplar episodes
+    grad_clip: float = 1.0
+    weights_name: str = "generator"
+    overrides: dict[str, Any] = field(default_factory=dict)  # LMConfig overrides
+
+
+VARIANTS: dict[str, LMTrainConfig] = {
+    "tiny": LMTrainConfig(),
+    "tiny-nocorrupt": LMTrainConfig(corruption="none", weights_name="generator_nocorrupt"),
+    "tiny-uniform": LMTrainConfig(corruption="uniform", corruption_max=0.3,
+                                  weights_name="generator_uniform"),
+    "tiny-flattened": LMTrainConfig(pattern="flattened", batch_size=4, window_latents=34,
+                                    weights_name="generator_flattened"),
+    "paper": LMTrainConfig(preset="paper", batch_size=32, lr=3e-4,
+                           weights_name="generator_paper"),
+}
+
+
+# --- tokenized corpus -----------------------------------------------------------------
+
+
+@dataclass
+class TokenClip:
+    name: str
+    kind: str
+    audio: np.ndarray  # (T, 10, 2) audio codes per latent
+    motion: np.ndarray  # (T, Q, P) motion codes
+    actions: list[tuple[str, int, int]]  # (name, start latent, end latent)
+
+
+def clip_actions(meta: dict[str, Any], num_latents: int) -> list[tuple[str, int, int]]:
+    """Actions a clip performs, from its corpus metadata, as latent ranges."""
+    out: list[tuple[str, int, int]] = []
+
+    def add(name: Any, t0: Any, t1: Any) -> None:
+        if not isinstance(name, str) or not name:
+            return
+        a = 0 if t0 is None else int(math.floor(float(t0) * LATENT_HZ))
+        b = num_latents if t1 is None else int(math.ceil(float(t1) * LATENT_HZ))
+        a, b = max(0, min(a, num_latents - 1)), max(1, min(b, num_latents))
+        if b > a:
+            out.append((name, a, b))
+
+    actions = meta.get("actions")
+    if isinstance(actions, list):
+        for item in actions:
+            if isinstance(item, dict):
+                add(item.get("name", item.get("action")), item.get("t0", item.get("start")),
+                    item.get("t1", item.get("end")))
+            elif isinstance(item, (list, tuple)) and len(item) >= 3:
+                add(item[0], item[1], item[2])
+            elif isinstance(item, str):
+                add(item, None, None)
+    elif "action" in meta:
+        add(meta.get("action"), meta.get("t0"), meta.get("t1"))
+    return out
+
+
+def tokenize_clips(clips: list[Any], audio_tok: Any, motion_tok: Any) -> list[TokenClip]:
+    import torch
+
+    out = []
+    with torch.no_grad():
+        for c in clips:
+            t = (c.num_frames // FRAMES_PER_LATENT) * FRAMES_PER_LATENT
+            if t < FRAMES_PER_LATENT * 2:
+                continue
+            feats = torch.from_numpy(np.ascontiguousarray(c.features[:t]))[None]
+            m = motion_tok.encode(feats)[0].numpy()  # (T/4, P, Q)
+            audio = torch.from_numpy(np.ascontiguousarray(c.audio[: t * 800]))[None]
+            a = audio_tok.encode(audio)[0].numpy()  # (T * 2.5, 2)
+            n = m.shape[0]
+            out.append(TokenClip(
+                name=c.name, kind=c.kind,
+                audio=a.reshape(n, 10, 2).astype(np.int16),
+                motion=m.transpose(0, 2, 1).astype(np.int16),
+                actions=clip_actions(dict(c.meta), n),
+            ))
+    return out
+
+
+def _save_tokens(path: Path, clips: list[TokenClip], key: str) -> None:
+    import json
+
+    path.parent.mkdir(parents=True, exist_ok=True)
+    arrays: dict[str, Any] = {"key": np.array(key)}
+    index = []
+    for i, c in enumerate(clips):
+        arrays[f"a{i}"] = c.audio
+        arrays[f"m{i}"] = c.motion
+        index.append({"name": c.name, "kind": c.kind, "actions": c.actions})
+    arrays["index"] = np.array(json.dumps(index))
+    tmp = path.with_name(path.stem + ".tmp.npz")
+    np.savez_compressed(tmp, **arrays)
+    tmp.replace(path)
+
+
+def _load_tokens(path: Path, key: str) -> list[TokenClip] | None:
+    import json
+
+    if not path.exists():
+        return None
+    with np.load(path) as z:
+        if str(z["key"]) != key:
+            return None
+        index = json.loads(str(z["index"]))
+        return [
+            TokenClip(e["name"], e["kind"], z[f"a{i}"], z[f"m{i}"],
+                      [tuple(x) for x in e["actions"]])  # type: ignore[misc]
+            for i, e in enumerate(index)
+        ]
+
+
+def tokenizer_fingerprint(weights_dir: Path | None) -> str:
+    from echoagent.generator.weights import read_manifest
+
+    files = read_manifest(weights_dir)["files"]
+    parts = [files.get(n, {}).get("sha256", "?") for n in
+             ("audio_tokenizer.pt", "motion_tokenizer.pt")]
+    return hashlib.sha256("|".join(parts).encode()).hexdigest()[:16]
+
+
+# --- batches --------------------------------------------------------------------------
+
+
+class EpisodeSampler:
+    """Training windows and exemplar episodes from tokenized clips (numpy only)."""
+
+    def __init__(self, clips: list[TokenClip], window: int, max_exemplar: int,
+                 exemplars: dict[str, list[np.ndarray]] | None = None) -> None:
+        self.clips = [c for c in clips if len(c.motion) >= 4]
+        if not self.clips:
+            raise ConfigurationError("no tokenized clip is long enough to train on")
+        self.window = window
+        self.max_exemplar = max_exemplar
+        lengths = np.array([len(c.motion) for c in self.clips], dtype=np.float64)
+        self.probs = lengths / lengths.sum()
+        # Every performance of every action: (clip index, start, end).
+        self.occurrences: dict[str, list[tuple[int, int, int]]] = {}
+        for i, c in enumerate(self.clips):
+            for name, a, b in c.actions:
+                self.occurrences.setdefault(name, []).append((i, a, b))
+        self.extra = exemplars or {}  # e.g. the built-in exemplar clips, tokenized
+
+    @property
+    def action_names(self) -> list[str]:
+        return sorted(self.occurrences)
+
+    def _window(self, rng: np.random.Generator, ci: int, start: int | None = None) -> tuple:
+        c = self.clips[ci]
+        n = len(c.motion)
+        w = min(self.window, n)
+        if start is None:
+            start = int(rng.integers(0, n - w + 1))
+        start = max(0, min(start, n - w))
+        return c, start, w
+
+    def exemplar_codes(self, rng: np.random.Generator, name: str, avoid: int) -> np.ndarray:
+        """First-layer codes (Te, P) of another performance of ``name``."""
+        occ = [o for o in self.occurrences.get(name, []) if o[0] != avoid]
+        pool: list[np.ndarray] = [self.clips[i].motion[a:b, 0] for i, a, b in occ]
+        pool += [e for e in self.extra.get(name, [])]
+        if not pool:  # only one performance exists: fall back to the same one
+            pool = [self.clips[i].motion[a:b, 0] for i, a, b in self.occurrences[name]]
+        ex = pool[int(rng.integers(0, len(pool)))]
+        return np.asarray(ex[: self.max_exemplar], dtype=np.int64)
+
+    def sample(self, rng: np.random.Generator, batch: int, exemplar_fraction: float) -> dict:
+        w = self.window
+        lay_q, lay_p = self.clips[0].motion.shape[1:]
+        audio = np.zeros((batch, w, 10, 2), dtype=np.int64)
+        motion = np.zeros((batch, w, lay_q, lay_p), dtype=np.int64)
+        valid = np.zeros((batch, w), dtype=bool)
+        prefix = np.zeros((batch, self.max_exemplar, lay_p), dtype=np.int64)
+        prefix_len = np.zeros(batch, dtype=np.int64)
+        visible = np.zeros((batch, w), dtype=bool)
+        n_ex = int(round(batch * exemplar_fraction)) if self.occurrences else 0
+        names = self.action_names
+        for b in range(batch):
+            if b < n_ex:
+                name = names[int(rng.integers(0, len(names)))]
+                ci, a0, a1 = self.occurrences[name][
+                    int(rng.integers(0, len(self.occurrences[name])))]
+                # The action starts 0.5-3 s into the window (context before it).
+                lead = int(rng.integers(4, 23))
+                c, start, n = self._window(rng, ci, a0 - lead)
+                ex = self.exemplar_codes(rng, name, ci)
+                prefix[b, : len(ex)] = ex
+                prefix_len[b] = len(ex)
+                onset = max(0, a0 - start - int(rng.integers(0, 3)))  # sent a moment early
+                visible[b, onset:n] = True
+            else:
+                ci = int(rng.choice(len(self.clips), p=self.probs))
+                c, start, n = self._window(rng, ci)
+            audio[b, :n] = c.audio[start : start + n]
+            motion[b, :n] = c.motion[start : start + n]
+            valid[b, :n] = True
+        return {"audio": audio, "motion": motion, "valid": valid, "prefix": prefix,
+                "prefix_len": prefix_len, "visible": visible}
+
+
+def build_tensors(model: Any, batch: dict, corruption: str, rate: float,
+                  rng: np.random.Generator, device: Any) -> dict[str, Any]:
+    """Pattern ids (with the motion context corrupted) and targets as torch tensors."""
+    import torch
+
+    pattern = model.pattern
+    k = model.cfg.layout.motion_codebook
+    motion = batch["motion"]
+    if corruption == "hierarchical":
+        ctx = hierarchical_corrupt(motion, rate, k, rng)
+    elif corruption == "uniform":
+        ctx = uniform_corrupt(motion, rate, k, rng)
+    else:
+        ctx = motion
+    ids = pattern.build(batch["audio"], ctx)  # (B, N, W)
+    valid = batch["valid"]
+    pad_latent = ~valid
+    if pad_latent.any():  # padded latents: empty positions (zero embedding)
+        ppl = pattern.positions_per_latent
+        ids[np.repeat(pad_latent, ppl, axis=1)] = pattern.vocab.pad
+    out = {
+        "ids": torch.from_numpy(ids).to(device),
+        "targets": torch.from_numpy(motion).to(device),
+        "valid": torch.from_numpy(valid).to(device),
+        "prefix_ids": None, "prefix_mask": None, "visible": None,
+    }
+    plen = batch["prefix_len"]
+    if plen.max() > 0:
+        pmax = int(plen.max())
+        pre = pattern.prefix(batch["prefix"][:, :pmax])  # (B, pmax * pp, W)
+        pp = pattern.prefix_positions_per_latent
+        mask = np.arange(pmax * pp)[None] < (plen * pp)[:, None]
+        out["prefix_ids"] = torch.from_numpy(pre).to(device)
+        out["prefix_mask"] = torch.from_numpy(mask).to(device)
+        out["visible"] = torch.from_numpy(batch["visible"]).to(device)
+    return out
+
+
+# --- the stage ------------------------------------------------------------------------
+
+
+def _variant(opts: TrainOptions) -> LMTrainConfig:
+    name = opts.variant or "tiny"
+    if name not in VARIANTS:
+        raise ConfigurationError(f"unknown generator variant {name!r}; one of {sorted(VARIANTS)}")
+    cfg = VARIANTS[name]
+    changes: dict[str, Any] = {}
+    if opts.steps is not None:
+        changes["steps"] = opts.steps
+    if opts.batch_size is not None:
+        changes["batch_size"] = opts.batch_size
+    if opts.lr is not None:
+        changes["lr"] = opts.lr
+    for key in ("window_latents", "corruption", "corruption_max", "exemplar_phase",
+                "exemplar_fraction", "weights_name", "pattern"):
+        if key in opts.extra:
+            changes[key] = opts.extra[key]
+    if "overrides" in opts.extra:
+        changes["overrides"] = dict(opts.extra["overrides"])
+    return replace(cfg, **changes)
+
+
+def _builtin_exemplars(motion_tok: Any, names: list[str]) -> dict[str, list[np.ndarray]]:
+    """Tokenized built-in exemplar clips, when the exemplar library exists."""
+    try:
+        from echoagent.motion.exemplars import load_exemplar
+    except ImportError:
+        return {}
+    out: dict[str, list[np.ndarray]] = {}
+    for name in names:
+        try:
+            clip = load_exemplar(f"builtin:{name}")
+        except Exception:  # not a built-in action (a corpus-only family)
+            continue
+        out[name] = [np.asarray(motion_tok.encode_exemplar(clip), dtype=np.int64)]
+    return out
+
+
+@dataclass
+class PreparedData:
+    train: list[TokenClip]
+    val: list[TokenClip]
+    audio_tok: Any
+    motion_tok: Any
+
+
+def prepare_data(opts: TrainOptions, tokenizer_dir: Path | None, ckpt_dir: Path) -> PreparedData:
+    """Load the clips and tokenize them once (cached in ``ckpt_dir/../tokens-<key>.npz``)."""
+    from echoagent.generator.data import load_training_clips, split_clips
+    from echoagent.generator.weights import load_audio_tokenizer, load_motion_tokenizer
+
+    audio_tok = load_audio_tokenizer(tokenizer_dir)
+    motion_tok = load_motion_tokenizer(tokenizer_dir)
+    given = opts.extra.get("clips")
+    source = f"{opts.corpus}|{opts.data}|" + (
+        ",".join(f"{c.name}:{c.num_frames}" for c in given) if given is not None else "")
+    key = tokenizer_fingerprint(tokenizer_dir) + "-" + hashlib.sha256(
+        source.encode()).hexdigest()[:8]
+    base = ckpt_dir.parent / f"tokens-{key}"
+    paths = (base.with_name(base.name + "-train.npz"), base.with_name(base.name + "-val.npz"))
+    train, val = (_load_tokens(p, key) for p in paths)
+    if train is None or val is None:
+        given = opts.extra.get("clips")  # PairedClips handed in directly (tests, notebooks)
+        clips = list(given) if given is not None else load_training_clips(
+            opts.corpus, opts.data, opts.joint_map)
+        raw_train, raw_val = split_clips(clips)
+        _say(opts, f"generator: tokenizing {len(clips)} clips (cached in {paths[0]}) ...")
+        train = tokenize_clips(raw_train, audio_tok, motion_tok)
+        val = tokenize_clips(raw_val, audio_tok, motion_tok)
+        _save_tokens(paths[0], train, key)
+        _save_tokens(paths[1], val, key)
+    return PreparedData(train, val, audio_tok, motion_tok)
+
+
+def default_tokenizer_dir(opts: TrainOptions) -> Path | None:
+    """Tokenizers next to the output when they are there, else the shipped ones."""
+    explicit = opts.extra.get("tokenizers")
+    if explicit:
+        return Path(explicit)
+    if (Path(opts.out) / "motion_tokenizer.pt").exists():
+        return Path(opts.out)
+    return None
+
+
+def _say(opts: TrainOptions, msg: str) -> None:
+    if opts.progress:
+        print(msg, flush=True)
+
+
+def evaluate_lm(model: Any, clips: list[TokenClip], window: int, device: Any) -> dict[str, float]:
+    """Teacher-forced CE per RVQ layer and layer-0 accuracy on non-overlapping windows."""
+    import torch
+
+    model.eval()
+    totals = np.zeros(model.cfg.layout.motion_layers)
+    correct0 = 0.0
+    count = 0.0
+    rng = np.random.default_rng(0)
+    with torch.no_grad():
+        for c in clips:
+            for s in range(0, max(1, len(c.motion) - 4), window):
+                n = min(window, len(c.motion) - s)
+                if n < 2:
+                    continue
+                batch = {"audio": c.audio[None, s:s + n].astype(np.int64),
+                         "motion": c.motion[None, s:s + n].astype(np.int64),
+                         "valid": np.ones((1, n), bool), "prefix": np.zeros((1, 1, 3), np.int64),
+                         "prefix_len": np.zeros(1, np.int64), "visible": np.zeros((1, n), bool)}
+                t = build_tensors(model, batch, "none", 0.0, rng, device)
+                logits = model(t["ids"], t["targets"])
+                _, per_layer = model.loss(logits, t["targets"])
+                totals += per_layer.cpu().numpy() * n
+                correct0 += float((logits[..., 0, :, :].argmax(-1) ==
+                                   t["targets"][..., 0, :]).float().mean()) * n
+                count += n
+    model.train()
+    if count == 0:
+        return {}
+    ce = totals / count
+    out = {f"val_ce_q{q}": float(v) for q, v in enumerate(ce)}
+    out["val_ce"] = float(ce.mean())
+    out["val_acc_q0"] = correct0 / count
+    return out
+
+
+def train_generator(opts: TrainOptions) -> TrainResult:
+    import torch
+
+    from echoagent.generator.lm import MotionLM
+    from echoagent.generator.lm import preset as lm_preset
+    from echoagent.generator.patterns import CodeLayout
+    from echoagent.generator.weights import save_weights
+
+    tcfg = _variant(opts)
+    if opts.threads is not None:
+        torch.set_num_threads(opts.threads)
+    ckpt_dir = Path(opts.ckpt_dir or default_ckpt_dir(opts.out, STAGE))
+    if opts.variant and opts.ckpt_dir is None:
+        ckpt_dir = ckpt_dir.parent / f"{STAGE}-{opts.variant}"
+    opts = replace(opts, ckpt_dir=ckpt_dir)
+    data = prepare_data(opts, default_tokenizer_dir(opts), ckpt_dir)
+    device = torch.device(opts.extra.get("device", "cpu"))
+
+    data_rng = seed_everything(opts.seed)
+    layout = CodeLayout(
+        audio_codebook=data.audio_tok.config.codebook_size,
+        motion_codebook=data.motion_tok.config.codebook_size,
+        motion_layers=data.motion_tok.config.num_quantizers,
+        motion_parts=len(data.motion_tok.config.parts),
+    )
+    lm_cfg = lm_preset(tcfg.preset, pattern=tcfg.pattern, layout=layout, **tcfg.overrides)
+    model = MotionLM(lm_cfg).to(device)
+    sampler = EpisodeSampler(
+        data.train, tcfg.window_latents, lm_cfg.max_exemplar_latents,
+        _builtin_exemplars(data.motion_tok, sorted({a for c in data.train for a, _, _ in
+                                                     c.actions})),
+    )
+    _say(opts, f"generator: {model.num_params() / 1e6:.1f}M parameters, pattern "
+               f"{lm_cfg.pattern}, corruption {tcfg.corruption}, {len(data.train)} train / "
+               f"{len(data.val)} val clips, actions {sampler.action_names}")
+    decay, no_decay = [], []
+    for n, p in model.named_parameters():
+        (decay if p.ndim >= 2 and "embed" not in n else no_decay).append(p)
+    optim = torch.optim.AdamW(
+        [{"params": decay, "weight_decay": tcfg.weight_decay},
+         {"params": no_decay, "weight_decay": 0.0}],
+        lr=tcfg.lr, betas=(0.9, 0.95),
+    )
+    sched = torch.optim.lr_scheduler.LambdaLR(
+        optim, step_decay(tcfg.steps, tcfg.warmup, (0.7, 0.9), 0.3))
+    loop = TrainLoop(STAGE, model, optim, opts, tcfg.steps, data_rng, sched)
+    phase2 = int(tcfg.exemplar_phase * tcfg.steps)
+
+    def step_fn(step: int) -> dict[str, float]:
+        frac = tcfg.exemplar_fraction if step >= phase2 else 0.0
+        batch = sampler.sample(data_rng, tcfg.batch_size, frac)
+        rate = float(data_rng.uniform(0.1, tcfg.corruption_max))
+        t = build_tensors(model, batch, tcfg.corruption, rate, data_rng, device)
+        logits = model(t["ids"], t["targets"], t["prefix_ids"], t["prefix_mask"], t["visible"])
+        loss, per_layer = model.loss(logits, t["targets"], t["valid"])
+        optim.zero_grad(set_to_none=True)
+        loss.backward()
+        torch.nn.utils.clip_grad_norm_(model.parameters(), tcfg.grad_clip)
+        optim.step()
+        sched.step()
+        return {"loss": float(loss.detach()), "ce_q0": float(per_layer[0]),
+                "ce_q5": float(per_layer[-1])}
+
+    losses = loop.run(step_fn)
+    result_eval = evaluate_lm(model, data.val, tcfg.window_latents, device)
+    _say(opts, f"generator: eval {result_eval}")
+    weights: list[Path] = []
+    if opts.export:
+        meta = {"variant": opts.variant or "tiny", "train": asdict(tcfg), "steps": loop.step,
+                "seconds": round(loop.seconds, 1), "eval": result_eval, "seed": opts.seed}
+        weights.append(save_weights(
+            tcfg.weights_name, {k: v for k, v in model.state_dict().items()}, lm_cfg.to_dict(),
+            opts.out,
+            command=("echoagent corpus build --out corpus && echoagent train generator "
+                     f"--corpus corpus --variant {opts.variant or 'tiny'} --out {opts.out}"),
+            meta=meta,
+        ))
+    result = TrainResult(STAGE, loop.step, loop.seconds, losses, result_eval, weights)
+    write_eval(ckpt_dir, STAGE, result)
+    return result
+
+
+def export_checkpoint(
+    ckpt_dir: Path | str, out: Path | str, variant: str = "tiny",
+    tokenizers: Path | str | None = None,
+) -> Path:
+    """Export the latest checkpoint of a (possibly unfinished) run as generator weights."""
+    import torch
+
+    from echoagent.generator.lm import MotionLM
+    from echoagent.generator.lm import preset as lm_preset
+    from echoagent.generator.patterns import CodeLayout
+    from echoagent.generator.weights import load_motion_tokenizer, save_weights
+
+    tcfg = VARIANTS[variant]
+    state = torch.load(Path(ckpt_dir) / "latest.pt", weights_only=False)
+    mt = load_motion_tokenizer(tokenizers)
+    at_cfg_size = 512
+    try:
+        from echoagent.generator.weights import load_audio_tokenizer
+
+        at_cfg_size = load_audio_tokenizer(tokenizers).config.codebook_size
+    except Exception:  # pragma: no cover - the audio tokenizer always ships with the motion one
+        pass
+    layout = CodeLayout(audio_codebook=at_cfg_size, motion_codebook=mt.config.codebook_size,
+                        motion_layers=mt.config.num_quantizers,
+                        motion_parts=len(mt.config.parts))
+    cfg = lm_preset(tcfg.preset, pattern=tcfg.pattern, layout=layout, **tcfg.overrides)
+    model = MotionLM(cfg)
+    model.load_state_dict(state["model"])
+    meta = {"variant": variant, "train": asdict(tcfg), "steps": int(state["step"]),
+            "seconds": round(float(state["seconds"]), 1), "partial": True}
+    return save_weights(tcfg.weights_name, model.state_dict(), cfg.to_dict(), out,
+                        command=("echoagent corpus build --out corpus && echoagent train "
+                                 f"generator --corpus corpus --variant {variant} --out {out}"),
+                        meta=meta)

@@ -1,0 +1,308 @@
+"""The two tokenizer training stages (``audio-tokenizer``, ``motion-tokenizer``) and their
+evaluation. Registered in `echoagent.generator.train`; run with ``echoagent train``.
+
+Motion objective (paper eq. 24, appendix D): L1 on normalised features + eta * RVQ
+commitment + FK terms on global joint positions (FK of the decoded features, root
+trajectory integrated over the window): positions 0.02, velocities 0.2, accelerations
+0.2, foot velocities 0.3, foot positions 0.05. Positions are in centimetres so those
+weights carry weight next to the normalised-feature L1 (in metres they would vanish).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from typing import Any
+
+import numpy as np
+import torch
+import torch.nn.functional as F
+
+from echoagent.errors import ConfigurationError
+from echoagent.generator.audio_tokenizer import AudioTokenizer, AudioTokenizerConfig
+from echoagent.generator.data import (
+    AudioWindows,
+    MotionWindows,
+    PairedClip,
+    feature_stats,
+    load_training_clips,
+    split_clips,
+)
+from echoagent.generator.motion_tokenizer import MotionTokenizer, MotionTokenizerConfig
+from echoagent.generator.train import (
+    TrainLoop,
+    TrainOptions,
+    TrainResult,
+    seed_everything,
+    step_decay,
+    write_eval,
+)
+from echoagent.generator.weights import save_weights
+
+AUDIO_VARIANTS: dict[str, AudioTokenizerConfig] = {
+    "default": AudioTokenizerConfig(),
+    "tiny": AudioTokenizerConfig(dim=16, layers=1, latent_dim=8, codebook_size=32, n_mels=16),
+}
+
+MOTION_VARIANTS: dict[str, MotionTokenizerConfig] = {
+    # the shipped tokenizer: attention + body parts (Table 1's last row)
+    "parts": MotionTokenizerConfig(),
+    # Table 1 baselines: one codebook stack over all features
+    "attention": MotionTokenizerConfig(parts=("all",), dim=128),
+    "conv": MotionTokenizerConfig(parts=("all",), dim=128, arch="conv", enc_layers=3,
+                                  dec_layers=3),
+    # for tests
+    "tiny": MotionTokenizerConfig(dim=16, heads=2, enc_layers=1, lat_layers=1, dec_layers=1,
+                                  window=8, latent_dim=8, codebook_size=16, num_quantizers=6),
+}
+
+FK_WEIGHTS = {"pos": 0.02, "vel": 0.2, "acc": 0.2, "foot_vel": 0.3, "foot_pos": 0.05}
+COMMIT_WEIGHT = 0.5  # eta of the paper's appendix
+AUDIO_COMMIT_WEIGHT = 0.25
+
+
+def _variant(table: dict[str, Any], name: str | None, default: str) -> Any:
+    key = name or default
+    if key not in table:
+        raise ConfigurationError(f"unknown variant {key!r}; one of {sorted(table)}")
+    return table[key]
+
+
+def _threads(opts: TrainOptions) -> None:
+    if opts.threads:
+        torch.set_num_threads(opts.threads)
+
+
+def _perplexity(codes: torch.Tensor, k: int) -> float:
+    counts = torch.bincount(codes.reshape(-1), minlength=k).double()
+    p = counts / counts.sum().clamp(min=1)
+    return float(torch.exp(-(p * torch.log(p.clamp(min=1e-12))).sum()))
+
+
+# --- audio ------------------------------------------------------------------------------
+def fit_audio_normalization(model: AudioTokenizer, clips: Sequence[PairedClip],
+                            seed: int, windows: int = 64) -> None:
+    rng = np.random.default_rng(seed + 1)
+    sampler = AudioWindows(clips, samples=24_000, hop=model.config.hop)
+    x = torch.from_numpy(sampler.sample(rng, windows))
+    with torch.no_grad():
+        mel = model.log_mel(F.pad(x, (model.config.n_fft - model.config.hop, 0)))
+        model.mel_mean.copy_(mel.mean(dim=(0, 1)))
+        model.mel_std.copy_(mel.std(dim=(0, 1)).clamp(min=0.1))
+
+
+@torch.no_grad()
+def evaluate_audio_tokenizer(model: AudioTokenizer, clips: Sequence[PairedClip],
+                             max_seconds: float = 20.0) -> dict[str, float]:
+    """Held-out log-mel L1 (normalised units) and code usage per RVQ layer."""
+    model.eval()
+    hop = model.config.hop
+    losses, codes_all = [], []
+    for c in clips:
+        n = min(c.audio.shape[0], int(max_seconds * model.config.sample_rate)) // hop * hop
+        if n == 0:
+            continue
+        x = torch.from_numpy(c.audio[:n])[None]
+        codes = model.encode(x)
+        recon = model.decode(codes)
+        losses.append(float(F.l1_loss(recon, model.target_features(x))))
+        codes_all.append(codes[0])
+    if not losses:
+        return {}
+    codes = torch.cat(codes_all)
+    out = {"mel_l1": float(np.mean(losses))}
+    for q in range(codes.shape[-1]):
+        out[f"perplexity_l{q}"] = _perplexity(codes[:, q], model.config.codebook_size)
+    return out
+
+
+def train_audio_tokenizer(opts: TrainOptions) -> TrainResult:
+    _threads(opts)
+    cfg: AudioTokenizerConfig = _variant(AUDIO_VARIANTS, opts.variant, "default")
+    clips = load_training_clips(opts.corpus, opts.data, opts.joint_map)
+    train_clips, val_clips = split_clips(clips)
+    rng = seed_everything(opts.seed)
+    model = AudioTokenizer(cfg)
+    fit_audio_normalization(model, train_clips, opts.seed)
+    steps = opts.steps if opts.steps is not None else 3000
+    batch = opts.batch_size or 16
+    window = int(opts.extra.get("window_samples", 24_000))
+    sampler = AudioWindows(train_clips, samples=window, hop=cfg.hop)
+    optimizer = torch.optim.AdamW(model.parameters(), lr=opts.lr or 2e-3, weight_decay=0.0)
+    scheduler = torch.optim.lr_scheduler.LambdaLR(optimizer, step_decay(steps, warmup=50))
+
+    def step_fn(step: int) -> dict[str, float]:
+        x = torch.from_numpy(sampler.sample(rng, batch))
+        out = model(x)
+        loss = out["recon"] + AUDIO_COMMIT_WEIGHT * out["commit"]
+        optimizer.zero_grad(set_to_none=True)
+        loss.backward()
+        torch.nn.utils.clip_grad_norm_(model.parameters(), 1.0)
+        optimizer.step()
+        scheduler.step()
+        return {"loss": float(loss.detach()), "recon": float(out["recon"].detach()),
+                "commit": float(out["commit"].detach())}
+
+    loop = TrainLoop("audio-tokenizer", model, optimizer, opts, steps, rng, scheduler)
+    losses = loop.run(step_fn)
+    metrics = evaluate_audio_tokenizer(model, val_clips or train_clips)
+    result = TrainResult("audio-tokenizer", loop.step, loop.seconds, losses, metrics)
+    if opts.export:
+        meta = {"steps": loop.step, "seed": opts.seed, "train_seconds": round(loop.seconds),
+                "eval": metrics, "variant": opts.variant or "default",
+                "params": model.num_params()}
+        result.weights.append(save_weights("audio_tokenizer", model.state_dict(), cfg.to_dict(),
+                                           opts.out, meta=meta))
+    write_eval(loop.ckpt_dir, "audio-tokenizer", result)
+    return result
+
+
+# --- motion -----------------------------------------------------------------------------
+def _foot_indices() -> list[int]:
+    from echoagent.motion.skeleton import FOOT_JOINTS, JOINT_INDEX
+
+    return [JOINT_INDEX[n] for n in FOOT_JOINTS]
+
+
+def fk_losses(pred: torch.Tensor, target: torch.Tensor) -> dict[str, torch.Tensor]:
+    """FK auxiliary losses of features (B, T, D) in real units (not normalised)."""
+    from echoagent.motion.torch_ops import features_to_positions
+
+    p = features_to_positions(pred) * 100.0  # (B, T, J, 3) cm
+    g = features_to_positions(target) * 100.0
+    vp, vg = p[:, 1:] - p[:, :-1], g[:, 1:] - g[:, :-1]
+    ap, ag = vp[:, 1:] - vp[:, :-1], vg[:, 1:] - vg[:, :-1]
+    foot = _foot_indices()
+    return {
+        "pos": F.l1_loss(p, g),
+        "vel": F.l1_loss(vp, vg),
+        "acc": F.l1_loss(ap, ag),
+        "foot_vel": F.l1_loss(vp[:, :, foot], vg[:, :, foot]),
+        "foot_pos": F.l1_loss(p[:, :, foot], g[:, :, foot]),
+    }
+
+
+def motion_loss(model: MotionTokenizer, features: torch.Tensor, fk: bool = True
+                ) -> tuple[torch.Tensor, dict[str, float]]:
+    out = model(features)
+    rec = F.l1_loss(out["recon"], out["target"])
+    loss = rec + COMMIT_WEIGHT * out["commit"]
+    logs = {"recon": float(rec.detach()), "commit": float(out["commit"].detach())}
+    if fk:
+        terms = fk_losses(model.denormalize(out["recon"]), features)
+        for k, v in terms.items():
+            loss = loss + FK_WEIGHTS[k] * v
+            logs[k] = float(v.detach())
+    logs["loss"] = float(loss.detach())
+    return loss, logs
+
+
+def pose_positions(features: torch.Tensor) -> torch.Tensor:
+    """Joint positions (.., T, J, 3) in the heading frame (root planar motion removed)."""
+    from echoagent.motion.torch_ops import features_to_positions
+
+    f = features.clone()
+    f[..., 0:3] = 0.0
+    return features_to_positions(f)
+
+
+@torch.no_grad()
+def evaluate_motion_tokenizer(model: MotionTokenizer, clips: Sequence[PairedClip],
+                              max_frames: int = 600) -> dict[str, float]:
+    """Held-out reconstruction: MPJPE (mm, pose in the heading frame), root translation
+    error (1e-4 m per frame, planar root velocity), normalised-feature L1, code usage."""
+    model.eval()
+    ds = model.config.downsample
+    sq_err, root_err, l1, n_frames = 0.0, 0.0, 0.0, 0
+    recon_all, real_all = [], []
+    codes_all = []
+    for c in clips:
+        t = min(c.num_frames, max_frames) // ds * ds
+        if t == 0:
+            continue
+        x = torch.from_numpy(c.features[:t])[None]
+        codes = model.encode(x)
+        y = model.decode(codes)
+        pe = (pose_positions(y) - pose_positions(x)).norm(dim=-1).mean(dim=-1)  # (1, T)
+        sq_err += float(pe.sum())
+        root_err += float((y[..., 0:2] - x[..., 0:2]).norm(dim=-1).sum())
+        l1 += float((model.normalize(y) - model.normalize(x)).abs().mean(dim=-1).sum())
+        n_frames += t
+        recon_all.append(y[0].numpy())
+        real_all.append(x[0].numpy())
+        codes_all.append(codes[0])
+    if n_frames == 0:
+        return {}
+    out: dict[str, float] = {
+        "mpjpe_mm": 1000.0 * sq_err / n_frames,
+        "trans_1e-4m": 1e4 * root_err / n_frames,
+        "feature_l1": l1 / n_frames,
+        "frames": float(n_frames),
+    }
+    codes = torch.cat(codes_all)  # (N, P, Q)
+    for i, part in enumerate(model.config.parts):
+        out[f"perplexity_{part}_l0"] = _perplexity(codes[:, i, 0], model.config.codebook_size)
+    fid = _fid(real_all, recon_all)
+    if fid is not None:
+        out["fid"] = fid
+    return out
+
+
+def _fid(real: list[np.ndarray], fake: list[np.ndarray]) -> float | None:
+    """FID between real and reconstructed motion with echoagent.eval, when it exists."""
+    try:
+        from echoagent.eval import metrics  # type: ignore[attr-defined]
+    except ImportError:
+        return None
+    fn = getattr(metrics, "motion_fid", None)
+    if fn is None:
+        return None
+    try:
+        return float(fn(real, fake))
+    except Exception:  # noqa: BLE001 - an eval helper failing must not lose a trained model
+        return None
+
+
+def train_motion_tokenizer(opts: TrainOptions) -> TrainResult:
+    _threads(opts)
+    cfg: MotionTokenizerConfig = _variant(MOTION_VARIANTS, opts.variant, "parts")
+    clips = load_training_clips(opts.corpus, opts.data, opts.joint_map)
+    train_clips, val_clips = split_clips(clips)
+    rng = seed_everything(opts.seed)
+    window = int(opts.extra.get("window_frames", 64))
+    window = max(cfg.downsample, window // cfg.downsample * cfg.downsample)
+    model = MotionTokenizer(cfg)
+    mean, std = feature_stats(train_clips)
+    model.set_normalization(torch.from_numpy(mean), torch.from_numpy(std))
+    steps = opts.steps if opts.steps is not None else 3000
+    batch = opts.batch_size or 32
+    sampler = MotionWindows(train_clips, window)
+    use_fk = not bool(opts.extra.get("no_fk", False))
+    optimizer = torch.optim.AdamW(model.parameters(), lr=opts.lr or 1e-3, weight_decay=0.0)
+    scheduler = torch.optim.lr_scheduler.LambdaLR(optimizer, step_decay(steps))
+
+    def step_fn(step: int) -> dict[str, float]:
+        x = torch.from_numpy(sampler.sample(rng, batch))
+        loss, logs = motion_loss(model, x, fk=use_fk)
+        optimizer.zero_grad(set_to_none=True)
+        loss.backward()
+        torch.nn.utils.clip_grad_norm_(model.parameters(), 1.0)
+        optimizer.step()
+        scheduler.step()
+        if not math.isfinite(logs["loss"]):
+            raise FloatingPointError(f"motion tokenizer loss is {logs['loss']} at step {step}")
+        return logs
+
+    loop = TrainLoop("motion-tokenizer", model, optimizer, opts, steps, rng, scheduler)
+    losses = loop.run(step_fn)
+    metrics = evaluate_motion_tokenizer(model, val_clips or train_clips)
+    result = TrainResult("motion-tokenizer", loop.step, loop.seconds, losses, metrics)
+    if opts.export:
+        name = str(opts.extra.get("weights_name", "motion_tokenizer"))
+        meta = {"steps": loop.step, "seed": opts.seed, "train_seconds": round(loop.seconds),
+                "eval": metrics, "variant": opts.variant or "parts",
+                "params": model.num_params(), "window_frames": window, "fk_losses": use_fk}
+        result.weights.append(save_weights(name, model.state_dict(), model.config.to_dict(),
+                                           opts.out, meta=meta))
+    write_eval(loop.ckpt_dir, "motion-tokenizer", result)
+    return result

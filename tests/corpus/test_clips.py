@@ -1,0 +1,132 @@
+"""generate_clip: determinism, alignment, plausible bodies, audio-locked motion."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+from echoagent.audio.features import detect_onsets, onset_strength
+from echoagent.constants import SAMPLES_PER_FRAME
+from echoagent.corpus import KINDS, generate_clip
+from echoagent.eval.metrics import beat_align_dance, beat_align_gesture
+from echoagent.motion.fk import forward_kinematics
+from echoagent.motion.skeleton import JOINT_INDEX as J
+
+
+def _pos(clip):  # world joint positions (T, J, 3)
+    return forward_kinematics(clip.motion.root_pos, clip.motion.rotations)
+
+
+@pytest.mark.parametrize("kind", KINDS)
+def test_same_seed_same_clip_and_lengths_align(kind: str) -> None:
+    a = generate_clip(kind, seed=5, seconds=6.0)
+    b = generate_clip(kind, seed=5, seconds=6.0)
+    c = generate_clip(kind, seed=6, seconds=6.0)
+    assert np.array_equal(a.audio, b.audio)
+    assert np.array_equal(a.motion.rotations, b.motion.rotations)
+    assert np.array_equal(a.motion.root_pos, b.motion.root_pos)
+    assert a.meta == b.meta
+    assert not np.array_equal(a.motion.rotations, c.motion.rotations)
+    assert a.audio.dtype == np.float32 and a.audio.ndim == 1
+    assert len(a.audio) == a.motion.num_frames * SAMPLES_PER_FRAME
+    assert a.motion.fps == 30
+    assert np.max(np.abs(a.audio)) <= 1.0
+    norms = np.linalg.norm(a.motion.rotations, axis=-1)
+    assert np.allclose(norms, 1.0, atol=1e-5)
+    assert np.all(np.isfinite(a.motion.root_pos))
+    json.dumps(a.meta)  # JSON-able
+    assert a.meta["seed"] == 5 and a.meta["kind"] == kind
+    if kind != "exemplar":
+        assert a.motion.num_frames == 180
+
+
+def test_default_length_is_8_to_20_seconds() -> None:
+    for s in range(6):
+        clip = generate_clip("idle", seed=s)
+        assert 8.0 <= clip.seconds <= 20.0
+
+
+def test_unknown_kind_and_options_fail_clearly() -> None:
+    with pytest.raises(ValueError, match="unknown corpus kind"):
+        generate_clip("karaoke", seed=0)
+    with pytest.raises(ValueError, match="unknown genre"):
+        generate_clip("music", seed=0, seconds=4.0, genre="polka")
+    with pytest.raises(KeyError, match="unknown action"):
+        generate_clip("action_episode", seed=0, seconds=6.0, action="moonwalk")
+
+
+@pytest.mark.parametrize("kind", ["speech", "idle"])
+def test_body_stands_on_planted_feet(kind: str) -> None:
+    """Hands hang at the sides at rest, the head is up, and the feet do not skate."""
+    clip = generate_clip(kind, seed=2, seconds=10.0)
+    p = _pos(clip)
+    head = p[:, J["head"]]
+    assert np.all(head[:, 1] > 1.35)
+    for foot in ("leftFoot", "rightFoot", "leftToes", "rightToes"):
+        f = p[:, J[foot]]
+        assert np.all(f[:, 1] > -0.01) and np.all(f[:, 1] < 0.08)  # on the floor
+        slide = np.linalg.norm(np.diff(f[:, [0, 2]], axis=0), axis=1).sum()
+        assert slide < 0.02, f"{foot} skated {slide:.3f} m"
+    # left hand on the left (+X), right on the right, both below the chest at frame 0
+    assert p[0, J["leftHand"], 0] > 0.15 and p[0, J["rightHand"], 0] < -0.15
+    assert p[0, J["leftHand"], 1] < p[0, J["chest"], 1]
+
+
+def test_music_dance_steps_on_the_beat_and_beats_match_audio() -> None:
+    clip = generate_clip("music", seed=3, seconds=16.0, genre="house", bpm=124.0)
+    beats = np.array(clip.meta["beat_times"])
+    assert clip.meta["genre"] == "house" and clip.meta["bpm"] == 124.0
+    assert np.allclose(np.diff(beats), 60.0 / 124.0, atol=1e-3)
+    # The audio's onsets fall on the beat grid (kick on every beat in house).
+    onsets = detect_onsets(clip.audio)
+    d = np.min(np.abs(beats[:, None] - onsets[None, :]), axis=1)
+    assert np.mean(d < 0.05) > 0.8
+    # And the motion is locked to the beats: much better than to a shifted grid.
+    p = _pos(clip)
+    aligned = beat_align_dance(p, beats)
+    shifted = np.mean([beat_align_dance(p, beats + f * 60.0 / 124.0) for f in (0.25, 0.5, 0.75)])
+    assert aligned > 0.8 and aligned > shifted + 0.15, (aligned, shifted)
+
+
+def test_music_feet_only_move_when_stepping() -> None:
+    clip = generate_clip("music", seed=4, seconds=12.0, genre="pop")
+    p = _pos(clip)
+    for foot in ("leftToes", "rightToes"):
+        y = p[:, J[foot], 1]
+        v = np.linalg.norm(np.diff(p[:, J[foot], :][:, [0, 2]], axis=0), axis=1)
+        grounded = (y[1:] < 0.012) & (y[:-1] < 0.012)
+        # Sliding while on the ground stays tiny (pivots allowed): < 4 mm per frame.
+        assert np.all(v[grounded] < 0.004), np.max(v[grounded])
+
+
+def test_gestures_peak_on_stressed_syllables() -> None:
+    """Speed minima of the upper body (the stroke extremes) sit on stressed syllables:
+    alignment with the true syllable times beats alignment with shifted ones."""
+    true_scores, shifted_scores = [], []
+    for seed in range(4):
+        clip = generate_clip("speech", seed=seed, seconds=14.0)
+        syl = np.array(clip.meta["syllable_times"])
+        stressed = syl[np.array(clip.meta["stressed"], dtype=bool)]
+        p = _pos(clip)
+        true_scores.append(beat_align_gesture(p, stressed))
+        shifted_scores.append(beat_align_gesture(p, stressed + 0.1))
+    assert np.mean(true_scores) > np.mean(shifted_scores) + 0.03, (true_scores, shifted_scores)
+
+
+def test_speech_clip_audio_matches_its_syllables() -> None:
+    clip = generate_clip("speech", seed=9, seconds=12.0)
+    syl = np.array(clip.meta["syllable_times"])
+    assert 3.0 < len(syl) / 12.0 < 6.5
+    env = onset_strength(clip.audio)
+    times = np.arange(len(env)) * 0.01
+    # There is acoustic energy change near syllable onsets, and silence in pauses.
+    near = np.interp(syl, times, env)
+    assert np.mean(near) > np.mean(env)
+    frames = clip.audio[: len(clip.audio) // 800 * 800].reshape(-1, 800)
+    rms = np.sqrt((frames.astype(np.float64) ** 2).mean(axis=1))
+    for a, b in clip.meta["pauses"]:
+        if b - a > 0.3:
+            mid = int((a + b) / 2 * 30)
+            assert rms[mid] < 0.05 * rms.max()

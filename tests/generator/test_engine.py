@@ -1,0 +1,145 @@
+"""The streaming engine: batch consistency, causality, rollback, determinism."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import torch
+
+from echoagent.constants import SAMPLES_PER_STEP
+from echoagent.generator.base import Control, Exemplar, GeneratorConfig
+from echoagent.generator.local import random_engine
+
+SMALL = dict(dim=64, n_layers=2, n_heads=4, n_kv_heads=2, mlp_hidden=96, depth_hidden=64)
+
+
+@pytest.fixture(scope="module", params=["parallel", "flattened"])
+def engine(request: pytest.FixtureRequest):
+    return random_engine("tiny", pattern=request.param, seed=0, context_latents=4, **SMALL)
+
+
+def speechy(n_steps: int, seed: int = 0) -> np.ndarray:
+    rng = np.random.default_rng(seed)
+    t = np.arange(n_steps * SAMPLES_PER_STEP) / 24_000
+    env = (np.sin(2 * np.pi * 3 * t) > 0).astype(np.float32)
+    return (0.3 * env * rng.standard_normal(t.shape)).astype(np.float32)
+
+
+def run(engine, audio: np.ndarray, config: GeneratorConfig, controls=None):
+    s = engine.new_session(config)
+    steps = audio.reshape(-1, SAMPLES_PER_STEP)
+    chunks = [engine.step(s, a, (controls or {}).get(i)) for i, a in enumerate(steps)]
+    return s, chunks
+
+
+def test_first_packet_after_one_step(engine) -> None:
+    s = engine.new_session(GeneratorConfig(seed=0, ik=False))
+    chunk = engine.step(s, np.zeros(SAMPLES_PER_STEP, np.float32))
+    assert chunk.rotations.shape == (8, 52, 4) and chunk.face.shape == (8, 52)
+    assert np.all(np.isfinite(chunk.rotations))
+    np.testing.assert_allclose(np.linalg.norm(chunk.rotations, axis=-1), 1.0, atol=1e-4)
+    assert set(chunk.timings) >= {"audio_encoder", "model", "decoder", "ik", "face"}
+    assert s.steps_done == 1
+
+
+def test_streaming_codes_equal_batch_argmax(engine) -> None:
+    """Greedy streaming generation is a fixed point of the batch (teacher-forced) pass over
+    batch-encoded audio: streaming audio encoding, KV cache and sliding window all agree."""
+    n = 6  # 12 latents > the 4-latent window
+    audio = speechy(n)
+    s = engine.new_session(GeneratorConfig(seed=0, temperature=0.0, ik=False, face=False))
+    codes = []
+    for a in audio.reshape(n, SAMPLES_PER_STEP):
+        ac, s.audio_state = engine.audio_tokenizer.encode_step(s.audio_state, torch.from_numpy(a))
+        codes.append(engine.generate_codes(s, ac.numpy()))
+    motion = np.concatenate(codes)  # (2n, Q, P)
+    audio_codes = engine.audio_tokenizer.encode(torch.from_numpy(audio)[None])[0].numpy()
+    audio_codes = audio_codes.reshape(2 * n, 10, 2)
+    lm = engine.lm
+    ids = torch.from_numpy(lm.pattern.build(audio_codes, motion))[None]
+    with torch.no_grad():
+        logits = lm(ids, torch.from_numpy(motion)[None])[0]
+    assert np.array_equal(logits.argmax(-1).numpy(), motion)
+
+
+def test_outputs_do_not_depend_on_future_audio(engine) -> None:
+    cfg = GeneratorConfig(seed=3, ik=False)
+    a = speechy(5, seed=1)
+    b = a.copy()
+    b[3 * SAMPLES_PER_STEP :] = speechy(2, seed=9)
+    _, ca = run(engine, a, cfg)
+    _, cb = run(engine, b, cfg)
+    for x, y in zip(ca[:3], cb[:3], strict=True):
+        np.testing.assert_array_equal(x.rotations, y.rotations)
+        np.testing.assert_array_equal(x.face, y.face)
+
+
+def test_rollback_restores_state_exactly(engine) -> None:
+    cfg = GeneratorConfig(seed=7, temperature=0.9, top_k=20, ik=False)
+    audio = speechy(6, seed=2)
+    steps = audio.reshape(6, SAMPLES_PER_STEP)
+    s, ref = run(engine, audio, cfg)
+    engine.rollback(s, 3)
+    assert s.steps_done == 3
+    redo = [engine.step(s, a) for a in steps[3:]]
+    for x, y in zip(ref[3:], redo, strict=True):
+        np.testing.assert_array_equal(x.root_pos, y.root_pos)
+        np.testing.assert_array_equal(x.rotations, y.rotations)
+        np.testing.assert_array_equal(x.face, y.face)
+    # different audio after the rollback point gives a different continuation
+    engine.rollback(s, 2)
+    other = engine.step(s, speechy(1, seed=11))
+    assert not np.array_equal(other.rotations, ref[4].rotations)
+
+
+def test_rollback_limits(engine) -> None:
+    cfg = GeneratorConfig(seed=0, max_rollback_steps=2, ik=False, face=False)
+    s, _ = run(engine, speechy(4), cfg)
+    with pytest.raises(ValueError):
+        engine.rollback(s, 3)
+    engine.rollback(s, 0)
+    assert s.steps_done == 4
+
+
+def test_seeded_and_independent_sessions(engine) -> None:
+    audio = speechy(3, seed=4)
+    _, a = run(engine, audio, GeneratorConfig(seed=1, ik=False))
+    _, b = run(engine, audio, GeneratorConfig(seed=1, ik=False))
+    _, c = run(engine, audio, GeneratorConfig(seed=2, ik=False))
+    assert all(np.array_equal(x.rotations, y.rotations) for x, y in zip(a, b, strict=True))
+    assert not all(np.array_equal(x.rotations, y.rotations) for x, y in zip(a, c, strict=True))
+
+
+def test_exemplar_conditions_generation_and_rolls_back(engine) -> None:
+    cfg = GeneratorConfig(seed=0, temperature=0.0, ik=False, face=False)
+    audio = speechy(4, seed=5)
+    ex = Exemplar("test", np.random.default_rng(0).integers(0, 512, size=(6, 3)))
+    ctl = {i: Control(exemplar=ex) for i in range(2, 4)}
+    _, plain = run(engine, audio, cfg)
+    s, cond = run(engine, audio, cfg, ctl)
+    np.testing.assert_array_equal(plain[1].rotations, cond[1].rotations)
+    assert not np.array_equal(plain[3].rotations, cond[3].rotations)
+    engine.rollback(s, 2)  # back to before the exemplar: the prefix is gone again
+    again = [engine.step(s, a) for a in audio.reshape(4, SAMPLES_PER_STEP)[2:]]
+    np.testing.assert_array_equal(again[1].rotations, plain[3].rotations)
+
+
+def test_reset_clears_context(engine) -> None:
+    cfg = GeneratorConfig(seed=0, temperature=0.0, ik=False, face=False)
+    audio = speechy(3, seed=6)
+    s = engine.new_session(cfg)
+    fresh = engine.new_session(cfg)
+    for a in audio.reshape(3, SAMPLES_PER_STEP)[:2]:
+        engine.step(s, a)
+    x = engine.step(s, audio[-SAMPLES_PER_STEP:], Control(reset=True))
+    assert int(s.cache.length[0]) == int(engine.step(fresh, audio[-SAMPLES_PER_STEP:]) and
+                                         fresh.cache.length[0])
+    assert x.rotations.shape == (8, 52, 4)
+
+
+def test_context_seconds(engine) -> None:
+    with pytest.raises(ValueError):
+        engine.new_session(GeneratorConfig(context_seconds=0.0))
+    ppl = engine.lm.pattern.positions_per_latent
+    assert engine.new_session(GeneratorConfig(context_seconds=0.3)).cache.window == 2 * ppl
+    assert engine.new_session(GeneratorConfig()).cache.window == 4 * ppl  # the trained max

@@ -1,0 +1,139 @@
+"""The generator LM: streaming with the KV cache equals the teacher-forced batch pass."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import torch
+
+from echoagent.generator.lm import LMConfig, MotionLM, Sampler, preset
+from echoagent.generator.patterns import CodeLayout
+
+LAYOUT = CodeLayout(audio_codebook=32, motion_codebook=16)
+
+
+def small(pattern: str, **kw: object) -> MotionLM:
+    torch.manual_seed(0)
+    cfg = LMConfig(
+        dim=32, n_layers=2, n_heads=4, n_kv_heads=2, mlp_hidden=48, depth_hidden=32,
+        pattern=pattern, layout=LAYOUT, context_latents=3, max_exemplar_latents=4, **kw,
+    )
+    return MotionLM(cfg).eval()
+
+
+def random_codes(t: int, seed: int = 0) -> tuple[np.ndarray, np.ndarray]:
+    rng = np.random.default_rng(seed)
+    audio = rng.integers(0, LAYOUT.audio_codebook, size=(t, 10, 2))
+    motion = rng.integers(0, LAYOUT.motion_codebook, size=(t, 6, 3))
+    return audio, motion
+
+
+class Forcing:
+    """A 'sampler' that returns given codes in decode order and records the logits."""
+
+    def __init__(self, pattern: str, motion: np.ndarray) -> None:
+        self.queue: list[np.ndarray] = []
+        for latent in motion:
+            if pattern == "parallel":
+                self.queue += [latent[q] for q in range(6)]  # (P,) per depth step
+            else:
+                self.queue += [np.array([c]) for c in latent.reshape(-1)]
+        self.logits: list[torch.Tensor] = []
+
+    def __call__(self, logits: torch.Tensor) -> torch.Tensor:
+        self.logits.append(logits[0].clone())
+        return torch.from_numpy(self.queue.pop(0))[None]
+
+
+def stream_logits(model: MotionLM, audio: np.ndarray, motion: np.ndarray,
+                  exemplar: np.ndarray | None = None) -> torch.Tensor:
+    cache = model.new_cache(1, max_rollback_steps=2)
+    model.set_prefix(cache, 0, model.prefix_kv(exemplar))
+    forcing = Forcing(model.cfg.pattern, motion)
+    pending = None
+    for t in range(len(audio)):
+        a = torch.from_numpy(model.pattern.audio_block(audio[t]))[None]
+        codes, pending = model.decode_latent(cache, pending, a, forcing)
+        assert np.array_equal(codes[0].numpy(), motion[t])
+    out = torch.stack(forcing.logits)  # parallel: (T*Q, P, K); flattened: (T*18, 1, K)
+    return out.reshape(len(audio), 6, 3, -1)
+
+
+@pytest.mark.parametrize("pattern", ["parallel", "flattened"])
+@pytest.mark.parametrize("with_exemplar", [False, True])
+def test_streaming_equals_batch(pattern: str, with_exemplar: bool) -> None:
+    model = small(pattern)
+    t = 8  # longer than the 3-latent window: the sliding window is exercised
+    audio, motion = random_codes(t)
+    exemplar = np.random.default_rng(5).integers(0, 16, size=(3, 3)) if with_exemplar else None
+    ids = torch.from_numpy(model.pattern.build(audio, motion))[None]
+    prefix_ids = prefix_mask = None
+    if exemplar is not None:
+        prefix_ids = torch.from_numpy(model.pattern.prefix(exemplar))[None]
+        prefix_mask = torch.ones(prefix_ids.shape[:2], dtype=torch.bool)
+    with torch.no_grad():
+        batch = model(ids, torch.from_numpy(motion)[None], prefix_ids, prefix_mask)[0]
+    stream = stream_logits(model, audio, motion, exemplar)
+    torch.testing.assert_close(stream, batch, atol=2e-5, rtol=1e-4)
+
+
+@pytest.mark.parametrize("pattern", ["parallel", "flattened"])
+def test_outputs_do_not_depend_on_future_audio(pattern: str) -> None:
+    model = small(pattern)
+    audio, motion = random_codes(6)
+    audio2 = audio.copy()
+    audio2[4:] = (audio2[4:] + 7) % LAYOUT.audio_codebook
+    tgt = torch.from_numpy(motion)[None]
+    with torch.no_grad():
+        a = model(torch.from_numpy(model.pattern.build(audio, motion))[None], tgt)[0]
+        b = model(torch.from_numpy(model.pattern.build(audio2, motion))[None], tgt)[0]
+    torch.testing.assert_close(a[:4], b[:4])  # the past is unchanged ...
+    assert not torch.allclose(a[4], b[4])  # ... and the audio does matter
+
+
+def test_window_limits_context() -> None:
+    """A change more than `context_latents` back cannot reach layer-1 keys directly; with
+    2 layers it can reach at most 2 windows back, so 3 windows back is invisible."""
+    model = small("parallel")
+    audio, motion = random_codes(12)
+    audio2 = audio.copy()
+    audio2[0] = (audio2[0] + 1) % LAYOUT.audio_codebook
+    tgt = torch.from_numpy(motion)[None]
+    with torch.no_grad():
+        a = model(torch.from_numpy(model.pattern.build(audio, motion))[None], tgt)[0]
+        b = model(torch.from_numpy(model.pattern.build(audio2, motion))[None], tgt)[0]
+    assert not torch.allclose(a[0], b[0])
+    torch.testing.assert_close(a[7:], b[7:])
+
+
+def test_hierarchical_loss_weights_decay() -> None:
+    model = small("parallel", loss_decay=0.5)
+    w = model.layer_weights
+    assert torch.all(w[1:] < w[:-1])
+    assert float(w.mean()) == pytest.approx(1.0)
+
+
+def test_sampler_temperature_zero_is_argmax_and_seeded() -> None:
+    logits = torch.randn(2, 3, 50)
+    s0 = Sampler([torch.Generator().manual_seed(1)] * 2, 0.0, 0)
+    assert torch.equal(s0(logits), logits.argmax(-1))
+
+    def draw(seed: int) -> torch.Tensor:
+        gens = [torch.Generator().manual_seed(seed), torch.Generator().manual_seed(seed + 1)]
+        return Sampler(gens, 1.0, 5)(logits)
+
+    assert torch.equal(draw(3), draw(3))
+    top5 = torch.topk(logits, 5, dim=-1).indices
+    assert bool((draw(4)[..., None] == top5).any(-1).all())
+
+
+def test_presets() -> None:
+    paper = preset("paper")
+    assert (paper.dim, paper.n_layers, paper.n_heads, paper.n_kv_heads, paper.mlp_hidden) == (
+        896, 24, 14, 2, 4864)
+    tiny = MotionLM(preset("tiny"))
+    assert tiny.num_params() < 20_000_000
+    cfg = LMConfig.from_dict(preset("tiny", pattern="flattened").to_dict())
+    assert cfg.pattern == "flattened" and isinstance(cfg.layout, CodeLayout)
+    with pytest.raises(ValueError):
+        preset("huge")

@@ -1,0 +1,143 @@
+"""Motion tokenizer: shapes, body parts, streaming equals batch, causality, exemplars."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import torch
+
+from echoagent.generator.motion_tokenizer import (
+    BODY_PARTS,
+    MotionTokenizer,
+    MotionTokenizerConfig,
+    band_mask,
+)
+from echoagent.motion.features import FEATURE_DIM, PART_FEATURE_INDICES, clip_to_features
+from echoagent.motion.testing import random_walk_clip
+
+TINY = MotionTokenizerConfig(dim=16, heads=2, enc_layers=1, lat_layers=1, dec_layers=1,
+                             window=8, latent_dim=8, codebook_size=16)
+VARIANTS = {
+    "attention-parts": TINY,
+    "attention-all": MotionTokenizerConfig(**{**TINY.__dict__, "parts": ("all",)}),
+    "conv-parts": MotionTokenizerConfig(**{**TINY.__dict__, "arch": "conv", "enc_layers": 2}),
+}
+
+
+def _features(frames: int, seed: int = 0) -> torch.Tensor:
+    return torch.from_numpy(clip_to_features(random_walk_clip(frames, seed=seed)))
+
+
+def _trained(cfg: MotionTokenizerConfig) -> MotionTokenizer:
+    torch.manual_seed(0)
+    m = MotionTokenizer(cfg)
+    x = _features(64, seed=9)[None]
+    m.set_normalization(x[0].mean(0), x[0].std(0).clamp(min=1e-2))
+    m.train()
+    # Codebooks seeded from varied data, so no two codes are near-duplicates (ties).
+    g = torch.Generator().manual_seed(1)
+    m(x + torch.randn(8, 64, FEATURE_DIM, generator=g) * m.feat_std)
+    return m.eval()
+
+
+@pytest.fixture(scope="module", params=sorted(VARIANTS))
+def model(request: pytest.FixtureRequest) -> MotionTokenizer:
+    return _trained(VARIANTS[request.param])
+
+
+def test_band_mask_limits_the_look_back() -> None:
+    m = band_mask(6, 3)
+    assert m[5].tolist() == [False, False, False, True, True, True]
+    assert m[0].tolist() == [True] + [False] * 5
+    assert not m.triu(1).any()
+
+
+def test_shapes(model: MotionTokenizer) -> None:
+    x = _features(48)[None].repeat(2, 1, 1)
+    codes = model.encode(x)
+    p = model.num_parts
+    assert codes.shape == (2, 12, p, 6)
+    assert int(codes.max()) < model.config.codebook_size
+    y = model.decode(codes)
+    assert y.shape == (2, 48, FEATURE_DIM)
+    assert model.decode(codes[..., :1]).shape == y.shape
+    with pytest.raises(ValueError, match="multiple of 4"):
+        model.encode(x[:, :10])
+
+
+def test_parts_cover_every_feature_once() -> None:
+    m = MotionTokenizer(TINY)
+    assert m.config.parts == BODY_PARTS
+    cols = torch.cat([m.part_index(p) for p in BODY_PARTS])
+    assert sorted(cols.tolist()) == list(range(FEATURE_DIM))
+    for p in BODY_PARTS:
+        assert m.part_index(p).tolist() == PART_FEATURE_INDICES[p].tolist()
+
+
+def test_streaming_decode_equals_batch(model: MotionTokenizer) -> None:
+    codes = model.encode(_features(96, seed=1)[None])[0]  # (24, P, 6)
+    batch = model.decode(codes[None])[0]
+    state = model.init_decode_state()
+    out = []
+    for i in range(0, 24, 2):
+        feats, state = model.decode_step(state, codes[i : i + 2])
+        assert feats.shape == (8, FEATURE_DIM)
+        out.append(feats)
+    torch.testing.assert_close(torch.cat(out), batch, atol=1e-4, rtol=1e-4)
+
+
+def test_streaming_encode_equals_batch(model: MotionTokenizer) -> None:
+    x = _features(96, seed=2)
+    batch = model.encode(x[None])[0]
+    state = model.init_encode_state()
+    out = []
+    for i in range(0, 96, 8):
+        codes, state = model.encode_step(state, x[i : i + 8])
+        assert codes.shape == (2, model.num_parts, 6)
+        out.append(codes)
+    stream = torch.cat(out)
+    assert torch.equal(stream, batch)
+
+
+def test_encoding_is_causal(model: MotionTokenizer) -> None:
+    x = _features(64, seed=3)
+    altered = x.clone()
+    altered[40:] += torch.randn(24, FEATURE_DIM)
+    a = torch.cat(model.encode_latents(x[None]), dim=-1)[0]
+    b = torch.cat(model.encode_latents(altered[None]), dim=-1)[0]
+    torch.testing.assert_close(a[:10], b[:10])  # latent 9 covers frames 36..39
+    assert not torch.allclose(a[10], b[10])
+
+
+def test_decoding_is_causal(model: MotionTokenizer) -> None:
+    codes = model.encode(_features(64, seed=4)[None])
+    altered = codes.clone()
+    altered[:, 10:] = (altered[:, 10:] + 1) % model.config.codebook_size
+    a, b = model.decode(codes)[0], model.decode(altered)[0]
+    torch.testing.assert_close(a[:40], b[:40])
+    assert not torch.allclose(a[40:44], b[40:44])
+
+
+def test_history_is_bounded() -> None:
+    m = _trained(TINY)
+    state = m.init_decode_state()
+    codes = torch.zeros(2, 3, 6, dtype=torch.long)
+    for _ in range(20):
+        _, state = m.decode_step(state, codes)
+    assert state.codes.shape[0] == m.config.decoder_history_latents
+    assert state.frames_out == 160
+
+
+def test_encode_exemplar_gives_first_layer_codes() -> None:
+    m = _trained(TINY)
+    clip = random_walk_clip(42, seed=5)
+    tokens = m.encode_exemplar(clip)
+    assert tokens.shape == (10, 3) and tokens.dtype == np.int64
+    full = m.encode_clip(clip)
+    assert np.array_equal(tokens, full[..., 0].numpy())
+
+
+def test_default_config_matches_the_paper_shape() -> None:
+    cfg = MotionTokenizerConfig()
+    assert (cfg.num_quantizers, cfg.downsample, cfg.codebook_size) == (6, 4, 512)
+    assert cfg.parts == ("upper", "lower", "hands")

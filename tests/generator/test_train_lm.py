@@ -1,0 +1,93 @@
+"""The generator training stage, end to end on a tiny synthetic corpus."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+import torch
+
+from echoagent.generator.data import PairedClip
+from echoagent.generator.train import TrainOptions
+from echoagent.generator.train_lm import EpisodeSampler, TokenClip, clip_actions, train_generator
+
+SMALL = {"dim": 32, "n_layers": 1, "n_heads": 2, "n_kv_heads": 1, "mlp_hidden": 48,
+         "depth_hidden": 32, "context_latents": 4, "max_exemplar_latents": 4}
+
+
+@pytest.fixture(scope="module")
+def tokenizers(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    from echoagent.generator.audio_tokenizer import AudioTokenizer
+    from echoagent.generator.motion_tokenizer import MotionTokenizer
+    from echoagent.generator.weights import save_weights
+
+    d = tmp_path_factory.mktemp("tok")
+    torch.manual_seed(0)
+    at, mt = AudioTokenizer(), MotionTokenizer()
+    save_weights("audio_tokenizer", at.state_dict(), at.config.to_dict(), d)
+    save_weights("motion_tokenizer", mt.state_dict(), mt.config.to_dict(), d)
+    return d
+
+
+def synthetic_clips() -> list[PairedClip]:
+    rng = np.random.default_rng(0)
+    clips = []
+    for i in range(6):
+        t = 64 + 8 * i
+        kind = "action" if i % 2 else "speech"
+        meta = {"actions": [{"name": "wave" if i % 4 == 1 else "sad", "t0": 1.0, "t1": 1.8}]
+                } if kind == "action" else {}
+        clips.append(PairedClip(f"c{i}", kind, rng.standard_normal(t * 800).astype(np.float32)
+                                * 0.1, rng.standard_normal((t, 316)).astype(np.float32), meta))
+    return clips
+
+
+def test_clip_actions_formats() -> None:
+    assert clip_actions({"actions": [{"name": "sad", "t0": 1.0, "t1": 2.0}]}, 100) == [
+        ("sad", 7, 15)]
+    assert clip_actions({"action": "wave"}, 20) == [("wave", 0, 20)]
+    assert clip_actions({"actions": [["thinking", 0.0, 0.5]]}, 20) == [("thinking", 0, 4)]
+    assert clip_actions({}, 20) == []
+
+
+def test_episode_sampler_shows_the_exemplar_from_the_action_onset() -> None:
+    rng = np.random.default_rng(0)
+    clips = [TokenClip(f"c{i}", "action", np.zeros((40, 10, 2), np.int16),
+                       np.full((40, 6, 3), i, np.int16), [("sad", 20, 30)]) for i in range(3)]
+    s = EpisodeSampler(clips, window=24, max_exemplar=8)
+    b = s.sample(rng, 4, exemplar_fraction=0.5)
+    assert b["prefix_len"][:2].min() > 0 and b["prefix_len"][2:].max() == 0
+    for r in range(2):
+        vis = b["visible"][r]
+        assert vis.any() and not vis[0]  # the action starts inside the window, not at 0
+        assert np.all(vis[np.argmax(vis):])  # visible from the onset on
+        # the exemplar comes from another performance (another clip's codes)
+        own = b["motion"][r, 0, 0, 0]
+        assert b["prefix"][r, 0, 0] != own
+    assert not b["visible"][2:].any()
+
+
+def test_train_resume_export_and_load(tokenizers: Path, tmp_path: Path) -> None:
+    from echoagent.generator.engine import StreamingEngine
+    from echoagent.generator.local import load_lm
+    from echoagent.generator.weights import load_audio_tokenizer, load_motion_tokenizer
+
+    out = tmp_path / "w"
+    extra = {"clips": synthetic_clips(), "tokenizers": str(tokenizers), "overrides": SMALL,
+             "window_latents": 8, "exemplar_phase": 0.0}
+    common = dict(out=out, batch_size=2, progress=False, ckpt_every=1, log_every=1,
+                  ckpt_dir=tmp_path / "ck", extra=extra)
+    first = train_generator(TrainOptions(steps=2, **common))
+    assert first.steps == 2 and np.isfinite(first.losses["loss"])
+    resumed = train_generator(TrainOptions(steps=4, resume=True, **common))
+    assert resumed.steps == 4
+    assert "val_ce" in resumed.eval and resumed.eval["val_ce"] > 0
+    assert list((tmp_path).glob("tokens-*-train.npz"))  # the token cache was written
+    lm = load_lm(out)
+    assert lm.cfg.dim == 32
+    engine = StreamingEngine(lm, load_audio_tokenizer(tokenizers),
+                             load_motion_tokenizer(tokenizers))
+    s = engine.new_session()
+    chunk = engine.step(s, np.zeros(6400, np.float32))
+    assert chunk.rotations.shape == (8, 52, 4)

@@ -1,0 +1,310 @@
+"""MotionClient with the shipped FakeGenerator: clock, audio, actions, music, barge-in."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from echoagent.audio.library import MusicLibrary, Track
+from echoagent.audio.resample import resample
+from echoagent.client import MotionClient
+from echoagent.constants import SAMPLES_PER_STEP, STEP_SECONDS, step_pts
+from echoagent.errors import ConfigurationError, ToolError
+from echoagent.generator.base import GeneratorConfig
+from echoagent.motion.clip import MotionClip
+from echoagent.motion.skeleton import JOINT_INDEX, NUM_JOINTS
+from echoagent.packets import Packet
+from echoagent.testing import FakeGenerator, motion_energy, tone
+
+pytestmark = pytest.mark.anyio
+N = SAMPLES_PER_STEP
+
+
+@pytest.fixture
+def anyio_backend() -> str:
+    return "asyncio"
+
+
+def clip_loader(ref: str) -> MotionClip:
+    rot = np.zeros((60, NUM_JOINTS, 4), np.float32)
+    rot[..., 0] = 1.0
+    return MotionClip(np.zeros((60, 3), np.float32), rot)
+
+
+def music_library() -> MusicLibrary:
+    def renderer(genre: str, bpm: float, seconds: float, seed: int) -> np.ndarray:
+        t = np.arange(int(seconds * 24000)) / 24000
+        return (0.8 * np.sin(2 * np.pi * 330 * t)).astype(np.float32)
+
+    return MusicLibrary([Track("Test Groove", "pop", 120, ("funky",), "builtin:pop", 2.0)],
+                        builtin=False, renderer=renderer)
+
+
+def client(gen: FakeGenerator | None = None, **kw: object) -> MotionClient:
+    return MotionClient(gen or FakeGenerator(), realtime=kw.pop("realtime", False),  # type: ignore[arg-type]
+                        exemplar_loader=clip_loader, music=music_library(), **kw)  # type: ignore[arg-type]
+
+
+def timeline(packets: list[Packet]) -> list[Packet]:
+    """What a renderer finally plays: apply flush events."""
+    out: list[Packet] = []
+    for p in packets:
+        for e in p.events:
+            if e.kind == "flush":
+                out = [q for q in out if q.seq < e.data["from_seq"]]
+        out.append(p)
+    return out
+
+
+def left_arm_angle(p: Packet) -> float:
+    q = p.motion.rotations[-1, JOINT_INDEX["leftUpperArm"]]
+    return float(2 * np.arctan2(q[3], q[0]))
+
+
+async def test_pts_contiguous_and_audio_is_input_plus_silence() -> None:
+    speech = tone(1.3)
+    packets = []
+    async with client() as c:
+        c.push_audio(speech, response_id="r1")
+        async for p in c:
+            packets.append(p)
+            if len(packets) == 10:
+                break
+    assert [p.seq for p in packets] == list(range(10))
+    assert [p.pts for p in packets] == [step_pts(i) for i in range(10)]
+    audio = np.concatenate([p.audio for p in packets])
+    expected = np.zeros(10 * N, np.float32)
+    expected[: speech.size] = speech
+    np.testing.assert_array_equal(audio, expected)
+
+
+async def test_audio_of_any_rate_is_resampled_as_one_stream() -> None:
+    speech = tone(1.0, sample_rate=16_000)
+    packets = []
+    async with client() as c:
+        for chunk in np.array_split(speech, 7):  # uneven chunks, as adapters deliver them
+            c.push_audio(chunk, 16_000, response_id="r1")
+        c.end_response("r1")
+        async for p in c:
+            packets.append(p)
+            if len(packets) == 5:
+                break
+    audio = np.concatenate([p.audio for p in packets])
+    ref = resample(speech, 16_000, 24_000)
+    np.testing.assert_allclose(audio[: ref.size], ref, atol=1e-5)
+    assert not audio[ref.size :].any()
+
+
+async def test_silence_keeps_the_avatar_idling() -> None:
+    async with client() as c:
+        packets = [p async for p in _take(c, 6)]
+    assert all(not p.audio.any() for p in packets)
+    energies = [motion_energy(p.motion) for p in packets]
+    assert all(0 < e < 2e-3 for e in energies)  # breathing, not frozen, not gesturing
+
+
+async def _take(c: MotionClient, n: int):  # type: ignore[no-untyped-def]
+    async for p in c:
+        yield p
+        n -= 1
+        if n == 0:
+            return
+
+
+async def test_action_starts_at_the_next_step_and_gesture_falls_back_to_posture() -> None:
+    gen = FakeGenerator()
+    packets: list[Packet] = []
+    results = {}
+    async with client(gen) as c:
+        async for p in c:
+            packets.append(p)
+            if p.seq == 1:
+                results["posture"] = await c.send_action("angry")
+            if p.seq == 4:
+                results["gesture"] = await c.send_action("raise_up_left_hand")
+            if p.seq == 6:
+                results["again"] = await c.send_action("raise_up_left_hand")
+            if p.seq == 20:
+                break
+    assert gen.exemplars_encoded == ["angry", "raise_up_left_hand"]  # tokenized once each
+    by_seq = {p.seq: p for p in packets}
+    g = results["gesture"]
+    # the packets up to seq 5 were already generated (look-ahead 1): it starts right after
+    assert g["seq"] == 6 and g["starts_at_pts"] == pytest.approx(6 * STEP_SECONDS)
+    started = [e for e in by_seq[6].events if e.kind == "action_started"]
+    assert started and started[0].data["action"] == "raise_up_left_hand"
+    assert left_arm_angle(by_seq[5]) < -1.0 < 0.5 < left_arm_angle(by_seq[7])
+    # a new action replaces the running gesture
+    assert any(e.kind == "action_ended" and e.data.get("replaced_by") == "raise_up_left_hand"
+               for e in by_seq[8].events)
+    ended = [p for p in packets if any(e.kind == "action_ended" and e.data.get("fallback") == "angry"
+                                       for e in p.events)]
+    assert len(ended) == 1
+    end_seq = ended[0].seq
+    assert end_seq == results["again"]["seq"] + 8  # 2 s at 266.7 ms per step
+    controls = gen.sessions[0].controls
+    names = [c.exemplar.name if c and c.exemplar else None for c in controls]
+    assert names[3] == "angry" and names[9] == "raise_up_left_hand"
+    assert names[end_seq] == "angry" and names[-1] == "angry"  # the posture persists
+    assert left_arm_angle(by_seq[end_seq + 3]) < -1.0
+
+
+async def test_unknown_action_is_a_tool_error() -> None:
+    async with client() as c:
+        with pytest.raises(ToolError, match="available: .*raise_up_both_hands"):
+            await c.send_action("moonwalk")
+
+
+async def test_interruption_drops_exactly_the_queued_audio_and_flushed_packets() -> None:
+    speech = tone(2.0)
+    gen = FakeGenerator()
+    packets: list[Packet] = []
+    async with client(gen) as c:
+        c.push_audio(speech, response_id="r1", item_id="i1")
+        async for p in c:
+            packets.append(p)
+            if p.seq == 2 and len(packets) == 3:
+                speaking = motion_energy(p.motion)
+                result = c.interrupt("r1")
+            if len(packets) == 14:
+                break
+    # packet 2 plays; 3 was generated ahead and is taken back
+    assert result.from_seq == 3 and result.flushed_packets == 1
+    assert result.dropped_samples == speech.size - 3 * N
+    assert (result.item_id, result.audio_end_ms) == ("i1", 800)
+    # the taken-back packet never left the client; its replacement carries the flush
+    assert [p.seq for p in packets[:5]] == [0, 1, 2, 3, 4]
+    assert any(e.kind == "flush" and e.data["from_seq"] == 3 for e in packets[3].events)
+    played = timeline(packets)
+    assert [p.seq for p in played] == list(range(len(played)))
+    audio = np.concatenate([p.audio for p in played])
+    np.testing.assert_array_equal(audio[: 3 * N], speech[: 3 * N])
+    assert not audio[3 * N :].any()
+    # the avatar settles to idle within a few steps
+    energies = [motion_energy(p.motion) for p in played[3:]]
+    assert energies[-1] < 0.1 * speaking
+    assert all(e < 0.1 * speaking for e in energies[3:])
+    # the generator's state matches the played timeline (exact rollback)
+    assert gen.sessions[0].steps_done == played[-1].seq + 1 + 1  # + the look-ahead packet
+
+
+async def test_rollback_is_exact_the_flushed_run_equals_a_run_that_never_had_the_audio() -> None:
+    speech = tone(2.0)
+
+    async def run(audio: np.ndarray, interrupt_at: int | None) -> list[Packet]:
+        out: list[Packet] = []
+        async with client(config=GeneratorConfig(seed=2)) as c:
+            c.push_audio(audio, response_id="r1")
+            async for p in c:
+                out.append(p)
+                if interrupt_at is not None and p.seq == interrupt_at and len(out) == interrupt_at + 1:
+                    c.interrupt()
+                if len(out) == 12:
+                    break
+        return timeline(out)
+
+    a = await run(speech, 2)
+    b = await run(speech[: 3 * N], None)
+    assert [p.seq for p in a] == [p.seq for p in b][: len(a)]
+    for pa, pb in zip(a, b, strict=False):
+        np.testing.assert_array_equal(pa.motion.rotations, pb.motion.rotations)
+        np.testing.assert_array_equal(pa.audio, pb.audio)
+
+
+async def test_interruption_keeps_other_responses_audio() -> None:
+    first, second = tone(1.0, freq=200), tone(0.5, freq=400)
+    packets: list[Packet] = []
+    async with client() as c:
+        c.push_audio(first, response_id="r1")
+        c.push_audio(second, response_id="r2")
+        async for p in c:
+            packets.append(p)
+            if p.seq == 0 and len(packets) == 1:
+                c.interrupt("r1")
+            if len(packets) == 8:
+                break
+    audio = np.concatenate([p.audio for p in timeline(packets)])
+    np.testing.assert_array_equal(audio[:N], first[:N])
+    np.testing.assert_array_equal(audio[N : N + second.size], second)
+    assert not audio[N + second.size :].any()
+
+
+async def test_music_start_mix_stop_and_survives_barge_in() -> None:
+    packets: list[Packet] = []
+    async with client() as c:
+        async for p in c:
+            packets.append(p)
+            if p.seq == 1:
+                r = await c.play_music("funk")
+                assert r["title"] == "Test Groove" and r["seq"] == 3
+                assert c.music_title == "Test Groove"
+            if p.seq == 5:
+                c.interrupt()
+            if p.seq == 9:
+                await c.stop_music()
+            if len(packets) == 16:
+                break
+        with pytest.raises(ToolError, match="Test Groove"):
+            await c.play_music("opera")
+    played = timeline(packets)
+    by_seq = {p.seq: p for p in played}
+    assert not by_seq[2].audio.any()
+    assert any(e.kind == "music_started" for e in by_seq[3].events)
+    assert by_seq[3].audio[0] == 0 and abs(by_seq[3].audio[-N // 4 :]).max() > 0.2  # fading in
+    assert all(abs(by_seq[s].audio).max() > 0.3 for s in range(4, 11))  # barge-in kept it
+    stop = next(p for p in played if any(e.kind == "music_stopped" for e in p.events))
+    assert stop.seq == 11
+    assert not by_seq[stop.seq + 2].audio.any()  # faded out
+
+
+async def test_speech_over_music_ducks_it() -> None:
+    speech = tone(1.0)
+    packets: list[Packet] = []
+    async with client() as c:
+        await c.play_music(None)
+        async for p in c:
+            packets.append(p)
+            if p.seq == 3:
+                c.push_audio(speech)  # seq 4 exists already: the speech starts at seq 5
+            if len(packets) == 9:
+                break
+    by_seq = {p.seq: p for p in packets}
+    loud = float(np.abs(by_seq[3].audio).max())
+    music_under_speech = by_seq[6].audio - speech[N : 2 * N]
+    assert float(np.abs(music_under_speech).max()) < 0.5 * loud
+
+
+async def test_late_steps_are_counted_and_never_drift() -> None:
+    gen = FakeGenerator(compute_seconds=STEP_SECONDS * 1.2)
+    packets: list[Packet] = []
+    async with MotionClient(gen, realtime=True, exemplar_loader=clip_loader) as c:
+        c.push_audio(tone(1.0))
+        async for p in c:
+            packets.append(p)
+            if len(packets) == 4:
+                break
+        assert c.stats.late_steps >= 2
+    assert any(e.kind == "late_step" for p in packets for e in p.events)
+    assert [p.pts for p in packets] == [step_pts(i) for i in range(4)]
+    speech = tone(1.0)
+    np.testing.assert_array_equal(np.concatenate([p.audio for p in packets])[: speech.size], speech)
+
+
+async def test_realtime_barge_in_reports_the_played_position() -> None:
+    gen = FakeGenerator()
+    speech = tone(3.0)
+    async with MotionClient(gen, realtime=True, exemplar_loader=clip_loader) as c:
+        c.push_audio(speech, response_id="r1", item_id="i1")
+        async for p in c:
+            if p.seq == 2:
+                break
+        played_ms = c.played_seconds() * 1000
+        result = c.interrupt("r1")
+    assert result.item_id == "i1"
+    assert result.audio_end_ms is not None and abs(result.audio_end_ms - played_ms) < 60
+    assert result.from_seq == c.playing_seq() + 1 or result.from_seq >= 2
+
+
+def test_lookahead_must_fit_the_rollback_window() -> None:
+    with pytest.raises(ConfigurationError):
+        MotionClient(FakeGenerator(), lookahead=8, config=GeneratorConfig(max_rollback_steps=8))

@@ -1,0 +1,319 @@
+"""The motion server and RemoteGenerator over real loopback websockets."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+from websockets.asyncio.client import connect
+
+from echoagent import protocol as p
+from echoagent.client import MotionClient
+from echoagent.constants import SAMPLES_PER_STEP
+from echoagent.errors import AuthenticationError, ConfigurationError, GeneratorError
+from echoagent.generator.base import Control, GeneratorConfig
+from echoagent.generator.remote import RemoteGenerator
+from echoagent.motion.clip import MotionClip
+from echoagent.motion.skeleton import NUM_JOINTS
+from echoagent.server import MotionServer, ServerLimits, check_bind
+from echoagent.testing import FakeGenerator, tone
+
+pytestmark = pytest.mark.anyio
+
+
+@pytest.fixture
+def anyio_backend() -> str:
+    return "asyncio"
+
+
+def _steps(n: int) -> list[np.ndarray]:
+    audio = np.concatenate([tone(1.0), np.zeros(SAMPLES_PER_STEP * n, np.float32)])
+    return [audio[i * SAMPLES_PER_STEP : (i + 1) * SAMPLES_PER_STEP] for i in range(n)]
+
+
+def _clip(frames: int = 16) -> MotionClip:
+    rot = np.zeros((frames, NUM_JOINTS, 4), np.float32)
+    rot[..., 0] = 1.0
+    rot[:, 7] = (0.9, 0.0, 0.0, 0.43)
+    return MotionClip(np.zeros((frames, 3), np.float32), rot)
+
+
+async def test_remote_equals_local_for_the_same_seed() -> None:
+    local = FakeGenerator()
+    async with MotionServer(FakeGenerator(), port=0) as server, RemoteGenerator(server.url) as remote:
+        assert remote.info.joint_names == local.info.joint_names
+        assert remote.info.blendshape_names == local.info.blendshape_names
+        ex_l = await local.encode_exemplar("raise_up_left_hand", _clip())
+        ex_r = await remote.encode_exemplar("raise_up_left_hand", _clip())
+        np.testing.assert_array_equal(ex_l.tokens, ex_r.tokens)
+        sl = await local.open(GeneratorConfig(seed=3))
+        sr = await remote.open(GeneratorConfig(seed=3))
+        for i, audio in enumerate(_steps(8)):
+            control = Control(exemplar=ex_r) if 2 <= i < 5 else None
+            a, b = await sl.step(audio, control), await sr.step(audio, control)
+            np.testing.assert_array_equal(a.rotations, b.rotations)
+            np.testing.assert_array_equal(a.root_pos, b.root_pos)
+            np.testing.assert_array_equal(a.face, b.face)
+        await sl.rollback(3)
+        await sr.rollback(3)
+        assert sr.steps_done == sl.steps_done == 5
+        a, b = await sl.step(_steps(1)[0]), await sr.step(_steps(1)[0])
+        np.testing.assert_array_equal(a.rotations, b.rotations)
+
+
+async def test_whole_client_gives_identical_packets_remote_and_local() -> None:
+    async def run(gen: object) -> list[bytes]:
+        out = []
+        async with MotionClient(gen, realtime=False, config=GeneratorConfig(seed=5),  # type: ignore[arg-type]
+                                exemplar_loader=lambda ref: _clip()) as client:
+            client.push_audio(tone(0.8), response_id="r")
+            async for packet in client:
+                if packet.seq == 1:
+                    await client.send_action("raise_up_right_hand")
+                out.append(packet.motion.rotations.tobytes() + packet.audio.tobytes())
+                if packet.seq == 6:
+                    break
+        return out
+
+    local = await run(FakeGenerator())
+    async with MotionServer(FakeGenerator(), port=0) as server, RemoteGenerator(server.url) as remote:
+        assert await run(remote) == local
+
+
+async def test_token_missing_or_wrong_is_an_authentication_error() -> None:
+    async with MotionServer(FakeGenerator(), port=0, token="s3cret") as server:
+        with pytest.raises(AuthenticationError, match="no token"):
+            await RemoteGenerator(server.url).connect()
+        with pytest.raises(AuthenticationError, match="refused"):
+            await RemoteGenerator(server.url, token="wrong").connect()
+        async with RemoteGenerator(server.url, token="s3cret") as ok:
+            s = await ok.open()
+            await s.step(np.zeros(SAMPLES_PER_STEP, np.float32))
+            assert s.steps_done == 1
+
+
+async def test_token_from_environment(monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setenv("ECHOAGENT_TOKEN", "envtoken")
+    async with MotionServer(FakeGenerator(), port=0, token="envtoken") as server, RemoteGenerator(server.url) as gen:
+        assert gen.info.name == "fake"
+
+
+def test_non_loopback_bind_needs_a_token() -> None:
+    with pytest.raises(ConfigurationError, match="without a token"):
+        check_bind("0.0.0.0", None)
+    with pytest.raises(ConfigurationError):
+        MotionServer(FakeGenerator(), host="192.168.1.20")
+    check_bind("0.0.0.0", "tok")
+    check_bind("127.0.0.1", None)
+    check_bind("::1", None)
+    check_bind("localhost", None)
+
+
+async def test_bad_messages_get_error_frames_and_the_session_lives() -> None:
+    limits = ServerLimits(max_message_bytes=64 * 1024)
+    async with MotionServer(FakeGenerator(), port=0, limits=limits) as server, RemoteGenerator(server.url) as good_gen:
+        good = await good_gen.open(GeneratorConfig(seed=1))
+        async with connect(server.url, compression=None, max_size=None) as ws:
+            hello = json.loads(await ws.recv())
+            assert hello["type"] == "hello" and hello["versions"] == [1]
+            assert len(hello["joint_names"]) == NUM_JOINTS
+            assert len(hello["blendshape_names"]) == 52
+
+            async def ask(message: str | bytes) -> dict:
+                await ws.send(message)
+                reply = await ws.recv()
+                assert isinstance(reply, str)
+                return json.loads(reply)
+
+            assert (await ask("not json"))["code"] == p.BAD_MESSAGE
+            assert (await ask('{"type": "dance"}'))["code"] == p.BAD_MESSAGE
+            assert (await ask(b"\x00\x01"))["code"] == p.BAD_MESSAGE
+            assert (await ask(b"XXXX\x00\x00\x00\x00"))["code"] == p.BAD_MESSAGE
+            step = p.encode_step(0, np.zeros(SAMPLES_PER_STEP, np.float32), None)
+            assert (await ask(step))["code"] == p.NOT_OPEN
+            assert (await ask('{"type":"open","version":99}'))["code"] == p.UNSUPPORTED_VERSION
+            assert (await ask('{"type":"open","config":{"bogus":1}}'))["code"] == p.BAD_MESSAGE
+            assert (await ask('{"type":"open","version":1}'))["type"] == "opened"
+            short = p.encode_step(0, np.zeros(100, np.float32), None)
+            assert (await ask(short))["code"] == p.BAD_MESSAGE
+            assert (await ask(b"STEP" + b"\x00" * (100 * 1024)))["code"] == p.TOO_LARGE
+            assert (await ask('{"type":"rollback","n":5}'))["code"] == p.BAD_ROLLBACK
+            # still alive: a good step works on the same connection
+            await ws.send(step)
+            kind, header, _ = p.decode_binary(await ws.recv())  # type: ignore[arg-type]
+            assert kind == p.KIND_MOTION and header["seq"] == 0
+        # the other session never noticed
+        chunk = await good.step(np.zeros(SAMPLES_PER_STEP, np.float32))
+        assert chunk.rotations.shape == (8, NUM_JOINTS, 4)
+        assert server.errors_sent >= 10
+
+
+async def test_rate_limit_and_idle_timeout() -> None:
+    limits = ServerLimits(max_steps_per_second=2.0, idle_timeout=0.3)
+    async with MotionServer(FakeGenerator(), port=0, limits=limits) as server, connect(server.url, compression=None) as ws:
+        await ws.recv()
+        await ws.send('{"type":"open"}')
+        await ws.recv()
+        codes = []
+        for seq in range(4):
+            await ws.send(p.encode_step(seq, np.zeros(SAMPLES_PER_STEP, np.float32), None))
+            reply = await ws.recv()
+            codes.append(json.loads(reply)["code"] if isinstance(reply, str) else "ok")
+        assert codes[:2] == ["ok", "ok"] and p.RATE_LIMITED in codes[2:]
+        msg = json.loads(await ws.recv())  # nothing sent: the idle timeout fires
+        assert msg["code"] == p.IDLE_TIMEOUT
+
+
+async def test_client_reconnects_after_server_restart() -> None:
+    server = MotionServer(FakeGenerator(), port=0)
+    await server.start()
+    port = server.port
+    gen = RemoteGenerator(server.url, reconnect_backoff=0.05)
+    session = await gen.open()
+    await session.step(tone(SAMPLES_PER_STEP / 24000))
+    await server.shutdown()
+    restarted = MotionServer(FakeGenerator(), port=port)
+    await restarted.start()
+    try:
+        chunk = await session.step(np.zeros(SAMPLES_PER_STEP, np.float32))
+        assert chunk.rotations.shape == (8, NUM_JOINTS, 4)
+        assert session.reconnects == 1 and session.steps_done == 2
+        # the fresh server session can only roll back what it has seen
+        await session.rollback(2)
+        assert session.steps_done == 0
+    finally:
+        await gen.aclose()
+        await restarted.shutdown()
+
+
+async def test_unreachable_server_is_a_generator_error() -> None:
+    server = MotionServer(FakeGenerator(), port=0)
+    await server.start()
+    gen = RemoteGenerator(server.url, reconnect_attempts=2, reconnect_backoff=0.01)
+    session = await gen.open()
+    await server.shutdown()
+    with pytest.raises(GeneratorError, match="unreachable"):
+        await session.step(np.zeros(SAMPLES_PER_STEP, np.float32))
+    await gen.aclose()
+
+
+def _reference_model(shipped: bool):  # type: ignore[no-untyped-def]
+    from echoagent.errors import WeightsError
+    from echoagent.generator.local import LocalGenerator
+
+    if not shipped:
+        return LocalGenerator.random_init("tiny", seed=0)
+    gen = LocalGenerator()
+    try:
+        gen.engine()
+    except WeightsError as err:
+        pytest.skip(f"the shipped reference weights are not built yet: {err}")
+    return gen
+
+
+async def test_reference_model_remote_equals_local() -> None:
+    """The real model architecture (random init, same seed) served over the wire."""
+    local = _reference_model(shipped=False)
+    async with MotionServer(_reference_model(shipped=False), port=0) as server, RemoteGenerator(server.url) as remote:
+        ex_l = await local.encode_exemplar("thinking", _clip(32))
+        ex_r = await remote.encode_exemplar("thinking", _clip(32))
+        np.testing.assert_array_equal(ex_l.tokens, ex_r.tokens)
+        sl = await local.open(GeneratorConfig(seed=7))
+        sr = await remote.open(GeneratorConfig(seed=7))
+        for i, audio in enumerate(_steps(4)):
+            control = Control(exemplar=ex_l) if i >= 2 else None
+            a, b = await sl.step(audio, control), await sr.step(audio, control)
+            np.testing.assert_array_equal(a.rotations, b.rotations)
+            np.testing.assert_array_equal(a.face, b.face)
+        await sl.rollback(1)
+        await sr.rollback(1)
+        a, b = await sl.step(_steps(1)[0]), await sr.step(_steps(1)[0])
+        np.testing.assert_array_equal(a.rotations, b.rotations)
+    await local.aclose()
+
+
+async def test_session_with_the_shipped_reference_model() -> None:
+    from echoagent.events import AgentAudio, ToolCall, TurnEnded
+    from echoagent.session import AvatarSession
+    from echoagent.testing import FakeVoiceAgent
+
+    gen = _reference_model(shipped=True)
+    agent = FakeVoiceAgent([
+        AgentAudio(tone(1.0), response_id="r1"),
+        ToolCall("c1", "send_action", {"action": "raise_up_right_hand"}),
+        AgentAudio(tone(0.5), response_id="r1"),
+        TurnEnded("r1"),
+    ])
+    async with AvatarSession(agent, gen, realtime=False, tail_seconds=0.5) as s:
+        packets = [p async for p in s]
+    assert [p.seq for p in packets] == list(range(len(packets)))
+    assert agent.tool_results and agent.tool_results[0][1]
+    assert any(e.kind == "action_started" for p in packets for e in p.events)
+
+
+def test_cli_serve_refuses_public_bind_without_token() -> None:
+    import subprocess
+    import sys
+
+    out = subprocess.run(
+        [sys.executable, "-m", "echoagent.cli", "serve", "--host", "0.0.0.0", "--generator", "fake"],
+        capture_output=True, text=True, env={"PATH": "/usr/bin:/bin"}, timeout=60,
+    )
+    assert out.returncode == 2
+    assert "without a token" in out.stderr and "Traceback" not in out.stderr
+
+
+async def test_cli_serve_runs_and_shuts_down_on_sigterm() -> None:
+    import signal
+    import subprocess
+    import sys
+
+    import anyio
+
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "echoagent.cli", "serve", "--port", "0", "--generator", "fake",
+         "--token", "t0k"],
+        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+    )
+    try:
+        assert proc.stdout is not None
+        line = await anyio.to_thread.run_sync(proc.stdout.readline)
+        url = line.split(" on ")[1].split(" ")[0]
+        async with RemoteGenerator(url, token="t0k") as gen:
+            s = await gen.open()
+            chunk = await s.step(np.zeros(SAMPLES_PER_STEP, np.float32))
+            assert chunk.face.shape == (8, 52)
+        with pytest.raises(AuthenticationError):
+            await RemoteGenerator(url, token="nope").connect()
+        proc.send_signal(signal.SIGTERM)
+        rc = await anyio.to_thread.run_sync(lambda: proc.wait(timeout=30))
+        assert rc == 0
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait()
+        for stream in (proc.stdout, proc.stderr):
+            if stream is not None:
+                stream.close()
+
+
+async def test_graceful_shutdown_finishes_the_in_flight_step() -> None:
+    import anyio
+
+    server = MotionServer(FakeGenerator(compute_seconds=0.3), port=0)
+    await server.start()
+    gen = RemoteGenerator(server.url, reconnect_attempts=1, reconnect_backoff=0.01)
+    session = await gen.open()
+    got = {}
+
+    async def stepper() -> None:
+        got["chunk"] = await session.step(np.zeros(SAMPLES_PER_STEP, np.float32))
+
+    async with anyio.create_task_group() as tg:
+        tg.start_soon(stepper)
+        await anyio.sleep(0.1)  # the step is running on the server
+        await server.shutdown()
+    assert got["chunk"].rotations.shape == (8, NUM_JOINTS, 4)
+    assert server.steps_served == 1
+    await gen.aclose()
