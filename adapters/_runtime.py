@@ -82,8 +82,12 @@ class AgentRuntime:
         if self._started:
             return
         self._started = True
-        await self.transport.connect()
-        await self._send_frames(self._translator.start())
+        try:
+            await self.transport.connect()
+            await self._send_frames(self._translator.start())
+        except BaseException:
+            self._started = False  # a later call may try again
+            raise
 
     async def close(self) -> None:
         """Close with a normal close frame; iteration then ends with `Disconnected`."""

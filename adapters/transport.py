@@ -23,6 +23,7 @@ import anyio
 import websockets
 from websockets.asyncio.client import ClientConnection
 from websockets.exceptions import (
+    ConcurrencyError,
     ConnectionClosed,
     ConnectionClosedOK,
     InvalidHandshake,
@@ -201,6 +202,8 @@ class WebSocketTransport:
             return Closed(None, "not connected", clean=self._closing, by_us=self._closing)
         try:
             return await ws.recv()
+        except ConcurrencyError as exc:
+            raise LocalProtocolError("two tasks are reading the same adapter; iterate it from one") from exc
         except ConnectionClosed as exc:
             rcvd = exc.rcvd
             code = rcvd.code if rcvd is not None else None

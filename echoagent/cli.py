@@ -374,7 +374,9 @@ def bench(
         str | None,
         typer.Option("--weights", help="A weights directory, or 'random' for random init."),
     ] = None,
-    threads: Annotated[int | None, typer.Option("--threads", help="torch CPU threads.")] = None,
+    threads: Annotated[
+        int, typer.Option("--threads", help="torch CPU threads (1 is fastest for tiny).")
+    ] = 1,
     json_out: Annotated[str | None, typer.Option("--json", help="Also write JSON here.")] = None,
 ) -> None:
     """Per-stage latency per 266.7 ms step (the paper's Table 6) on this machine."""

@@ -317,3 +317,29 @@ async def test_graceful_shutdown_finishes_the_in_flight_step() -> None:
     assert got["chunk"].rotations.shape == (8, NUM_JOINTS, 4)
     assert server.steps_served == 1
     await gen.aclose()
+
+
+async def test_motion_client_streams_through_a_server_restart() -> None:
+    server = MotionServer(FakeGenerator(), port=0)
+    await server.start()
+    port = server.port
+    restarted: list[MotionServer] = []
+    gen = RemoteGenerator(server.url, reconnect_backoff=0.05)
+    seqs = []
+    async with MotionClient(gen, realtime=False, exemplar_loader=lambda ref: _clip()) as client:
+        client.push_audio(tone(1.0))
+        async for packet in client:
+            seqs.append(packet.seq)
+            if packet.seq == 3:
+                await server.shutdown()
+                new = MotionServer(FakeGenerator(), port=port)
+                await new.start()
+                restarted.append(new)
+            if packet.seq == 9:
+                break
+        sessions = gen._sessions
+        assert sessions[0].reconnects == 1
+        assert client.stats.generator_errors == 0
+    assert seqs == list(range(10))
+    await gen.aclose()
+    await restarted[0].shutdown()

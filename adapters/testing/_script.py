@@ -13,7 +13,7 @@ import numpy.typing as npt
 from echoagent.errors import EchoAgentError
 
 FloatArray = npt.NDArray[np.float32]
-SpeechSource: TypeAlias = "FloatArray | Callable[[], Iterable[FloatArray]] | None"
+SpeechSource: TypeAlias = "FloatArray | Callable[[], Iterable[FloatArray]] | Iterable[FloatArray] | None"
 
 
 class ProtocolViolation(EchoAgentError, AssertionError):
@@ -42,8 +42,9 @@ class ScriptedToolCall:
 
 @dataclass(slots=True)
 class Turn:
-    """One agent turn: speech (float32 at 24 kHz, or a callable returning an iterable
-    of chunks), its transcript, tool calls, and test hooks."""
+    """One agent turn: speech (float32 at 24 kHz: an array, a callable returning an
+    iterable of chunks, or an iterable of chunks, which plays only once), its transcript,
+    tool calls, and test hooks."""
 
     speech: SpeechSource = None
     text: str = ""
@@ -56,9 +57,10 @@ class Turn:
         src = self.speech
         if src is None:
             return iter(())
-        if callable(src):
-            return (np.asarray(c, dtype=np.float32).reshape(-1) for c in src())
-        return iter((np.asarray(src, dtype=np.float32).reshape(-1),))
+        if isinstance(src, np.ndarray):
+            return iter((np.asarray(src, dtype=np.float32).reshape(-1),))
+        chunks = src() if callable(src) else src  # a bare iterator plays only once
+        return (np.asarray(c, dtype=np.float32).reshape(-1) for c in chunks)
 
 
 Brain = Callable[[str], "Turn | None | Awaitable[Turn | None]"]

@@ -191,6 +191,9 @@ def render_music(genre: str, bpm: float, seconds: float, seed: int,
     bar = 0
     t_bar = first_bar
     fill_every = int(rng.choice([4, 8]))
+    # Bars repeat the same few notes: synthesise each (notes, length) voice once.
+    voices: dict[tuple[tuple[int, ...], int, str], F64] = {}
+    tones: dict[tuple[int, int], F64] = {}
     while t_bar < seconds:
         degree = g.progression[bar % len(g.progression)]
         root = key + scale[degree % 7]
@@ -216,11 +219,14 @@ def render_music(genre: str, bpm: float, seconds: float, seed: int,
             b = g.bass[s]
             if b != ".":
                 note = root + {"x": 0, "5": 7, "8": 12}.get(b, 0)
-                dur = step * (1.8 if g.bass_timbre == "sine" else 0.9)
-                tone = _tone(_midi(note), dur, sr, g.bass_timbre)
-                tb = np.arange(len(tone)) / sr
-                env = np.minimum(1.0, tb / 0.005) * np.exp(-tb * (3.0 if g.bass_timbre == "sine" else 6.0))
-                _place(bass, tone * env, at, sr, 0.5)
+                n_dur = int(step * (1.8 if g.bass_timbre == "sine" else 0.9) * sr)
+                key_t = (note, n_dur)
+                if key_t not in tones:
+                    tone = _tone(_midi(note), n_dur / sr, sr, g.bass_timbre)
+                    tb = np.arange(len(tone)) / sr
+                    decay = 3.0 if g.bass_timbre == "sine" else 6.0
+                    tones[key_t] = tone * np.minimum(1.0, tb / 0.005) * np.exp(-tb * decay)
+                _place(bass, tones[key_t], at, sr, 0.5)
             c = g.chord[s]
             if c == "x":
                 held = 1
@@ -229,13 +235,16 @@ def render_music(genre: str, bpm: float, seconds: float, seed: int,
                 dur = held * step + (0.05 if g.chord_timbre == "stab" else 0.3)
                 if g.chord_timbre == "stab":
                     dur = min(dur, 0.9 * step * 2)
-                v = _chord_voice(triad, dur, sr, g.chord_timbre)
-                tv = np.arange(len(v)) / sr
-                att = 0.004 if g.chord_timbre in ("stab", "power") else 0.08
-                env = np.minimum(1.0, tv / att) * np.minimum(1.0, (dur - tv) / 0.05).clip(0)
-                if g.chord_timbre == "stab":
-                    env *= np.exp(-tv * 8)
-                _place(chords, v * env, at, sr, 0.35)
+                key_v = (tuple(triad), int(dur * sr), g.chord_timbre)
+                if key_v not in voices:
+                    v = _chord_voice(triad, dur, sr, g.chord_timbre)
+                    tv = np.arange(len(v)) / sr
+                    att = 0.004 if g.chord_timbre in ("stab", "power") else 0.08
+                    env = np.minimum(1.0, tv / att) * np.minimum(1.0, (dur - tv) / 0.05).clip(0)
+                    if g.chord_timbre == "stab":
+                        env *= np.exp(-tv * 8)
+                    voices[key_v] = v * env
+                _place(chords, voices[key_v], at, sr, 0.35)
         bar += 1
         t_bar += 16 * step
     mix = drums * 0.6 * g.drum_gain + bass * 0.55 + chords * 0.45

@@ -195,15 +195,14 @@ def _plan_text(text: str, rng: np.random.Generator, rate: float) -> _Plan:
 # --- rendering ----------------------------------------------------------------------------
 
 
-def _noise_bands(rng: np.random.Generator, n: int) -> dict[str, F64]:
-    w = rng.standard_normal(n + 4)
-    d1 = np.diff(w)
-    d2 = np.diff(d1)
-    return {
-        "broad": w[:n] * 0.5,
-        "mid": (w[2:n + 2] - w[:n]) * 0.35,  # a peak around sr/4
-        "high": d2[:n] * 0.25,
-    }
+def _noise_band(rng: np.random.Generator, n: int, band: str) -> F64:
+    """n samples of noise coloured for a consonant class (cheap FIR shaping)."""
+    w = rng.standard_normal(n + 2, dtype=np.float32).astype(np.float64)
+    if band == "high":  # /s/, /t/: second difference, energy up high
+        return (w[2:] - 2 * w[1:-1] + w[:-2]) * 0.25
+    if band == "mid":  # /sh/, /k/: a peak around sr/4
+        return (w[2:] - w[:-2]) * 0.35
+    return w[:n] * 0.5
 
 
 def _render(plan: _Plan, rng: np.random.Generator, sr: int, speaker: dict[str, float]) -> F64:
@@ -303,8 +302,7 @@ def _render(plan: _Plan, rng: np.random.Generator, sr: int, speaker: dict[str, f
         fr = np.stack([np.interp(pt, tc, formants[:, c]) for c in range(3)], -1)
         out += _fof(pulses, amp, fr, n, sr, speaker["bright"])
 
-    # Consonant noise.
-    bands = _noise_bands(rng, n)
+    # Consonant noise, generated only where it sounds.
     for t0, dur, kind, lvl, band in noise_events:
         a, b = int(t0 * sr), min(n, int((t0 + dur) * sr))
         if b <= a:
@@ -315,23 +313,25 @@ def _render(plan: _Plan, rng: np.random.Generator, sr: int, speaker: dict[str, f
             env = np.where(u < 0.35, 0.0, np.exp(-(u - 0.35) * 9.0))
         else:
             env = np.sin(np.pi * u) ** 0.7
-        out[a:b] += bands[band][a:b] * env * lvl * 0.5
+        out[a:b] += _noise_band(rng, b - a, band) * env * lvl * 0.5
     return out
 
 
 def _fof(pulses: npt.NDArray[np.intp], amp: F64, formants: F64, n: int, sr: int,
          bright: float) -> F64:
     """Overlap-add one damped-sinusoid grain per glottal pulse and formant."""
-    length = int(0.018 * sr)
+    length = int(0.016 * sr)
     tg = (np.arange(length) / sr).astype(np.float32)
     attack = (0.5 - 0.5 * np.cos(np.pi * np.clip(tg / 0.0015, 0, 1))).astype(np.float32)
     bws = (80.0, 110.0, 170.0)
     gains = (1.0, 0.55 * bright, 0.28 * bright)
     grain = np.zeros((len(pulses), length), dtype=np.float32)
     for c in range(3):
-        decay = np.exp(-np.pi * bws[c] * tg).astype(np.float32) * attack
+        # Each resonance rings until it has decayed by ~40 dB, no longer.
+        m = min(length, int(np.ceil(4.6 / (np.pi * bws[c]) * sr)))
+        decay = (np.exp(-np.pi * bws[c] * tg[:m]) * attack[:m]).astype(np.float32)
         f = formants[:, c:c + 1].astype(np.float32)
-        grain += gains[c] * np.sin((2 * np.pi) * f * tg[None, :]) * decay[None, :]
+        grain[:, :m] += gains[c] * np.sin((2 * np.pi) * f * tg[None, :m]) * decay[None, :]
     grain *= amp[:, None].astype(np.float32)
     idx = pulses[:, None] + np.arange(length)[None, :]
     ok = idx < n
@@ -356,7 +356,7 @@ def _finish(x: F64, rng: np.random.Generator, sr: int, peak: float) -> F32:
     m = np.max(np.abs(y)) if len(y) else 0.0
     if m > 0:
         y *= peak / m
-    y += rng.standard_normal(len(y)) * 10 ** (-62 / 20)
+    y += rng.standard_normal(len(y), dtype=np.float32) * 10 ** (-62 / 20)
     return np.clip(y, -1.0, 1.0).astype(np.float32)
 
 

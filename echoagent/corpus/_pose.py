@@ -148,40 +148,78 @@ def _leg_ik(
     return q_thigh, q_knee, q_foot
 
 
+def _joint_specs() -> list[tuple[int, bool, list[tuple[int, str, float]]]]:
+    """Per joint: (index, mirrored, three factors (axis 1..3 = x..z, channel, scale)).
+
+    The local rotation is the product of the three elementary rotations, left to right;
+    a right-side joint takes the left-side formula on its own channels, then mirrors."""
+    X, Y, Z = 1, 2, 3
+    out: list[tuple[int, bool, list[tuple[int, str, float]]]] = []
+    for key, joint in (("hips", "hips"), ("spine", "spine"), ("chest", "chest"),
+                       ("upper", "upperChest"), ("neck", "neck"), ("head", "head")):
+        out.append((_J[joint], False, [(Y, f"{key}_yaw", 1.0), (X, f"{key}_pitch", 1.0),
+                                       (Z, f"{key}_roll", 1.0)]))
+    for s, side in (("l", "left"), ("r", "right")):
+        m = s == "r"
+        out.append((_J[f"{side}Shoulder"], m, [(Z, f"{s}_shrug", 1.0),
+                                               (Y, f"{s}_protract", -1.0), (X, "", 0.0)]))
+        out.append((_J[f"{side}UpperArm"], m, [(X, f"{s}_arm_flex", -1.0),
+                                               (Z, f"{s}_arm_abd", 1.0),
+                                               (X, f"{s}_arm_twist", 1.0)]))
+        out.append((_J[f"{side}LowerArm"], m, [(Y, f"{s}_elbow", -1.0), (X, f"{s}_pron", 1.0),
+                                               (X, "", 0.0)]))
+        out.append((_J[f"{side}Hand"], m, [(Z, f"{s}_wrist_flex", -1.0),
+                                           (Y, f"{s}_wrist_dev", -1.0), (X, "", 0.0)]))
+        for k, finger in enumerate(FINGERS[1:]):
+            # The proximal joints fan out around the middle finger with `spread`.
+            out.append((_J[f"{side}{finger}Proximal"], m, [
+                (Y, f"{s}_spread", (k - 1.5) * 0.12), (Z, f"{s}_curl_{finger}", -1.0),
+                (X, "", 0.0)]))
+            out.append((_J[f"{side}{finger}Intermediate"], m,
+                        [(Z, f"{s}_curl_{finger}", -1.1), (X, "", 0.0), (X, "", 0.0)]))
+            out.append((_J[f"{side}{finger}Distal"], m,
+                        [(Z, f"{s}_curl_{finger}", -0.8), (X, "", 0.0), (X, "", 0.0)]))
+        out.append((_J[f"{side}ThumbMetacarpal"], m, [(Y, f"{s}_thumb_curl", 0.6),
+                                                      (Z, f"{s}_thumb_curl", -0.3),
+                                                      (X, "", 0.0)]))
+        out.append((_J[f"{side}ThumbProximal"], m, [(Y, f"{s}_thumb_curl", 0.8), (X, "", 0.0),
+                                                    (X, "", 0.0)]))
+        out.append((_J[f"{side}ThumbDistal"], m, [(Y, f"{s}_thumb_curl", 0.7), (X, "", 0.0),
+                                                  (X, "", 0.0)]))
+    return out
+
+
+_SPECS = _joint_specs()
+_SPEC_IDX = np.array([j for j, _, _ in _SPECS])
+_SPEC_AXES = np.array([[a for a, _, _ in f] for _, _, f in _SPECS])  # (K, 3)
+_SPEC_MIRROR = np.array([m for _, m, _ in _SPECS])
+
+
 def to_motion(ch: Channels) -> MotionClip:
-    """Convert the channel curves into a `MotionClip` (float32)."""
+    """Convert the channel curves into a `MotionClip` (float32).
+
+    All angle-driven joints are built at once: three elementary rotations per joint
+    (T, K, 4 each), two batched products, then the right side mirrored."""
     T = ch.T
     c = ch.c
+    zero = np.zeros(T)
+    angles = np.empty((T, len(_SPECS), 3))
+    for k, (_, _, factors) in enumerate(_SPECS):
+        for i, (_, name, scale) in enumerate(factors):
+            angles[:, k, i] = c[name] * scale if name else zero
+    half = 0.5 * angles
+    cos, sin = np.cos(half), np.sin(half)
+    onehot = np.eye(4)[_SPEC_AXES]  # (K, 3, 4): which component carries the sine
+    q = [np.where(onehot[None, :, i, :] > 0, sin[:, :, i, None], 0.0) for i in range(3)]
+    for i in range(3):
+        q[i][..., 0] = cos[:, :, i]
+    local = Q.mul(Q.mul(q[0], q[1]), q[2])
+    local[:, _SPEC_MIRROR, 2:] *= -1.0
+
     rot = np.zeros((T, NUM_JOINTS, 4))
     rot[..., 0] = 1.0
-
-    root_q = _ypr(c["hips_yaw"], c["hips_pitch"], c["hips_roll"])
-    rot[:, _J["hips"]] = root_q
-    for ch_name, joint in (("spine", "spine"), ("chest", "chest"), ("upper", "upperChest"),
-                           ("neck", "neck"), ("head", "head")):
-        rot[:, _J[joint]] = _ypr(c[f"{ch_name}_yaw"], c[f"{ch_name}_pitch"], c[f"{ch_name}_roll"])
-
-    for s, side in (("l", "left"), ("r", "right")):
-        def put(joint: str, q: F64, _side: str = side, _s: str = s) -> None:
-            rot[:, _J[_side + joint]] = q if _s == "l" else _mirror(q)
-
-        put("Shoulder", Q.mul(Q.rz(c[f"{s}_shrug"]), Q.ry(-c[f"{s}_protract"])))
-        put("UpperArm", Q.mul(Q.mul(Q.rx(-c[f"{s}_arm_flex"]), Q.rz(c[f"{s}_arm_abd"])),
-                              Q.rx(c[f"{s}_arm_twist"])))
-        put("LowerArm", Q.mul(Q.ry(-c[f"{s}_elbow"]), Q.rx(c[f"{s}_pron"])))
-        put("Hand", Q.mul(Q.rz(-c[f"{s}_wrist_flex"]), Q.ry(-c[f"{s}_wrist_dev"])))
-        spread = c[f"{s}_spread"]
-        for k, finger in enumerate(FINGERS[1:]):
-            curl = c[f"{s}_curl_{finger}"]
-            fan = Q.ry((k - 1.5) * 0.12 * spread)  # fingers fan out around the middle
-            put(f"{finger}Proximal", Q.mul(fan, Q.rz(-curl)))
-            put(f"{finger}Intermediate", Q.rz(-curl * 1.1))
-            put(f"{finger}Distal", Q.rz(-curl * 0.8))
-        tc = c[f"{s}_thumb_curl"]
-        put("ThumbMetacarpal", Q.mul(Q.ry(tc * 0.6), Q.rz(-tc * 0.3)))
-        put("ThumbProximal", Q.ry(tc * 0.8))
-        put("ThumbDistal", Q.ry(tc * 0.7))
-
+    rot[:, _SPEC_IDX] = local
+    root_q = rot[:, _J["hips"]]
     root_pos = np.stack([c["root_x"], c["root_y"], c["root_z"]], -1)
     for s, side in (("l", "left"), ("r", "right")):
         ankle = np.stack([c[f"{s}_foot_x"], c[f"{s}_foot_y"], c[f"{s}_foot_z"]], -1)

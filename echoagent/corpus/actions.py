@@ -56,21 +56,24 @@ _LA = OFFSETS[_J["leftLowerArm"]]
 _HA = OFFSETS[_J["leftHand"]]
 
 
-def _arm_point(p: F64, end: F64, shrug: float = 0.0, protract: float = 0.0) -> F64:
-    """Left-arm point `end` (in the hand frame) in the upper-chest frame, params
-    p = (flex, abd, twist, bend, pron, wrist_flex)."""
-    flex, abd, twist, bend, pron, wflex = p
+def _arm_points(p: F64, end: F64, shrug: float = 0.0, protract: float = 0.0
+                ) -> tuple[F64, F64]:
+    """(hand point `end`, elbow) of the left arm in the upper-chest frame, for a batch of
+    params p (B, 6) = (flex, abd, twist, bend, pron, wrist_flex)."""
+    flex, abd, twist, bend, pron, wflex = p.T
     qc = Q.mul(Q.rz(shrug), Q.ry(-protract))
-    qu = Q.mul(Q.mul(Q.rx(-flex), Q.rz(abd)), Q.rx(twist))
-    ql = Q.mul(Q.ry(-bend), Q.rx(pron))
-    qh = Q.rz(-wflex)
-    g1 = Q.mul(qc, qu)
-    g2 = Q.mul(g1, ql)
-    g3 = Q.mul(g2, qh)
-    pos = _CLAV + Q.rotate(qc, _UA)
-    pos = pos + Q.rotate(g1, _LA)
-    pos = pos + Q.rotate(g2, _HA)
-    return pos + Q.rotate(g3, end)
+    g1 = Q.mul(qc, Q.mul(Q.mul(Q.rx(-flex), Q.rz(abd)), Q.rx(twist)))
+    g2 = Q.mul(g1, Q.mul(Q.ry(-bend), Q.rx(pron)))
+    g3 = Q.mul(g2, Q.rz(-wflex))
+    shoulder = _CLAV + Q.rotate(qc, _UA)
+    elbow = shoulder + Q.rotate(g1, np.broadcast_to(_LA, (len(p), 3)))
+    hand = elbow + Q.rotate(g2, np.broadcast_to(_HA, (len(p), 3)))
+    return hand + Q.rotate(g3, np.broadcast_to(end, (len(p), 3))), elbow
+
+
+def _arm_point(p: F64, end: F64, shrug: float = 0.0, protract: float = 0.0) -> F64:
+    """One parameter vector's hand point (see `_arm_points`)."""
+    return _arm_points(np.asarray(p, dtype=np.float64)[None], end, shrug, protract)[0][0]
 
 
 @lru_cache(maxsize=512)
@@ -83,25 +86,26 @@ def _solve_cached(target: tuple[float, float, float], init: tuple[float, ...],
     lo = np.radians([-60, -95, -90, 0, -90, -60])
     hi = np.radians([170, 95, 90, 150, 120, 70])
 
-    def cost(x: F64) -> float:
-        d = _arm_point(x, e, shrug, protract) - tgt
+    def costs(x: F64) -> F64:
+        hand, elbow = _arm_points(x, e, shrug, protract)
+        d = hand - tgt
         # People keep the elbow low: a mild pull down on it picks the natural swivel.
-        elbow_y = _arm_point(x[:3].tolist() + [0.0, 0.0, 0.0], np.array([-_HA[0], 0.0, 0.0]),
-                             shrug, protract)[1]
-        return float(d @ d) + 2e-4 * float(np.sum((x - p0) ** 2)) + 0.006 * float(elbow_y)
+        return np.sum(d * d, axis=1) + 2e-4 * np.sum((x - p0) ** 2, axis=1) + 0.006 * elbow[:, 1]
 
-    best = cost(p)
+    best = float(costs(p[None])[0])
+    # Coordinate search over the four arm joints (forearm roll and wrist stay at init),
+    # all eight candidate moves evaluated as one batch.
+    moves = np.zeros((8, 6))
+    for k in range(4):
+        moves[2 * k, k], moves[2 * k + 1, k] = 1.0, -1.0
     step = np.radians(16.0)
-    while step > np.radians(0.3):
-        improved = False
-        for k in range(4):  # the arm joints; forearm roll and wrist stay at their init
-            for sgn in (1.0, -1.0):
-                q = p.copy()
-                q[k] = np.clip(q[k] + sgn * step, lo[k], hi[k])
-                c = cost(q)
-                if c < best:
-                    best, p, improved = c, q, True
-        if not improved:
+    while step > np.radians(0.4):
+        cand = np.clip(p[None] + step * moves, lo, hi)
+        c = costs(cand)
+        i = int(np.argmin(c))
+        if c[i] < best:
+            best, p = float(c[i]), cand[i]
+        else:
             step *= 0.5
     return tuple(float(v) for v in p)
 

@@ -77,16 +77,15 @@ def frame_loudness(audio: F32) -> npt.NDArray[np.float64]:
 
 
 def room_tone(num_samples: int, rng: np.random.Generator) -> F32:
-    """Quiet room noise: pinkish noise, sometimes a faint mains hum."""
-    w = rng.standard_normal(num_samples + 64)
-    # Pinkish: a few leaky integrators of white noise at different rates.
-    x = np.zeros(num_samples)
-    for a, g in ((0.99, 0.05), (0.9, 0.15), (0.5, 0.4)):
-        k = np.power(a, np.arange(64))
-        x += g * np.convolve(w, k, mode="valid")[:num_samples]
+    """Quiet room noise: pink noise (1/f power, shaped in the frequency domain) at a random
+    low level, sometimes a faint mains hum."""
+    w = rng.standard_normal(num_samples, dtype=np.float32)
+    spec = np.fft.rfft(w)
+    f = np.fft.rfftfreq(num_samples, 1.0 / SAMPLE_RATE)
+    spec *= 1.0 / np.sqrt(np.maximum(f, 40.0))
+    x = np.fft.irfft(spec, num_samples)
     x /= np.std(x) + 1e-12
-    level = 10 ** (rng.uniform(-58, -42) / 20)
-    out = x * level
+    out = x * 10 ** (rng.uniform(-58, -42) / 20)
     if rng.random() < 0.3:
         t = np.arange(num_samples) / SAMPLE_RATE
         hz = float(rng.choice([50.0, 60.0]))

@@ -48,15 +48,7 @@ def _load_ik() -> Any | None:
 
 def _apply_ik(ik: Any, root_pos: np.ndarray, rotations: np.ndarray) -> np.ndarray:
     """Run the penetration fix on one step; returns corrected local rotations."""
-    if hasattr(ik, "apply"):
-        out = ik.apply(root_pos, rotations)
-    else:
-        out = ik(root_pos, rotations)
-    if isinstance(out, tuple):
-        out = out[-1]
-    if hasattr(out, "rotations"):
-        out = out.rotations
-    return np.asarray(out, dtype=np.float32)
+    return np.asarray(ik.apply(root_pos, rotations), dtype=np.float32)
 
 
 @dataclass

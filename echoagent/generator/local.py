@@ -54,13 +54,15 @@ def build_engine(
     *,
     device: str = "cpu",
     lm_name: str = GENERATOR_WEIGHTS,
+    lm_dir: Path | str | None = None,
 ) -> StreamingEngine:
-    """A `StreamingEngine` from a weights directory (default: the shipped weights)."""
+    """A `StreamingEngine` from a weights directory (default: the shipped weights); the LM
+    may come from another directory (``lm_dir``) and file (``lm_name``), e.g. a variant."""
     from echoagent.generator.engine import StreamingEngine
     from echoagent.generator.weights import load_audio_tokenizer, load_motion_tokenizer
 
     return StreamingEngine(
-        load_lm(weights, lm_name),
+        load_lm(lm_dir if lm_dir is not None else weights, lm_name),
         load_audio_tokenizer(weights),
         load_motion_tokenizer(weights),
         device=device,
@@ -137,7 +139,9 @@ class LocalGenerator:
 
     weights: a weights directory (default: the package's shipped weights);
     device:  a torch device string ("cpu", "cuda");
-    threads: torch intra-op threads (None leaves torch's default);
+    threads: torch intra-op threads for the process. The model is bound by the latency of
+             many small ops, for which one thread is fastest (and leaves the other cores to
+             other sessions); None leaves torch's setting alone;
     engine:  a ready `StreamingEngine` (tests, benchmarks); overrides ``weights``.
     The models load on first use, in a worker thread.
     """
@@ -147,7 +151,7 @@ class LocalGenerator:
         weights: Path | str | None = None,
         *,
         device: str = "cpu",
-        threads: int | None = None,
+        threads: int | None = 1,
         engine: StreamingEngine | None = None,
     ) -> None:
         self._weights = weights
@@ -176,11 +180,12 @@ class LocalGenerator:
     def engine(self) -> StreamingEngine:
         """The loaded engine (loads the weights on first call; blocking)."""
         with self._load_lock:
-            if self._engine is None:
-                if self._threads is not None:
-                    import torch
+            if self._threads is not None:
+                import torch
 
+                if torch.get_num_threads() != self._threads:
                     torch.set_num_threads(self._threads)
+            if self._engine is None:
                 self._engine = build_engine(self._weights, device=self._device)
             return self._engine
 

@@ -105,6 +105,13 @@ def clip_actions(meta: dict[str, Any], num_latents: int) -> list[tuple[str, int,
         if b > a:
             out.append((name, a, b))
 
+    if "action_start_frame" in meta and isinstance(meta.get("action"), str):
+        # The corpus's format (action episodes and exemplar clips): frames at 30 fps.
+        a = int(meta["action_start_frame"]) // FRAMES_PER_LATENT
+        end = meta.get("action_end_frame")
+        b = num_latents if end is None else -(-int(end) // FRAMES_PER_LATENT)
+        a, b = max(0, min(a, num_latents - 1)), max(1, min(b, num_latents))
+        return [(str(meta["action"]), a, b)] if b > a else []
     actions = meta.get("actions")
     if isinstance(actions, list):
         for item in actions:

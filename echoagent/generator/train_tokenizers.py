@@ -242,25 +242,25 @@ def evaluate_motion_tokenizer(model: MotionTokenizer, clips: Sequence[PairedClip
     codes = torch.cat(codes_all)  # (N, P, Q)
     for i, part in enumerate(model.config.parts):
         out[f"perplexity_{part}_l0"] = _perplexity(codes[:, i, 0], model.config.codebook_size)
-    fid = _fid(real_all, recon_all)
-    if fid is not None:
-        out["fid"] = fid
+    out.update(_fids(real_all, recon_all))
     return out
 
 
-def _fid(real: list[np.ndarray], fake: list[np.ndarray]) -> float | None:
-    """FID between real and reconstructed motion with echoagent.eval, when it exists."""
-    try:
-        from echoagent.eval import metrics  # type: ignore[attr-defined]
-    except ImportError:
-        return None
-    fn = getattr(metrics, "motion_fid", None)
-    if fn is None:
-        return None
-    try:
-        return float(fn(real, fake))
-    except Exception:  # noqa: BLE001 - an eval helper failing must not lose a trained model
-        return None
+def _world_positions(features: np.ndarray) -> np.ndarray:
+    from echoagent.motion.features import features_to_poses
+    from echoagent.motion.fk import forward_kinematics
+
+    root, rot = features_to_poses(features)
+    return np.asarray(forward_kinematics(root, rot))
+
+
+def _fids(real: list[np.ndarray], fake: list[np.ndarray]) -> dict[str, float]:
+    """Reconstruction FID_k / FID_g (echoagent.eval) of decoded vs. real held-out motion."""
+    from echoagent.eval.metrics import fid_g, fid_k
+
+    real_pos = [_world_positions(f) for f in real]
+    fake_pos = [_world_positions(f) for f in fake]
+    return {"fid_k": fid_k(fake_pos, real_pos), "fid_g": fid_g(fake_pos, real_pos)}
 
 
 def train_motion_tokenizer(opts: TrainOptions) -> TrainResult:

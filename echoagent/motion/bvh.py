@@ -35,7 +35,7 @@ import numpy as np
 import numpy.typing as npt
 
 from echoagent.motion.clip import MotionClip
-from echoagent.motion.fk import forward_kinematics_with_rotations, rest_positions
+from echoagent.motion.fk import global_rotations, rest_positions
 from echoagent.motion.resample import resample_clip, upsample_clip
 from echoagent.motion.rotations import (
     matrix_to_euler,
@@ -394,18 +394,33 @@ def retarget(data: BvhData, joint_map: dict[str, str] | None = None) -> tuple[np
                                                                               np.ndarray]:
     """``(root_pos (T, 3), rotations (T, 52, 4))`` on our skeleton from a parsed file."""
     mapping = map_joints(data.skeleton.joint_names, joint_map)
-    _, glob = forward_kinematics_with_rotations(data.root_pos, data.rotations, data.skeleton)
     n = data.num_frames
+    file_parents = data.skeleton.parents
+    # Where the file's hierarchy agrees with ours (the joint and its parent both map, and
+    # the file parent is the mapped parent) the local rotation carries over unchanged;
+    # only the rest goes through global rotations.
+    def same_parent(j: int, fi: int) -> bool:
+        p = SKELETON.parents[j]
+        return file_parents[fi] < 0 if p < 0 else mapping.get(p, -2) == file_parents[fi]
+
+    direct = {j: fi for j, fi in mapping.items() if same_parent(j, fi)}
+    glob = None
+    if len(direct) < len(mapping):
+        glob = global_rotations(data.rotations, data.skeleton)
     ours_glob = np.empty((n, SKELETON.num_joints, 4))
     local = np.empty_like(ours_glob)
+    ident = quat_identity(n, np.float64)
     for j, p in enumerate(SKELETON.parents):
-        parent_glob = ours_glob[:, p] if p >= 0 else quat_identity(n, np.float64)
-        if j in mapping:
-            ours_glob[:, j] = glob[:, mapping[j]]
-            local[:, j] = quat_mul(quat_conj(parent_glob), ours_glob[:, j])
+        parent_glob = ours_glob[:, p] if p >= 0 else ident
+        if j in direct:
+            local[:, j] = data.rotations[:, direct[j]]
+        elif j in mapping:
+            assert glob is not None
+            local[:, j] = quat_mul(quat_conj(parent_glob), glob[:, mapping[j]])
         else:
-            ours_glob[:, j] = parent_glob
-            local[:, j] = quat_identity(n, np.float64)
+            local[:, j] = ident
+        if glob is not None:
+            ours_glob[:, j] = quat_mul(parent_glob, local[:, j]) if p >= 0 else local[:, j]
     return data.root_pos, quat_canonical(local)
 
 

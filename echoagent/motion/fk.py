@@ -108,6 +108,18 @@ def forward_kinematics_with_rotations(
     return _fk_quat(root_pos, rotations, skeleton)
 
 
+def global_rotations(rotations: npt.ArrayLike, skeleton: Skeleton = SKELETON) -> Array:
+    """Global quaternions ``(..., J, 4)`` from local ones (the rotation half of FK)."""
+    q = np.asarray(rotations)
+    if q.dtype not in (np.float32, np.float64):
+        q = q.astype(np.float64)
+    glob = np.empty_like(q)
+    glob[..., 0, :] = q[..., 0, :]
+    for js, ps in _levels(tuple(skeleton.parents)):
+        glob[..., js, :] = quat_mul(glob[..., ps, :], q[..., js, :])
+    return glob
+
+
 def global_to_local(global_rot: npt.ArrayLike, skeleton: Skeleton = SKELETON) -> Array:
     """Local quaternions from global ones (inverse of the rotation half of FK)."""
     g = np.asarray(global_rot)
@@ -129,6 +141,7 @@ __all__ = [
     "fk_matrices",
     "forward_kinematics",
     "forward_kinematics_with_rotations",
+    "global_rotations",
     "global_to_local",
     "rest_positions",
 ]

@@ -50,7 +50,8 @@ from echoagent.motion.skeleton import SKELETON, Skeleton
 
 def _smoothstep(x: np.ndarray) -> np.ndarray:
     x = np.clip(x, 0.0, 1.0)
-    return x * x * (3.0 - 2.0 * x)
+    out: np.ndarray = x * x * (3.0 - 2.0 * x)
+    return out
 
 
 class PenetrationFix:
@@ -146,7 +147,9 @@ class PenetrationFix:
         x = np.where(on_axis, self.side * 1e-9 * self.radius, x)
         rho = np.where(on_axis, 1e-9, rho)
         grow = aim / rho - 1.0
-        return hand + (grow * x)[..., None] * lat[:, None] + (grow * z)[..., None] * f[:, None]
+        out: np.ndarray = (hand + (grow * x)[..., None] * lat[:, None]
+                           + (grow * z)[..., None] * f[:, None])
+        return out
 
     def normalised_radius(self, root_pos: npt.ArrayLike, rotations: npt.ArrayLike
                           ) -> tuple[np.ndarray, np.ndarray]:

@@ -61,7 +61,8 @@ def _cross(a: Array, b: Array) -> Array:
 
 def _norm(a: Array) -> Array:
     """Euclidean norm over the last axis, keepdims."""
-    return np.sqrt(np.sum(a * a, axis=-1, keepdims=True))
+    out: Array = np.sqrt(np.sum(a * a, axis=-1, keepdims=True))
+    return out
 
 
 # --------------------------------------------------------------------------- quaternions
@@ -102,7 +103,8 @@ def quat_conj(q: ArrayLike) -> Array:
 def quat_inv(q: ArrayLike) -> Array:
     """Inverse of a (not necessarily unit) quaternion."""
     q = _f(q)
-    return quat_conj(q) / np.sum(q * q, axis=-1, keepdims=True)
+    out: Array = quat_conj(q) / np.sum(q * q, axis=-1, keepdims=True)
+    return out
 
 
 def quat_mul(a: ArrayLike, b: ArrayLike) -> Array:
@@ -133,14 +135,16 @@ def quat_rotate(q: ArrayLike, v: ArrayLike) -> Array:
 
 def quat_dot(a: ArrayLike, b: ArrayLike) -> Array:
     a, b = _common(a, b)
-    return np.sum(a * b, axis=-1)
+    out: Array = np.sum(a * b, axis=-1)
+    return out
 
 
 def quat_angle(a: ArrayLike, b: ArrayLike | None = None) -> Array:
     """Rotation angle of ``a`` (or of the rotation between ``a`` and ``b``), in [0, pi]."""
     a = quat_normalize(a)
     d = np.abs(a[..., 0]) if b is None else np.abs(quat_dot(a, quat_normalize(b)))
-    return 2.0 * np.arccos(np.clip(d, 0.0, 1.0))
+    out: Array = 2.0 * np.arccos(np.clip(d, 0.0, 1.0))
+    return out
 
 
 def quat_make_continuous(q: ArrayLike, axis: int = 0) -> Array:
@@ -242,16 +246,16 @@ def matrix_to_quat(m: ArrayLike) -> Array:
     best = np.argmax(pivots, axis=-1)
     q = np.empty((flat.shape[0], 4), dtype=m.dtype)
     # Each case fills 4 q_k * (w, x, y, z) for its pivot component k, on its rows only.
-    cases = (
-        lambda i: (pivots[i, 0], m21[i] - m12[i], m02[i] - m20[i], m10[i] - m01[i]),
-        lambda i: (m21[i] - m12[i], pivots[i, 1], m01[i] + m10[i], m02[i] + m20[i]),
-        lambda i: (m02[i] - m20[i], m01[i] + m10[i], pivots[i, 2], m12[i] + m21[i]),
-        lambda i: (m10[i] - m01[i], m02[i] + m20[i], m12[i] + m21[i], pivots[i, 3]),
+    rows = (
+        (pivots[:, 0], m21 - m12, m02 - m20, m10 - m01),
+        (m21 - m12, pivots[:, 1], m01 + m10, m02 + m20),
+        (m02 - m20, m01 + m10, pivots[:, 2], m12 + m21),
+        (m10 - m01, m02 + m20, m12 + m21, pivots[:, 3]),
     )
-    for k, case in enumerate(cases):
+    for k, comps in enumerate(rows):
         idx = np.nonzero(best == k)[0]
         if idx.size:
-            q[idx] = np.stack(case(idx), axis=-1)
+            q[idx] = np.stack([c[idx] for c in comps], axis=-1)
     q /= _norm(q)
     q *= np.where(q[:, :1] < 0, -1.0, 1.0).astype(q.dtype)
     return q.reshape(*lead, 4)

@@ -77,8 +77,13 @@ def _audio(events: list[Event]) -> np.ndarray:
 
 async def test_session_update_and_greeting() -> None:
     speech = synth_speech(1.0, seed=4)
+
+    def generate() -> Any:  # speech may come from a generator, in odd-sized pieces
+        for i in range(0, speech.size, 1777):
+            yield speech[i : i + 1777]
+
     async with (
-        FakeOpenAIRealtimeServer(Script(greeting=Turn(speech, "Hello!"))) as fake,
+        FakeOpenAIRealtimeServer(Script(greeting=Turn(generate, "Hello!"))) as fake,
         _agent(fake, instructions="Be an avatar.") as agent,
     ):
         events = await _run(agent, turns=1)
@@ -90,6 +95,8 @@ async def test_session_update_and_greeting() -> None:
     assert got.size == speech.size
     np.testing.assert_allclose(got, speech, atol=1 / 32768)
     assert [e.text for e in events if e.type == "agent_transcript" and e.final] == ["Hello!"]
+    # provider-sized chunks: 50 ms deltas (1200 samples), the last one shorter
+    assert {s.pcm.size for s in fake.sent_audio[:-1]} == {1200}
 
 
 async def test_tool_call_round_trip_once_with_one_response_create() -> None:

@@ -70,7 +70,7 @@ def test_every_genre_renders_on_its_beat_grid(genre: str) -> None:
     assert len(m.audio) == 12 * 24000 and np.max(np.abs(m.audio)) <= 1.0
     assert np.allclose(np.diff(m.beat_times), 60.0 / bpm)
     assert set(np.round(m.downbeat_times, 6)) <= set(np.round(m.beat_times, 6))
-    assert 70 <= lo and hi <= 150
+    assert lo >= 70 and hi <= 150
     onsets = detect_onsets(m.audio)
     d = np.min(np.abs(m.beat_times[:, None] - onsets[None, :]), axis=1)
     assert np.mean(d < 0.06) > 0.6, genre

@@ -205,3 +205,16 @@ def test_cli_trains_on_user_data(tmp_path: Path) -> None:
     assert (out / "ckpt" / "motion-tokenizer" / "latest.pt").exists()
     bad = CliRunner().invoke(app, ["train", "motion-tokenizer", "--out", str(out)])
     assert bad.exit_code == 2 and "--corpus" in bad.output
+
+
+def test_trains_from_a_built_corpus(tmp_path: Path) -> None:
+    from echoagent.corpus import build_corpus
+    from echoagent.generator.data import load_corpus_clips
+
+    build_corpus(tmp_path / "corpus", hours=40 / 3600, seed=1)
+    clips = load_corpus_clips(tmp_path / "corpus")
+    assert clips and all(c.audio.shape[0] == 800 * c.num_frames for c in clips)
+    assert len({c.name for c in clips}) == len(clips)
+    result = run_stage("motion-tokenizer", _opts(tmp_path, corpus=tmp_path / "corpus", steps=2,
+                                                 extra={"window_frames": 32}))
+    assert result.steps == 2 and (tmp_path / "out" / "motion_tokenizer.pt").exists()

@@ -36,8 +36,8 @@ def synthetic_clips() -> list[PairedClip]:
     for i in range(6):
         t = 64 + 8 * i
         kind = "action" if i % 2 else "speech"
-        meta = {"actions": [{"name": "wave" if i % 4 == 1 else "sad", "t0": 1.0, "t1": 1.8}]
-                } if kind == "action" else {}
+        meta = {"action": "wave" if i % 4 == 1 else "sad", "action_start_frame": 30,
+                "action_end_frame": 54} if kind == "action" else {}
         clips.append(PairedClip(f"c{i}", kind, rng.standard_normal(t * 800).astype(np.float32)
                                 * 0.1, rng.standard_normal((t, 316)).astype(np.float32), meta))
     return clips
@@ -49,6 +49,8 @@ def test_clip_actions_formats() -> None:
     assert clip_actions({"action": "wave"}, 20) == [("wave", 0, 20)]
     assert clip_actions({"actions": [["thinking", 0.0, 0.5]]}, 20) == [("thinking", 0, 4)]
     assert clip_actions({}, 20) == []
+    corpus_meta = {"action": "sad", "action_start_frame": 30, "action_end_frame": 90}
+    assert clip_actions(corpus_meta, 40) == [("sad", 7, 23)]
 
 
 def test_episode_sampler_shows_the_exemplar_from_the_action_onset() -> None:
