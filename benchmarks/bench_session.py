@@ -167,8 +167,10 @@ async def bench_session(gen: MotionGenerator, trials: int) -> dict[str, Any]:
         tg.cancel_scope.cancel()
     return {
         "first_audio_to_first_packet_ms": statistics.median(first_ms),
-        "tool_call_to_action_packet_ms": statistics.median(tool_ms),
-        "tool_call_action_starts_steps_after_next": max(tool_steps),
+        "tool_call_to_action_packet_ms_first": tool_ms[0],  # exemplar not yet tokenized
+        "tool_call_to_action_packet_ms_cached": statistics.median(tool_ms[1:] or tool_ms),
+        "tool_call_steps_after_next_first": tool_steps[0],
+        "tool_call_steps_after_next_cached": max(tool_steps[1:] or tool_steps),
         "interruption_to_flush_ms_p50": statistics.median(flush_ms),
         "interruption_to_flush_ms_max": max(flush_ms),
         "interruption_to_idle_ms_p50": statistics.median(idle_ms),
@@ -279,8 +281,12 @@ def report(r: dict[str, Any]) -> str:
         "| measure | value | goal |",
         "|---|---|---|",
         f"| first agent audio -> first packet carrying it | {s['first_audio_to_first_packet_ms']:.0f} ms | |",
-        f"| tool call -> packet where the action starts | {s['tool_call_to_action_packet_ms']:.0f} ms; "
-        f"starts {s['tool_call_action_starts_steps_after_next']} steps after the next step | the next step |",
+        f"| tool call -> packet where the action starts, first call (tokenizes the exemplar) | "
+        f"{s['tool_call_to_action_packet_ms_first']:.0f} ms; "
+        f"{s['tool_call_steps_after_next_first']} steps after the next step | the next step |",
+        f"| tool call -> packet where the action starts, cached exemplar | "
+        f"{s['tool_call_to_action_packet_ms_cached']:.0f} ms; "
+        f"{s['tool_call_steps_after_next_cached']} steps after the next step | the next step |",
         f"| interruption -> flush (p50 / max) | {s['interruption_to_flush_ms_p50']:.2f} / "
         f"{s['interruption_to_flush_ms_max']:.2f} ms | < 20 ms |",
         f"| interruption -> idle motion (playout clock) | {s['interruption_to_idle_ms_p50']:.0f} ms | < 500 ms |",

@@ -222,10 +222,13 @@ def corpus_export_clip(
             write_wav(out_wav, clip.audio, SAMPLE_RATE)
             typer.echo(f"wrote {out_wav}")
         if out_png:
-            from echoagent.corpus.preview import render_preview
+            from echoagent.corpus.preview import preview_frames, render_preview
 
-            marks = clip.meta.get("beat_times") or clip.meta.get("syllable_times") or []
+            marks = clip.meta.get("beat_times") or [
+                t for t, s in zip(clip.meta.get("syllable_times", []),
+                                  clip.meta.get("stressed", []), strict=True) if s]
             render_preview(clip.motion, out_png, audio=clip.audio, marks=marks,
+                           frames=preview_frames(clip.meta, clip.motion.num_frames),
                            title=f"clip {index}: {clip.kind} {clip.meta.get('action', '')}"
                                  f"{clip.meta.get('genre', '')}")
             typer.echo(f"wrote {out_png}")

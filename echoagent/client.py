@@ -438,6 +438,17 @@ class MotionClient:
             self._exemplars[name] = exemplar
             return exemplar
 
+    async def prefetch_exemplars(self, names: list[str] | None = None) -> int:
+        """Tokenize the exemplars of ``names`` (default: every action) ahead of time, one
+        after another, so a first `send_action` needs no tokenizing. Returns how many are
+        cached; a clip that fails to load is logged and skipped."""
+        for name in names if names is not None else list(self._library().names()):
+            try:
+                await self.exemplar_for(name)
+            except ToolError as err:
+                log.warning("cannot prefetch the exemplar of %s: %s", name, err)
+        return len(self._exemplars)
+
     async def send_action(self, name: str) -> dict[str, Any]:
         """Start action ``name`` at the next step; returns its kind, seq and pts."""
         action = self._library().get(name)

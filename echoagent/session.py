@@ -74,6 +74,8 @@ class AvatarSession:
     reconnect: called to get a fresh adapter after a disconnect (None: stay idle).
     end_with_agent: when the agent's event stream ends, play what is queued plus
                ``tail_seconds`` of silence, then end the packet stream.
+    prefetch_exemplars: tokenize every action's exemplar in the background at start, so
+               the first `send_action` of each starts at the very next step.
     """
 
     def __init__(
@@ -95,6 +97,7 @@ class AvatarSession:
         end_with_agent: bool = True,
         tail_seconds: float = 1.0,
         exemplar_loader: Callable[[str], Any] | None = None,
+        prefetch_exemplars: bool = False,
     ) -> None:
         if tools is None:
             from echoagent.tools import default_registry
@@ -119,6 +122,7 @@ class AvatarSession:
         self.reconnect_backoff = reconnect_backoff
         self.end_with_agent = end_with_agent
         self.tail_seconds = tail_seconds
+        self.prefetch_exemplars = prefetch_exemplars
         self.barge_ins: list[BargeIn] = []
         self.tool_failures = 0
         self.disconnects = 0
@@ -148,6 +152,8 @@ class AvatarSession:
         self._tg = anyio.create_task_group()
         await self._tg.__aenter__()
         self._tg.start_soon(self._pump_agent)
+        if self.prefetch_exemplars:
+            self._tg.start_soon(self.client.prefetch_exemplars)
 
     async def close(self) -> None:
         """Stop the agent pump and the client, close the adapter and the sinks."""

@@ -262,3 +262,16 @@ async def test_end_to_end_through_the_fake_elevenlabs_server() -> None:
     audio = np.concatenate([p.audio for p in packets])
     assert np.abs(audio).max() > 0.05  # the agent's speech reached the packets
     assert [p.seq for p in packets] == list(range(len(packets)))
+
+
+async def test_prefetched_exemplars_are_tokenized_once_at_start() -> None:
+    gen = FakeGenerator()
+    agent = FakeVoiceAgent([
+        AgentAudio(tone(0.5)),
+        ToolCall("c1", "send_action", {"action": "sad"}),
+        AwaitToolResult("c1"),
+    ])
+    async with session(agent, generator=gen, prefetch_exemplars=True) as s:
+        packets = [p async for p in s]
+    assert sorted(gen.exemplars_encoded) == sorted(s.tools.actions.names())
+    assert events(packets, "action_started")[0][1]["action"] == "sad"

@@ -7,8 +7,9 @@ filter passes up to 90 % of the lower Nyquist rate (ripple < 1e-3 dB) and stops 
 of it (about 80 dB down), which keeps tones above the new Nyquist out when downsampling.
 
 `StreamingResampler` computes exactly the same samples as `resample` for the concatenated
-input; it has to wait for ``half_width`` input samples of look-ahead before it can emit an
-output sample, so that is its latency (`StreamingResampler.delay_input_samples`).
+input (chunk sizes do not matter); it has to wait for half a kernel of input look-ahead
+before it can emit an output sample, so that is its latency
+(`StreamingResampler.delay_input_samples`: 51 input samples from 16 kHz, 93 from 44.1 kHz).
 """
 
 from __future__ import annotations

@@ -38,6 +38,17 @@ from echoagent.generator.lm import KVCache, MotionLM, Sampler
 STAGES = ("audio_encoder", "model", "decoder", "ik", "face")
 
 
+class _MixedSampler:
+    """Rows of one batch with different temperature / top-k settings."""
+
+    def __init__(self, states: list[SessionState]) -> None:
+        self.samplers = [Sampler([s.generator], s.config.temperature, s.config.top_k)
+                         for s in states]
+
+    def __call__(self, logits: torch.Tensor) -> torch.Tensor:
+        return torch.cat([f(logits[i : i + 1]) for i, f in enumerate(self.samplers)])
+
+
 def _load_ik() -> Any | None:
     try:
         from echoagent.motion.ik import PenetrationFix
@@ -247,6 +258,134 @@ class StreamingEngine:
             face=face,
             timings=timings,
         )
+
+    @torch.no_grad()
+    def step_batch(
+        self,
+        states: list[SessionState],
+        audios: list[npt.NDArray[np.float32]],
+        controls: list[Control | None] | None = None,
+    ) -> list[MotionChunk]:
+        """Step several sessions at once: one LM pass and one decoder pass for all.
+
+        Same state transitions as calling `step` per session; per-stage timings are the
+        batch's, shared by its sessions (they ran together). Float results can differ from
+        unbatched stepping in the last bits (batched matmuls sum in another order).
+        """
+        n = len(states)
+        if len(set(map(id, states))) != n:
+            raise ValueError("a session can appear only once in a batch")
+        ctls = controls or [None] * n
+        t0 = time.perf_counter()
+        codes_list = []
+        for s, a, c in zip(states, audios, ctls, strict=True):
+            ctl = c or Control()
+            s.history.append(self._snapshot(s))
+            while len(s.history) > s.config.max_rollback_steps:
+                s.history.popleft()
+            if ctl.reset:
+                self._reset_context(s)
+            self._set_exemplar(s, ctl.exemplar)
+            x = torch.from_numpy(np.ascontiguousarray(a, dtype=np.float32)).to(self.device)
+            ac, s.audio_state = self.audio_tokenizer.encode_step(s.audio_state, x)
+            codes_list.append(ac.cpu().numpy().astype(np.int64))
+        t1 = time.perf_counter()
+
+        motion: list[np.ndarray | None] = [None] * n
+        groups: dict[tuple[Any, ...], list[int]] = {}
+        for i, s in enumerate(states):  # caches stack only when their shapes agree
+            key = (s.pending is None, s.cache.ring, s.cache.window)
+            groups.setdefault(key, []).append(i)
+        for idx in groups.values():
+            out = self._generate_group([states[i] for i in idx], [codes_list[i] for i in idx])
+            for j, i in enumerate(idx):
+                motion[i] = out[j]
+        t2 = time.perf_counter()
+
+        feats = self._decode_group(states, [m for m in motion if m is not None])
+        poses = [s.integrator.push(f) for s, f in zip(states, feats, strict=True)]
+        t3 = time.perf_counter()
+        rots = [
+            _apply_ik(s.ik, rp, rot) if s.ik is not None else rot
+            for s, (rp, rot) in zip(states, poses, strict=True)
+        ]
+        t4 = time.perf_counter()
+        faces = [
+            np.asarray(s.face.step(a), dtype=np.float32) if s.face is not None
+            else np.zeros((FRAMES_PER_STEP, 52), dtype=np.float32)
+            for s, a in zip(states, audios, strict=True)
+        ]
+        t5 = time.perf_counter()
+        timings = {"audio_encoder": (t1 - t0) * 1e3, "model": (t2 - t1) * 1e3,
+                   "decoder": (t3 - t2) * 1e3, "ik": (t4 - t3) * 1e3, "face": (t5 - t4) * 1e3,
+                   "total": (t5 - t0) * 1e3, "batch": float(n)}
+        chunks = []
+        for s, (rp, _), rot, face in zip(states, poses, rots, faces, strict=True):
+            s.steps_done += 1
+            chunks.append(MotionChunk(
+                root_pos=np.ascontiguousarray(rp, dtype=np.float32),
+                rotations=np.ascontiguousarray(rot, dtype=np.float32),
+                face=face, timings=dict(timings)))
+        return chunks
+
+    def _generate_group(self, states: list[SessionState], audio_codes: list[np.ndarray]
+                        ) -> list[np.ndarray]:
+        """LM for sessions with stackable caches: gather rows, decode, scatter back."""
+        if len(states) == 1:
+            return [self.generate_codes(states[0], audio_codes[0])]
+        lay = self.lm.cfg.layout
+        caches = [s.cache for s in states]
+        batch = KVCache(
+            k=torch.cat([c.k for c in caches], dim=1), v=torch.cat([c.v for c in caches], dim=1),
+            kpos=torch.cat([c.kpos for c in caches]), length=torch.cat([c.length for c in caches]),
+            pk=torch.cat([c.pk for c in caches], dim=1), pv=torch.cat([c.pv for c in caches], dim=1),
+            pmask=torch.cat([c.pmask for c in caches]), window=caches[0].window,
+        )
+        pending = None if states[0].pending is None else torch.cat([s.pending for s in states])
+        temps = {(s.config.temperature, s.config.top_k) for s in states}
+        out = np.zeros((len(states), lay.latents_per_step, lay.motion_layers, lay.motion_parts),
+                       dtype=np.int64)
+        for li in range(lay.latents_per_step):
+            blocks = [self.pattern.audio_block(ac[li * lay.audio_frames:(li + 1) *
+                                                  lay.audio_frames]) for ac in audio_codes]
+            ids = torch.from_numpy(np.stack(blocks)).to(self.device)
+            if len(temps) == 1:
+                t, k = next(iter(temps))
+                sampler = Sampler([s.generator for s in states], t, k)
+            else:
+                sampler = _MixedSampler(states)
+            codes, pending = self.lm.decode_latent(batch, pending, ids, sampler)
+            out[:, li] = codes.cpu().numpy()
+        assert pending is not None
+        for i, s in enumerate(states):  # scatter the rows back (in place)
+            s.cache.k.copy_(batch.k[:, i : i + 1])
+            s.cache.v.copy_(batch.v[:, i : i + 1])
+            s.cache.kpos.copy_(batch.kpos[i : i + 1])
+            s.cache.length.copy_(batch.length[i : i + 1])
+            s.pending = pending[i : i + 1].clone()
+        return list(out)
+
+    def _decode_group(self, states: list[SessionState], motion: list[np.ndarray]
+                      ) -> list[np.ndarray]:
+        """Streaming motion decoder for several sessions (stacked when histories align)."""
+        mt = self.motion_tokenizer
+        bufs = [torch.cat([s.decode_state.codes,
+                           torch.from_numpy(m.transpose(0, 2, 1).copy())])
+                for s, m in zip(states, motion, strict=True)]
+        out: list[np.ndarray | None] = [None] * len(states)
+        by_len: dict[int, list[int]] = {}
+        for i, b in enumerate(bufs):
+            by_len.setdefault(int(b.shape[0]), []).append(i)
+        keep = mt.config.decoder_history_latents
+        n_frames = self.lm.cfg.layout.latents_per_step * mt.config.downsample
+        for idx in by_len.values():
+            feats = mt.decode(torch.stack([bufs[i] for i in idx]).to(self.device))
+            for j, i in enumerate(idx):
+                out[i] = feats[j, -n_frames:].cpu().numpy()
+                st = states[i].decode_state
+                tail = bufs[i][max(0, bufs[i].shape[0] - keep):].clone()
+                states[i].decode_state = type(st)(tail, st.frames_out + n_frames)
+        return [o for o in out if o is not None]
 
     def generate_codes(self, s: SessionState, audio_codes: np.ndarray) -> np.ndarray:
         """LM only: audio codes (20, 2) of one step -> motion codes (2, Q, P)."""

@@ -163,10 +163,11 @@ class LocalGenerator:
     @classmethod
     def random_init(
         cls, preset: str = "tiny", *, pattern: str = "parallel", seed: int = 0,
-        device: str = "cpu", **overrides: Any,
+        device: str = "cpu", threads: int | None = 1, **overrides: Any,
     ) -> LocalGenerator:
-        return cls(engine=random_engine(preset, pattern=pattern, seed=seed, device=device,
-                                        **overrides))
+        """Random-init models of the shipped shapes (tests, GPU benchmarks of ``paper``)."""
+        engine = random_engine(preset, pattern=pattern, seed=seed, device=device, **overrides)
+        return cls(engine=engine, threads=threads)
 
     @property
     def info(self) -> GeneratorInfo:

@@ -119,8 +119,10 @@ class PenetrationFix:
         x = np.sum(d * lat[:, None], axis=-1)
         z = np.sum(d * f[:, None], axis=-1) + self.back
         r = np.sqrt(x * x + z * z)
-        safe = np.maximum(r, 1e-12)
-        ex, ez = x / safe, z / safe
+        at_centre = r < 1e-12
+        safe = np.where(at_centre, 1.0, r)
+        ex = np.where(at_centre, self.side, x / safe)  # at the centre: toward its own side
+        ez = np.where(at_centre, 0.0, z / safe)
         # Distance from the centre (0, -back) to the ellipse along (ex, ez): a quadratic.
         qa = (ex / self.radius) ** 2 + (ez / self.depth) ** 2
         qb = self.back * ez / self.depth**2

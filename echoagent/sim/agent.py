@@ -19,6 +19,7 @@ really interrupts it: the server stops, sends ``interruption`` and answers the n
 from __future__ import annotations
 
 import logging
+from collections import Counter
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
@@ -59,6 +60,11 @@ def _make_server_class() -> type:
             self.samples_sent = 0  # 24 kHz samples of audio sent (stale ones included)
             self.state = "starting"  # idle | thinking | speaking | waiting_room
             self.pending_inputs = 0
+            self.sent_types: Counter[str] = Counter()  # message types sent, for the settle check
+
+        async def send_json(self, conn: Any, msg: dict[str, Any]) -> None:
+            self.sent_types[str(msg.get("type"))] += 1
+            await super().send_json(conn, msg)
 
         async def pace(self, ms: float) -> None:
             backlog = self.owner.backlog
@@ -174,12 +180,27 @@ class SimulatedVoiceAgent:
             and self.backlog() >= self.lead_seconds
         )
 
+    def _feed_results(self) -> None:
+        """Give an LLM brain the results of its earlier calls (an interrupted reply's
+        unsent calls get a result too: chat APIs want one per call)."""
+        add = getattr(self.brain, "add_tool_result", None)
+        if add is None:
+            return
+        for reply in self.replies:
+            for call in reply.tool_calls:
+                if call.get("fed"):
+                    continue
+                call["fed"] = True
+                got = self.server.tool_results.get(call["call_id"])
+                add(call["call_id"], got["result"] if got else "not done: the user interrupted")
+
     async def _respond(self, user_text: str) -> Any:
         from adapters.testing import ScriptedToolCall, Turn
 
         from echoagent.audio.speech import speak
 
         index = len(self.replies)
+        self._feed_results()
         try:
             turn: AgentTurn = await self.brain.respond(user_text)
         except Exception as err:  # an LLM that is down: say so instead of hanging
@@ -201,7 +222,8 @@ class SimulatedVoiceAgent:
             ))
         self.replies.append(SpokenReply(
             index, user_text, turn.text, speech.duration,
-            [{"name": c.name, "arguments": c.arguments, "at_s": c.at_ms / 1000.0} for c in calls],
+            [{"name": c.name, "arguments": c.arguments, "at_s": c.at_ms / 1000.0,
+              "call_id": c.call_id} for c in calls],
         ))
         return Turn(speech=speech.audio, text=turn.text, tool_calls=calls)
 

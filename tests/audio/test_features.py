@@ -108,3 +108,8 @@ def test_cross_check_against_librosa() -> None:
     lr_on = librosa.onset.onset_detect(y=x, sr=SR, hop_length=240, units="time")
     ours = detect_onsets(x, SR)
     assert np.median([np.min(np.abs(ours - t)) for t in lr_on]) <= 0.03
+    # same spectral-flux design: the envelopes agree frame by frame
+    lr_env = librosa.onset.onset_strength(y=x, sr=SR, hop_length=240, n_fft=1024, n_mels=64)
+    env = onset_strength(x, SR, 240)
+    n = min(env.size, lr_env.size)
+    assert np.corrcoef(env[:n], lr_env[:n])[0, 1] > 0.99

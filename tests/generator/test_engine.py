@@ -143,3 +143,21 @@ def test_context_seconds(engine) -> None:
     ppl = engine.lm.pattern.positions_per_latent
     assert engine.new_session(GeneratorConfig(context_seconds=0.3)).cache.window == 2 * ppl
     assert engine.new_session(GeneratorConfig()).cache.window == 4 * ppl  # the trained max
+
+
+def test_step_batch_matches_single_stepping(engine) -> None:
+    """Greedy batched stepping follows the same trajectories as stepping one by one
+    (and rollback still works per session afterwards)."""
+    cfgs = [GeneratorConfig(seed=i, temperature=0.0, ik=False) for i in range(3)]
+    audios = [speechy(4, seed=20 + i).reshape(4, SAMPLES_PER_STEP) for i in range(3)]
+    single = [run(engine, a.reshape(-1), c)[1] for a, c in zip(audios, cfgs, strict=True)]
+    states = [engine.new_session(c) for c in cfgs]
+    batched = [engine.step_batch(states, [a[t] for a in audios]) for t in range(4)]
+    for i in range(3):
+        for t in range(4):
+            np.testing.assert_allclose(batched[t][i].rotations, single[i][t].rotations,
+                                       atol=1e-4)
+            np.testing.assert_allclose(batched[t][i].face, single[i][t].face)
+    engine.rollback(states[1], 1)
+    redo = engine.step(states[1], audios[1][3])
+    np.testing.assert_allclose(redo.rotations, single[1][3].rotations, atol=1e-4)

@@ -49,7 +49,8 @@ def test_fk_of_reread_file_equals_original(tmp_path: Path, clip: MotionClip) -> 
     np.testing.assert_allclose(back.root_pos, clip.root_pos, atol=1e-6)
 
 
-def test_independent_parser_agrees(tmp_path: Path, clip: MotionClip) -> None:
+def test_independent_parser_agrees(tmp_path: Path) -> None:
+    clip = random_walk_clip(12, seed=5, amplitude=2.5)  # the `bvh` package is slow
     path = tmp_path / "a.bvh"
     write_bvh(path, clip)
     mocap = pybvh.Bvh(path.read_text())

@@ -118,3 +118,26 @@ def test_streaming_chunks_equal_whole_clip() -> None:
     # Per frame, the output depends on that frame only.
     single = fix.apply(root[10:11], q[10:11])
     np.testing.assert_array_equal(single[0], whole[10])
+
+
+def test_degenerate_hand_at_push_centre_is_finite() -> None:
+    # Aim the straight left arm so the hand lands exactly on the spine axis (the push
+    # centre when back=0), just below the hips where the region fades in.
+    fix = PenetrationFix(back=0.0)
+    q = R.quat_identity((1, NUM_JOINTS), np.float64)
+    root = np.array([[0.0, HIPS_HEIGHT, 0.0]])
+    p = forward_kinematics(root, q)[0]
+    shoulder = p[ARMS[0]]
+    reach = np.linalg.norm(p[HANDS[0]] - shoulder)
+    drop = np.sqrt(reach**2 - shoulder[0] ** 2)
+    target = np.array([0.0, shoulder[1] - drop, 0.0])
+    q[0, ARMS[0]] = R.quat_between(p[HANDS[0]] - shoulder, target - shoulder)
+    hand = forward_kinematics(root, q)[0, HANDS[0]]
+    assert abs(hand[0]) < 1e-12 and abs(hand[2]) < 1e-12
+    rho, w = fix.normalised_radius(root, q)
+    assert rho[0, 0] < 1e-9 and w[0, 0] > 0
+    out = fix.apply(root, q)
+    assert np.all(np.isfinite(out))
+    rho2, _ = fix.normalised_radius(root, out)
+    assert rho2[0, 0] > rho[0, 0]  # pushed off the axis, toward the hand's own side
+    assert forward_kinematics(root, out)[0, HANDS[0]][0] > 0

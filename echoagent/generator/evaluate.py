@@ -1,0 +1,403 @@
+"""Quality evaluation of the generator (the paper's Table 2, plus echoagent's own targets).
+
+    python -m echoagent.generator.evaluate --out docs/results.md --json runs/eval/generator.json
+
+Held-out episodes are fresh corpus clips (seeds far from the corpus's own, so none was
+trained on): speech (for BA_G), music (for BA_D) and idle. Every row is scored against the
+ground-truth motion of the same clips with `echoagent.eval`:
+
+* FID_k / FID_g (kinetic / geometric features, Bailando style), L1 diversity, BA_G, BA_D;
+* silence calm: mean joint speed over the silent frames of speech clips (and over a pure
+  silence stream) divided by the speed over the speaking frames (target < 0.3);
+* dance beat alignment against the real beats and against beats shifted by half a beat
+  period (alignment must clearly beat the shifted control);
+* `send_action` adherence: every built-in action (and the held-out ``wave``) injected as
+  an exemplar into a speech stream, 20 seeds each, scored with the action detectors of
+  `echoagent.eval.actions`, next to the detection rate of the same streams without it.
+
+Rows: ground truth, the tokenizer's reconstruction (the LM's ceiling), the shipped model,
+its variants when their weights exist (no corruption, flattened pattern), and two
+trivial baselines: the static mean pose, and a real clip of the same kind paired with the
+wrong audio (realistic motion that ignores the audio).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+import time
+from collections.abc import Callable
+from concurrent.futures import ThreadPoolExecutor
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from echoagent.constants import SAMPLES_PER_STEP
+from echoagent.generator.base import Control, GeneratorConfig
+from echoagent.motion.clip import MotionClip
+
+SEED_BASE = 7_000_000  # held-out clip seeds (the corpus uses small seeds)
+START = "<!-- generator-quality:start -->"
+END = "<!-- generator-quality:end -->"
+
+
+@dataclass(frozen=True)
+class EvalSpec:
+    n_speech: int = 6
+    n_music: int = 6
+    n_idle: int = 2
+    seconds: float = 12.0
+    action_seeds: int = 20
+    action_lead_steps: int = 4  # speech before the action is sent (~1.07 s)
+    actions: tuple[str, ...] | None = None  # None: the 12 built-ins + "wave"
+    temperature: float = 0.8
+    top_k: int = 0
+    workers: int = 2
+
+
+@dataclass
+class HeldOut:
+    kind: str
+    audio: np.ndarray
+    motion: MotionClip
+    meta: dict[str, Any]
+
+
+def heldout_clips(spec: EvalSpec) -> list[HeldOut]:
+    from echoagent.corpus import generate_clip
+
+    out = []
+    for kind, n in (("speech", spec.n_speech), ("music", spec.n_music), ("idle", spec.n_idle)):
+        for i in range(n):
+            c = generate_clip(kind, SEED_BASE + 1000 * len(out) + i, seconds=spec.seconds)
+            steps = c.motion.num_frames // 8
+            out.append(HeldOut(kind, c.audio[: steps * SAMPLES_PER_STEP],
+                               c.motion.slice(0, steps * 8), dict(c.meta)))
+    return out
+
+
+# --- running a model ------------------------------------------------------------------
+
+
+def generate(
+    engine: Any, audio: np.ndarray, seed: int, spec: EvalSpec,
+    controls: Callable[[int], Control | None] | None = None,
+) -> MotionClip:
+    """Stream ``audio`` through one fresh session; the concatenated motion."""
+    s = engine.new_session(GeneratorConfig(seed=seed, temperature=spec.temperature,
+                                           top_k=spec.top_k, face=False))
+    chunks = []
+    for i, a in enumerate(audio.reshape(-1, SAMPLES_PER_STEP)):
+        chunks.append(engine.step(s, a, controls(i) if controls else None).to_clip())
+    return MotionClip.concat(chunks)
+
+
+def reconstruct(engine: Any, clip: MotionClip) -> MotionClip:
+    """The tokenizer's round trip of a clip (features -> codes -> features -> poses)."""
+    import torch
+
+    from echoagent.motion.features import clip_start_state, clip_to_features, features_to_clip
+
+    mt = engine.motion_tokenizer
+    feats = torch.from_numpy(clip_to_features(clip))[None]
+    with torch.no_grad():
+        rec = mt.decode(mt.encode(feats))[0].numpy()
+    pos, heading = clip_start_state(clip)
+    return features_to_clip(rec, pos, heading)
+
+
+def mean_pose_clip(clips: list[MotionClip], like: MotionClip) -> MotionClip:
+    """The static mean pose (sign-aligned quaternion average) for as long as ``like``."""
+    rot = np.concatenate([c.rotations for c in clips]).astype(np.float64)
+    ref = rot[:1]
+    rot = rot * np.where(np.sum(rot * ref, -1, keepdims=True) < 0, -1.0, 1.0)
+    mean = rot.mean(0)
+    mean /= np.linalg.norm(mean, axis=-1, keepdims=True)
+    root = np.concatenate([c.root_pos for c in clips]).mean(0)
+    t = like.num_frames
+    return MotionClip(np.tile(root, (t, 1)).astype(np.float32),
+                      np.tile(mean, (t, 1, 1)).astype(np.float32))
+
+
+# --- metrics --------------------------------------------------------------------------
+
+
+def _positions(clip: MotionClip) -> np.ndarray:
+    from echoagent.motion.fk import forward_kinematics
+
+    return np.asarray(forward_kinematics(clip.root_pos, clip.rotations), dtype=np.float64)
+
+
+def _nanmean(xs: list[float]) -> float:
+    v = [x for x in xs if x == x]
+    return float(np.mean(v)) if v else float("nan")
+
+
+def score_row(gen: list[MotionClip], held: list[HeldOut], gt_pos: list[np.ndarray]
+              ) -> dict[str, float]:
+    from echoagent.eval import (
+        beat_align_dance,
+        beat_align_gesture,
+        fid_g,
+        fid_k,
+        idleness,
+        l1_diversity,
+    )
+    from echoagent.eval.metrics import silent_frames
+
+    pos = [_positions(c) for c in gen]
+    row: dict[str, float] = {
+        "fid_k": fid_k(pos, gt_pos),
+        "fid_g": fid_g(pos, gt_pos),
+        "diversity": _nanmean([l1_diversity(p) for p in pos]),
+    }
+    ba_g, ba_d, ba_d_shift, pauses, speech_speed, idle_speed = [], [], [], [], [], []
+    for p, h in zip(pos, held, strict=True):
+        if h.kind == "idle":
+            idle_speed.append(idleness(p))
+        if h.kind == "speech":
+            ba_g.append(beat_align_gesture(p, h.meta.get("onset_times", [])))
+            speech_speed.append(idleness(p))
+            quiet = silent_frames(h.audio, 24_000, p.shape[0])
+            if quiet.any() and (~quiet).any():
+                pauses.append(idleness(p, mask=quiet) / max(idleness(p, mask=~quiet), 1e-9))
+        elif h.kind == "music":
+            beats = np.asarray(h.meta.get("beat_times", []), dtype=np.float64)
+            ba_d.append(beat_align_dance(p, beats))
+            if beats.size > 1:
+                half = 0.5 * float(np.median(np.diff(beats)))
+                ba_d_shift.append(beat_align_dance(p, beats + half))
+    row.update({
+        "ba_g": _nanmean(ba_g), "ba_d": _nanmean(ba_d), "ba_d_shifted": _nanmean(ba_d_shift),
+        "speech_speed": _nanmean(speech_speed), "idle_speed": _nanmean(idle_speed),
+        "pause_speech_ratio": _nanmean(pauses),
+    })
+    row["idle_speech_ratio"] = row["idle_speed"] / max(row["speech_speed"], 1e-9)
+    return row
+
+
+def silence_ratio(engine: Any, spec: EvalSpec, speech_speed: float) -> float:
+    """Mean joint speed on a pure-silence stream over the speed while speaking."""
+    from echoagent.eval import idleness
+
+    silent = np.zeros(int(spec.seconds / 0.2666667) * SAMPLES_PER_STEP, dtype=np.float32)
+    clip = generate(engine, silent, 1, spec)
+    return idleness(_positions(clip)) / max(speech_speed, 1e-9)
+
+
+# --- actions --------------------------------------------------------------------------
+
+
+def action_names(spec: EvalSpec) -> tuple[str, ...]:
+    if spec.actions is not None:
+        return spec.actions
+    from echoagent.corpus import BUILTIN_ACTIONS
+
+    return (*BUILTIN_ACTIONS, "wave")
+
+
+def action_adherence(engine: Any, spec: EvalSpec) -> dict[str, dict[str, float]]:
+    """Per action: detection rate with the exemplar sent, and without (same streams)."""
+    from echoagent.corpus import ACTION_FAMILIES, generate_clip
+    from echoagent.eval.actions import DEFAULT_WINDOWS, detect_action
+    from echoagent.motion.exemplars import load_exemplar
+
+    names = action_names(spec)
+    lead = spec.action_lead_steps
+    longest = max(DEFAULT_WINDOWS.get(a, 3.0) for a in names)
+    n_steps = lead + int(math.ceil(longest / 0.2666667)) + 1
+    audios = []
+    for seed in range(spec.action_seeds):
+        c = generate_clip("speech", SEED_BASE + 500_000 + seed,
+                          seconds=n_steps * 0.2666667 + 0.5)
+        audios.append(c.audio[: n_steps * SAMPLES_PER_STEP])
+    start = lead * 8
+    exemplars = {a: engine.encode_exemplar(a, load_exemplar(f"builtin:{a}")) for a in names}
+
+    def one(job: tuple[str | None, int]) -> tuple[str | None, int, dict[str, bool]]:
+        action, seed = job
+        ctl: Callable[[int], Control | None] | None = None
+        if action is not None:
+            ex = exemplars[action]
+            posture = ACTION_FAMILIES[action].kind == "posture"
+            hold = int(math.ceil(len(ex.tokens) / 2))  # 2 latents per step
+
+            def ctl(i: int, ex: Any = ex, hold: int = hold, posture: bool = posture
+                    ) -> Control | None:
+                on = i >= lead and (posture or i < lead + hold)
+                return Control(exemplar=ex) if on else None
+
+        clip = generate(engine, audios[seed], seed, spec, ctl)
+        targets = names if action is None else (action,)
+        return action, seed, {a: bool(detect_action(a, clip, start_frame=start))
+                              for a in targets}
+
+    jobs: list[tuple[str | None, int]] = [(a, s) for a in names for s in
+                                          range(spec.action_seeds)]
+    jobs += [(None, s) for s in range(spec.action_seeds)]
+    with ThreadPoolExecutor(max_workers=spec.workers) as pool:
+        results = list(pool.map(one, jobs))
+    out: dict[str, dict[str, float]] = {a: {"with": 0.0, "without": 0.0} for a in names}
+    for action, _, hits in results:
+        for a, hit in hits.items():
+            out[a]["with" if action is not None else "without"] += hit / spec.action_seeds
+    return out
+
+
+# --- the report -----------------------------------------------------------------------
+
+
+@dataclass
+class QualityReport:
+    rows: dict[str, dict[str, float]]
+    silence_stream_ratio: dict[str, float]
+    actions: dict[str, dict[str, dict[str, float]]]
+    spec: EvalSpec
+    seconds: float
+    command: str
+    notes: list[str] = field(default_factory=list)
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"rows": self.rows, "silence_stream_ratio": self.silence_stream_ratio,
+                "actions": self.actions, "spec": self.spec.__dict__, "seconds": self.seconds,
+                "command": self.command, "notes": self.notes}
+
+    def markdown(self) -> str:
+        def f(x: float, nd: int = 3) -> str:
+            return "–" if x != x else f"{x:.{nd}f}"
+
+        lines = [
+            "## Generator quality (Table 2 shape)", "",
+            f"Command: `{self.command}` ({self.seconds / 60:.1f} min on this machine).", "",
+            f"Held out: {self.spec.n_speech} speech, {self.spec.n_music} music and "
+            f"{self.spec.n_idle} idle clips of {self.spec.seconds:g} s generated with seeds "
+            f"never used by the corpus; sampling temperature {self.spec.temperature}. "
+            "FID vs. the ground truth of the same clips; BA as raw scores in [0, 1] "
+            "(the paper prints x10).", "",
+            "| method | FID_k ↓ | FID_g ↓ | Diversity | BA_G ↑ | BA_D ↑ | BA_D, beats shifted "
+            "half a beat | joint speed: idle clips / speech clips | joint speed: speech "
+            "pauses / speaking |",
+            "|---|---|---|---|---|---|---|---|---|",
+        ]
+        for name, r in self.rows.items():
+            lines.append(
+                f"| {name} | {f(r['fid_k'], 2)} | {f(r['fid_g'], 2)} | {f(r['diversity'], 2)} "
+                f"| {f(r['ba_g'])} | {f(r['ba_d'])} | {f(r['ba_d_shifted'])} "
+                f"| {f(r['idle_speech_ratio'], 2)} | {f(r['pause_speech_ratio'], 2)} |")
+        if self.silence_stream_ratio:
+            lines += ["", "Pure-silence stream (10+ s of zeros) mean joint speed / speed while "
+                      "speaking: " + ", ".join(f"{k}: {v:.2f}" for k, v in
+                                                self.silence_stream_ratio.items()) + "."]
+        for model, acts in self.actions.items():
+            lines += ["", f"`send_action` adherence, {model} ({self.spec.action_seeds} seeds; "
+                      "detector hit rate in the action's window from the moment it is sent, "
+                      "with the exemplar vs. the same streams without it):", "",
+                      "| action | with exemplar | without |", "|---|---|---|"]
+            for a, v in acts.items():
+                tag = " (held out of training)" if a == "wave" else ""
+                lines.append(f"| {a}{tag} | {v['with']:.0%} | {v['without']:.0%} |")
+        if self.notes:
+            lines += ["", *[f"- {n}" for n in self.notes]]
+        return "\n".join(lines)
+
+
+def run_quality(
+    models: dict[str, Any], spec: EvalSpec, command: str = "", action_models: tuple[str, ...]
+    = (), progress: Callable[[str], None] | None = None,
+) -> QualityReport:
+    """Score every model (engines by row name) on the same held-out clips."""
+    say = progress or (lambda m: None)
+    t0 = time.perf_counter()
+    held = heldout_clips(spec)
+    gt = [h.motion for h in held]
+    gt_pos = [_positions(c) for c in gt]
+    rows: dict[str, dict[str, float]] = {"ground truth": score_row(gt, held, gt_pos)}
+    first = next(iter(models.values()))
+    say("tokenizer reconstruction ...")
+    rows["tokenizer reconstruction (ceiling)"] = score_row(
+        [reconstruct(first, c) for c in gt], held, gt_pos)
+    ratio: dict[str, float] = {}
+    for name, engine in models.items():
+        say(f"generating with {name} ...")
+        with ThreadPoolExecutor(max_workers=spec.workers) as pool:
+            gen = list(pool.map(lambda ih, e=engine: generate(e, ih[1].audio, ih[0], spec),
+                                enumerate(held)))
+        rows[name] = score_row(gen, held, gt_pos)
+        ratio[name] = silence_ratio(engine, spec, rows[name]["speech_speed"])
+    rows["baseline: static mean pose"] = score_row([mean_pose_clip(gt, c) for c in gt], held,
+                                                   gt_pos)
+    shuffled = []
+    for i, h in enumerate(held):  # the next clip of the same kind: real motion, wrong audio
+        same = [j for j, o in enumerate(held) if o.kind == h.kind and j != i]
+        src = gt[same[0]] if same else gt[i]
+        n = min(src.num_frames, h.motion.num_frames)
+        shuffled.append(src.slice(0, n))
+    held_cut = [HeldOut(h.kind, h.audio[: c.num_frames * 800], c, h.meta) for h, c in
+                zip(held, shuffled, strict=True)]
+    rows["baseline: real clip, wrong audio"] = score_row(shuffled, held_cut, gt_pos)
+    acts = {}
+    for name in action_models:
+        say(f"send_action adherence with {name} ...")
+        acts[name] = action_adherence(models[name], spec)
+    return QualityReport(rows, ratio, acts, spec, time.perf_counter() - t0, command)
+
+
+def write_section(path: Path, markdown: str) -> None:
+    """Replace (or append) the generator section of ``path``, leaving the rest alone."""
+    text = path.read_text() if path.exists() else "# Results\n"
+    block = f"{START}\n{markdown}\n{END}"
+    if START in text and END in text:
+        a, b = text.index(START), text.index(END) + len(END)
+        text = text[:a] + block + text[b:]
+    else:
+        text = text.rstrip("\n") + "\n\n" + block + "\n"
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(text)
+
+
+def main(argv: list[str] | None = None) -> int:
+    import torch
+
+    from echoagent.errors import WeightsError
+    from echoagent.generator.local import build_engine
+
+    ap = argparse.ArgumentParser(prog="python -m echoagent.generator.evaluate")
+    ap.add_argument("--weights", default=None, help="weights dir (default: shipped)")
+    ap.add_argument("--variants", default="runs/generator-variants",
+                    help="dir with generator_nocorrupt.pt / generator_flattened.pt")
+    ap.add_argument("--out", default=None, help="markdown file to update (docs/results.md)")
+    ap.add_argument("--json", default=None)
+    ap.add_argument("--quick", action="store_true", help="fewer clips and seeds")
+    ap.add_argument("--threads", type=int, default=1)
+    args = ap.parse_args(argv)
+    torch.set_num_threads(args.threads)
+    spec = EvalSpec() if not args.quick else EvalSpec(n_speech=2, n_music=2, n_idle=1,
+                                                       seconds=8.0, action_seeds=4)
+    command = "python -m echoagent.generator.evaluate " + " ".join(argv or sys.argv[1:])
+    models = {"ours (tiny, parallel pattern, hierarchical corruption)":
+              build_engine(args.weights)}
+    for file, label in (("generator_nocorrupt", "ours, no corruption"),
+                        ("generator_uniform", "ours, uniform corruption"),
+                        ("generator_flattened", "ours, flattened pattern")):
+        try:
+            models[label] = build_engine(args.weights, lm_dir=args.variants, lm_name=file)
+        except WeightsError:
+            continue
+    report = run_quality(models, spec, command.strip(), action_models=(next(iter(models)),),
+                         progress=lambda m: print(m, flush=True))
+    md = report.markdown()
+    print(md)
+    if args.out:
+        write_section(Path(args.out), md)
+    if args.json:
+        Path(args.json).parent.mkdir(parents=True, exist_ok=True)
+        Path(args.json).write_text(json.dumps(report.to_dict(), indent=2, default=str) + "\n")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

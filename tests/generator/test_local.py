@@ -1,0 +1,98 @@
+"""`LocalGenerator`: the MotionGenerator interface over the streaming engine."""
+
+from __future__ import annotations
+
+import anyio
+import numpy as np
+import pytest
+
+from echoagent.constants import SAMPLES_PER_STEP
+from echoagent.errors import GeneratorError, WeightsError
+from echoagent.generator.base import (
+    Control,
+    Exemplar,
+    GeneratorConfig,
+    GeneratorSession,
+    MotionGenerator,
+)
+from echoagent.generator.local import LocalGenerator
+from echoagent.motion.clip import MotionClip
+
+SMALL = dict(dim=32, n_layers=1, n_heads=2, n_kv_heads=1, mlp_hidden=48, depth_hidden=32)
+
+
+@pytest.fixture(scope="module")
+def generator() -> LocalGenerator:
+    return LocalGenerator.random_init("tiny", seed=0, threads=None, **SMALL)
+
+
+def audio(seed: int, n: int = 3) -> np.ndarray:
+    return (0.2 * np.random.default_rng(seed).standard_normal((n, SAMPLES_PER_STEP))).astype(
+        np.float32)
+
+
+def rest_clip(frames: int = 24) -> MotionClip:
+    rot = np.zeros((frames, 52, 4), np.float32)
+    rot[..., 0] = 1.0
+    return MotionClip(np.tile([0.0, 0.95, 0.0], (frames, 1)).astype(np.float32), rot)
+
+
+@pytest.mark.anyio
+async def test_implements_the_interface(generator: LocalGenerator) -> None:
+    assert isinstance(generator, MotionGenerator)
+    assert len(generator.info.joint_names) == 52 and len(generator.info.blendshape_names) == 52
+    session = await generator.open(GeneratorConfig(seed=1, ik=False))
+    assert isinstance(session, GeneratorSession)
+    chunk = await session.step(audio(0)[0])
+    assert chunk.rotations.shape == (8, 52, 4) and session.steps_done == 1
+    with pytest.raises(ValueError):
+        await session.step(np.zeros(100, np.float32))
+    await session.close()
+    with pytest.raises(GeneratorError):
+        await session.step(audio(0)[0])
+
+
+@pytest.mark.anyio
+async def test_sessions_are_independent_and_deterministic(generator: LocalGenerator) -> None:
+    a_in, b_in = audio(1), audio(2)
+
+    async def run(steps: np.ndarray, seed: int) -> list[np.ndarray]:
+        s = await generator.open(GeneratorConfig(seed=seed, ik=False))
+        return [(await s.step(x)).rotations for x in steps]
+
+    results: dict[str, list[np.ndarray]] = {}
+
+    async def keep(key: str, steps: np.ndarray, seed: int) -> None:
+        results[key] = await run(steps, seed)
+
+    async with anyio.create_task_group() as tg:  # interleaved concurrent sessions
+        tg.start_soon(keep, "a", a_in, 5)
+        tg.start_soon(keep, "b", b_in, 5)
+    alone = await run(a_in, 5)
+    assert all(np.array_equal(x, y) for x, y in zip(results["a"], alone, strict=True))
+    assert not np.array_equal(results["a"][-1], results["b"][-1])
+
+
+@pytest.mark.anyio
+async def test_rollback_and_exemplar(generator: LocalGenerator) -> None:
+    ex = await generator.encode_exemplar("rest", rest_clip())
+    assert isinstance(ex, Exemplar) and ex.tokens.shape == (6, 3)
+    s = await generator.open(GeneratorConfig(seed=2, ik=False))
+    steps = audio(3, 4)
+    first = [await s.step(x, Control(exemplar=ex)) for x in steps]
+    await s.rollback(2)
+    assert s.steps_done == 2
+    again = [await s.step(x, Control(exemplar=ex)) for x in steps[2:]]
+    for x, y in zip(first[2:], again, strict=True):
+        np.testing.assert_array_equal(x.rotations, y.rotations)
+
+
+def test_missing_weights_raise_weights_error(tmp_path) -> None:
+    gen = LocalGenerator(tmp_path)
+    with pytest.raises(WeightsError):
+        gen.engine()
+
+
+@pytest.fixture
+def anyio_backend() -> str:
+    return "asyncio"
