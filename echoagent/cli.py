@@ -470,6 +470,121 @@ def serve(
 
 
 # --- simulate (echoagent.sim) ---------------------------------------------------------
+_LINE_STYLES = {
+    "user": "bold cyan", "barge_in": "bold magenta", "agent": "green", "tool_call": "yellow",
+    "tool_result": "yellow", "music": "blue", "action": "blue", "flush": "magenta",
+    "note": "red",
+}
+
+
+@app.command("simulate")
+def simulate(
+    script: Annotated[
+        str | None, typer.Option("--script", help="YAML/JSON list of user lines with times.")
+    ] = None,
+    interactive: Annotated[
+        bool, typer.Option("--interactive", help="Type the user's lines as you go (real time).")
+    ] = False,
+    agent: Annotated[
+        str, typer.Option("--agent", help="sim (offline), elevenlabs or openai (keys from env).")
+    ] = "sim",
+    llm: Annotated[
+        str | None,
+        typer.Option("--llm", help="OpenAI-compatible chat URL (…/v1) as the sim agent's brain."),
+    ] = None,
+    llm_model: Annotated[str, typer.Option("--llm-model", help="Model name for --llm.")] = "gpt-4o-mini",
+    generator: Annotated[
+        str, typer.Option("--generator", help="local (reference model), fake, or ws://host:port.")
+    ] = "local",
+    realtime: Annotated[
+        bool | None,
+        typer.Option("--realtime/--fast",
+                     help="Play on the wall clock, or as fast as compute allows (default: fast, "
+                          "except with --live, --interactive or a real agent)."),
+    ] = None,
+    seed: Annotated[int, typer.Option("--seed", help="Seeds the voices and the motion.")] = 0,
+    out: Annotated[
+        str | None, typer.Option("--out", "-o", help="Recording directory (default ./echoagent-out/TIME).")
+    ] = None,
+    live: Annotated[bool, typer.Option("--live", help="Serve the live viewer page while it runs.")] = False,
+    port: Annotated[int, typer.Option("--port", help="Live viewer port (0 picks one).")] = 8780,
+    quiet: Annotated[bool, typer.Option("--quiet", "-q", help="Only the summary.")] = False,
+) -> None:
+    """Talk to the avatar: a simulated (or real) voice agent, recorded to replay.html & co.
+
+    With no options it plays the built-in demo offline: a greeting with a gesture, an
+    action, music and dance, a barge-in, stopping the music and a goodbye."""
+    import os
+    from collections.abc import AsyncIterator
+
+    import anyio
+    from rich.console import Console
+    from rich.progress import Progress, SpinnerColumn, TextColumn, TimeElapsedColumn
+    from rich.table import Table
+
+    from echoagent.errors import ConfigurationError, EchoAgentError
+    from echoagent.sim import LiveLine, SimulationOptions, run_simulation
+
+    console = Console(highlight=False, soft_wrap=True)
+    rt = realtime if realtime is not None else (live or interactive or agent != "sim")
+    options = SimulationOptions(
+        script=script, interactive=interactive, agent=agent, llm=llm, llm_model=llm_model,
+        llm_api_key=os.environ.get("ECHOAGENT_LLM_API_KEY") or os.environ.get("OPENAI_API_KEY")
+        if llm else None,
+        generator=generator, realtime=rt, seed=seed, out=out, live=live, live_port=port,
+    )
+    progress = Progress(SpinnerColumn(), TextColumn("{task.description}"), TimeElapsedColumn(),
+                        console=console, transient=True, disable=quiet)
+    task = progress.add_task("starting", total=None)
+
+    def on_line(line: LiveLine) -> None:
+        if quiet and line.kind != "note":
+            return
+        style = _LINE_STYLES.get(line.kind, "")
+        text = line.text if len(line.text) <= 160 else line.text[:157] + "..."
+        progress.console.print(f"{line.pts:7.2f}s  {text}", style=style, markup=False,
+                               highlight=False)
+
+    def on_progress(played: float) -> None:
+        progress.update(task, description=f"playout {played:6.1f} s")
+
+    async def stdin_lines() -> AsyncIterator[str]:
+        while True:
+            line = await anyio.to_thread.run_sync(sys.stdin.readline, abandon_on_cancel=True)
+            if not line or line.strip().lower() in ("quit", "exit", "bye!"):
+                return
+            yield line
+
+    def on_live(url: str) -> None:
+        progress.console.print(f"live viewer: {url}  (open it in a browser)", style="bold")
+
+    if interactive and not quiet:
+        console.print("Type what the user says, Enter to send (while the agent talks: a "
+                      "barge-in). Ctrl-D or 'quit' ends.", style="bold")
+    try:
+        with progress:
+            result = anyio.run(lambda: run_simulation(
+                options, on_line=on_line, on_progress=on_progress,
+                input_lines=stdin_lines() if interactive else None, on_live_url=on_live,
+            ))
+    except ConfigurationError as err:
+        raise _fail(str(err)) from None
+    except EchoAgentError as err:
+        raise _fail(str(err), code=1) from None
+    except OSError as err:
+        raise _fail(f"simulate: {err}", code=1) from None
+    table = Table("summary", "", title="echoagent simulate", show_header=False)
+    for key, value in result.summary_rows():
+        table.add_row(key, value)
+    console.print(table)
+    for name, path in result.files.items():
+        console.print(f"  {name:9s} {path}")
+    if "replay" in result.files:
+        console.print(f"open {result.files['replay']} in a browser to watch it", style="bold")
+    if result.fallback:
+        typer.secho("warning: motion from FakeGenerator (reference weights missing)", err=True,
+                    fg=typer.colors.YELLOW)
+
 
 
 def main() -> None:

@@ -300,6 +300,8 @@ def _render(plan: _Plan, rng: np.random.Generator, sr: int, speaker: dict[str, f
     if len(pulses):
         amp = amp * (1.0 + 0.05 * rng.standard_normal(len(amp)))  # shimmer
         fr = np.stack([np.interp(pt, tc, formants[:, c]) for c in range(3)], -1)
+        # A fixed fourth formant (speaker-dependent) gives the voice its upper presence.
+        fr = np.concatenate([fr, np.full((len(pt), 1), 3500.0 * fscale)], -1)
         out += _fof(pulses, amp, fr, n, sr, speaker["bright"])
 
     # Consonant noise, generated only where it sounds.
@@ -323,10 +325,10 @@ def _fof(pulses: npt.NDArray[np.intp], amp: F64, formants: F64, n: int, sr: int,
     length = int(0.016 * sr)
     tg = (np.arange(length) / sr).astype(np.float32)
     attack = (0.5 - 0.5 * np.cos(np.pi * np.clip(tg / 0.0015, 0, 1))).astype(np.float32)
-    bws = (80.0, 110.0, 170.0)
-    gains = (1.0, 0.55 * bright, 0.28 * bright)
+    bws = (80.0, 110.0, 170.0, 260.0)
+    gains = (1.0, 0.55 * bright, 0.28 * bright, 0.12 * bright)
     grain = np.zeros((len(pulses), length), dtype=np.float32)
-    for c in range(3):
+    for c in range(4):
         # Each resonance rings until it has decayed by ~40 dB, no longer.
         m = min(length, int(np.ceil(4.6 / (np.pi * bws[c]) * sr)))
         decay = (np.exp(-np.pi * bws[c] * tg[:m]) * attack[:m]).astype(np.float32)

@@ -394,10 +394,10 @@ class _Director:
         w = self.watched
         self.replies.append(_Reply(line, pts, w.audio_samples, w.counts["turn_ended"],
                                    sent_wall=time.monotonic()))
-        if self.client is not None:
-            self.client.add_event(PacketEvent("user_transcript", {"text": line.user, "source": "script"}))
-        self.say(LiveLine(pts, "barge_in" if barging else "user",
-                          ("(barges in) " if barging else "") + line.user))
+        if self.client is not None:  # the timeline shows it on the packet it lands on
+            self.client.add_event(PacketEvent("user_transcript", {
+                "text": line.user, "source": "user_message", "barge_in": barging,
+            }))
         await w.send_text(line.user)
 
     async def _fire(self, pts: float) -> None:
@@ -719,7 +719,7 @@ class _Narrator:
     """Sink: the running commentary from packet events, and the tool-call ledger."""
 
     _KINDS = {
-        "agent_transcript": "agent", "tool_call": "tool_call", "tool_result": "tool_result",
+        "user_transcript": "user", "agent_transcript": "agent", "tool_call": "tool_call", "tool_result": "tool_result",
         "interruption": "barge_in", "flush": "flush", "music_started": "music",
         "music_stopped": "music", "action_started": "action", "late_step": "note",
         "generator_error": "note", "agent_error": "note", "disconnected": "note",
@@ -753,6 +753,8 @@ class _Narrator:
                 if entry is not None:
                     entry["ok"] = bool(e.data.get("ok"))
                     entry["result"] = e.data.get("content")
+            if e.kind == "user_transcript" and e.data.get("barge_in"):
+                kind = "barge_in"
             if kind is not None and not (e.kind == "agent_transcript" and not e.data.get("text")):
                 self.say(LiveLine(packet.pts, kind, describe_event(e)))
         if self.on_progress is not None:

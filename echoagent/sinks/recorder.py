@@ -31,9 +31,9 @@ def describe_event(event: PacketEvent) -> str:
     d = event.data
     k = event.kind
     if k == "user_transcript":
-        return f"user: {d.get('text', '')}"
+        return f"user{' (barges in)' if d.get('barge_in') else ''}: {d.get('text', '')}"
     if k == "agent_transcript":
-        return f"agent: {d.get('text', '')}"
+        return f"agent{' (cut off)' if d.get('corrected') else ''}: {d.get('text', '')}"
     if k == "tool_call":
         args = d.get("arguments", {})
         return f"tool call {d.get('name', '?')}({json.dumps(args) if not isinstance(args, str) else args})"
@@ -46,7 +46,9 @@ def describe_event(event: PacketEvent) -> str:
         title = d.get("title", "")
         return f"{k.replace('_', ' ')}{': ' + title if title else ''}"
     if k == "interruption":
-        return "barge-in: the user interrupted"
+        dropped = d.get("dropped_samples")
+        heard = f" ({dropped / 24000:.1f} s of speech dropped)" if isinstance(dropped, int) else ""
+        return f"barge-in: the agent stops talking{heard}"
     if k == "flush":
         return f"flush from packet {d.get('from_seq', '?')}"
     return k if not d else f"{k}: {json.dumps(d, default=str)[:200]}"

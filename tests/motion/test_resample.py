@@ -91,3 +91,17 @@ def test_resample_clip_down_and_up() -> None:
     back = resample_clip(down, 60)
     assert back.num_frames == 61
     np.testing.assert_allclose(back.root_pos[::2], down.root_pos, atol=1e-6)
+
+
+def test_offline_upsampling_has_no_look_ahead() -> None:
+    # Poison every frame after 20: the outputs up to input frame 20 must not notice.
+    clip = random_walk_clip(32, seed=5)
+    root, rot = clip.root_pos.copy(), clip.rotations.copy()
+    root[21:] = np.nan
+    rot[21:] = np.nan
+    with np.errstate(invalid="ignore"):
+        poisoned = upsample_clip(MotionClip(root, rot, clip.fps), 2)
+    clean = upsample_clip(clip, 2)
+    np.testing.assert_array_equal(poisoned.root_pos[:42], clean.root_pos[:42])
+    np.testing.assert_array_equal(poisoned.rotations[:42], clean.rotations[:42])
+    assert np.isnan(poisoned.root_pos[42]).all()
