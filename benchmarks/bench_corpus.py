@@ -3,8 +3,9 @@
     .venv/bin/python benchmarks/bench_corpus.py [--hours 0.1] [--seed 0] [--build]
 
 1. Per kind: every clip of the default mix for `--hours`, generated in this process,
-   timed with `time.process_time()` (CPU time of one core, so other jobs on a shared
-   machine do not inflate it), reported as x real time.
+   timed in CPU seconds of this process plus its children (espeak-ng, for the share of
+   speech it speaks), so other jobs on a shared machine do not inflate it; reported as
+   x real time.
 2. Per stage for 60 s of each: speech synthesis, music synthesis, motion (channels to
    quaternions, leg IK).
 3. With `--build`: the whole `build_corpus` (generation + float16 shards + sha256), wall
@@ -14,13 +15,20 @@
 from __future__ import annotations
 
 import argparse
+import os
 import tempfile
 import time
 from collections import defaultdict
 
 from echoagent.audio.music import render_music
-from echoagent.audio.speech import synthesize_babble
+from echoagent.audio.speech import synthesize_babble, synthesize_speech
 from echoagent.corpus import build_corpus, generate_clip, plan_corpus
+
+
+def _cpu() -> float:
+    """CPU seconds of this process and its finished children (espeak-ng runs as one)."""
+    t = os.times()
+    return t.user + t.system + t.children_user + t.children_system
 
 
 def _per_kind(hours: float, seed: int) -> None:
@@ -31,9 +39,9 @@ def _per_kind(hours: float, seed: int) -> None:
     for kind, s, opts in plan:
         o = dict(opts)
         seconds = o.pop("seconds")
-        t = time.process_time()
+        t = _cpu()
         clip = generate_clip(kind, s, seconds, **o)
-        cpu[kind] += time.process_time() - t
+        cpu[kind] += _cpu() - t
         secs[kind] += clip.seconds
         count[kind] += 1
     print("| kind | clips | seconds | CPU s | x real time |")
@@ -48,18 +56,19 @@ def _per_kind(hours: float, seed: int) -> None:
 
 def _stages(seed: int) -> None:
     def clock(fn: object, *args: object) -> float:
-        t = time.process_time()
+        t = _cpu()
         fn(*args)  # type: ignore[operator]
-        return time.process_time() - t
+        return _cpu() - t
 
     rows = [
         ("speech synthesis (babble)", clock(synthesize_babble, 60.0, seed)),
+        ("speech synthesis (espeak-ng)", clock(synthesize_speech, 60.0, seed, 24000, "espeak")),
         ("music synthesis (house)", clock(render_music, "house", 124.0, 60.0, seed)),
         ("music synthesis (rock)", clock(render_music, "rock", 130.0, 60.0, seed)),
     ]
-    t = time.process_time()
+    t = _cpu()
     generate_clip("idle", seed, 60.0)
-    rows.append(("idle clip (room tone + motion)", time.process_time() - t))
+    rows.append(("idle clip (room tone + motion)", _cpu() - t))
     print("\n| stage (60 s) | CPU s | x real time |")
     print("|---|---|---|")
     for name, cpu in rows:
@@ -68,9 +77,9 @@ def _stages(seed: int) -> None:
 
 def _build(hours: float, seed: int) -> None:
     with tempfile.TemporaryDirectory() as d:
-        t, c = time.perf_counter(), time.process_time()
+        t, c = time.perf_counter(), _cpu()
         build_corpus(d, hours, seed=seed)
-        wall, cpu = time.perf_counter() - t, time.process_time() - c
+        wall, cpu = time.perf_counter() - t, _cpu() - c
     print(f"\nbuild_corpus({hours} h): wall {wall:.1f} s ({hours * 3600 / wall:.0f}x), "
           f"CPU {cpu:.1f} s ({hours * 3600 / cpu:.0f}x)")
 

@@ -102,6 +102,7 @@ async def bench_session(gen: MotionGenerator, trials: int) -> dict[str, Any]:
     tool_steps: list[int] = []
     flush_ms: list[float] = []
     idle_ms: list[float] = []
+    silent_ms: list[float] = []  # until the first packet generated from silence plays
     agent = FakeVoiceAgent(end=False)
     session = AvatarSession(agent, gen, realtime=True, exemplar_loader=exemplar_loader)
     marks: dict[str, Any] = {}
@@ -145,6 +146,7 @@ async def bench_session(gen: MotionGenerator, trials: int) -> dict[str, Any]:
                 await anyio.sleep(0.001)
             b = session.barge_ins[-1]
             flush_ms.append((b.flushed_at - b.at) * 1000)
+            silent_ms.append((step_pts(b.result.from_seq) - played_at) * 1000)
             while True:  # the first frame, on the playout clock, moving no more than idle
                 p = await next_packet()
                 speeds = frame_speeds(p)
@@ -174,6 +176,7 @@ async def bench_session(gen: MotionGenerator, trials: int) -> dict[str, Any]:
         "interruption_to_flush_ms_p50": statistics.median(flush_ms),
         "interruption_to_flush_ms_max": max(flush_ms),
         "interruption_to_idle_ms_p50": statistics.median(idle_ms),
+        "interruption_to_silent_packet_ms_p50": statistics.median(silent_ms),
         "added_latency_ms_p50": pct(lat, 50),
         "added_latency_ms_p95": pct(lat, 95),
         "step_ms_p50": pct(list(stats.step_ms), 50),
@@ -289,6 +292,8 @@ def report(r: dict[str, Any]) -> str:
         f"{s['tool_call_steps_after_next_cached']} steps after the next step | the next step |",
         f"| interruption -> flush (p50 / max) | {s['interruption_to_flush_ms_p50']:.2f} / "
         f"{s['interruption_to_flush_ms_max']:.2f} ms | < 20 ms |",
+        f"| interruption -> first packet generated from silence plays | "
+        f"{s['interruption_to_silent_packet_ms_p50']:.0f} ms | |",
         f"| interruption -> idle motion (playout clock) | {s['interruption_to_idle_ms_p50']:.0f} ms | < 500 ms |",
         f"| added latency audio-in -> packet-out (p50 / p95) | {s['added_latency_ms_p50']:.0f} / "
         f"{s['added_latency_ms_p95']:.0f} ms | |",

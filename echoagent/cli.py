@@ -381,6 +381,9 @@ def bench(
         int, typer.Option("--threads", help="torch CPU threads (1 is fastest for tiny).")
     ] = 1,
     json_out: Annotated[str | None, typer.Option("--json", help="Also write JSON here.")] = None,
+    mode: Annotated[
+        str, typer.Option("--mode", help="Several sessions: 'batched' (one pass) or 'threads'.")
+    ] = "batched",
 ) -> None:
     """Per-stage latency per 266.7 ms step (the paper's Table 6) on this machine."""
     import json
@@ -407,7 +410,7 @@ def bench(
 
     try:
         report = run_bench(preset, pattern=pattern, device=device, steps=steps, warmup=warmup,
-                           sessions=counts, weights=weights, threads=threads)
+                           sessions=counts, weights=weights, threads=threads, mode=mode)
     except (EchoAgentError, ValueError) as err:
         raise _fail(str(err), code=1) from err
     typer.echo(report.markdown())

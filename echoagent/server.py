@@ -76,6 +76,7 @@ class _Conn:
     tokens: float = 0.0
     refilled: float = 0.0
     steps: int = 0
+    closing: bool = False  # the client sent "close"
 
 
 class MotionServer:
@@ -211,7 +212,7 @@ class MotionServer:
                 if self._draining:
                     await _close(ws, 1012, "server shutting down")
                     break
-                if conn.session is None and isinstance(reply, str) and '"type":"closed"' in reply:
+                if conn.closing:
                     await _close(ws, 1000, "closed")
                     break
         except ConnectionClosed:
@@ -285,6 +286,7 @@ class MotionServer:
             if conn.session is not None:
                 session, conn.session = conn.session, None
                 await session.close()
+            conn.closing = True
             return p.encode_json({"type": "closed"})
         if kind == "ping":
             return p.encode_json({"type": "pong", "t": msg.get("t")})

@@ -17,7 +17,6 @@ never drifting: audio and motion travel in one packet).
 from __future__ import annotations
 
 import logging
-import math
 import time
 from collections.abc import AsyncIterator, Awaitable, Callable, Mapping, Sequence
 from dataclasses import dataclass
@@ -27,7 +26,7 @@ import anyio
 import anyio.abc
 
 from echoagent.agent import VoiceAgent
-from echoagent.client import InterruptResult, MotionClient
+from echoagent.client import ClientStats, InterruptResult, MotionClient
 from echoagent.errors import EchoAgentError
 from echoagent.events import (
     AgentAudio,
@@ -197,7 +196,8 @@ class AvatarSession:
             pass
 
     @property
-    def stats(self) -> Any:
+    def stats(self) -> ClientStats:
+        """The client's counters: steps, late steps, rollbacks, timings."""
         return self.client.stats
 
     # --- AvatarControl (what the built-in tools call) ---------------------------------
@@ -339,15 +339,6 @@ class AvatarSession:
             await self.adapter.send_tool_result(call.call_id, result.ok, result.content)
         except Exception as err:
             log.warning("could not send the result of tool call %s: %s", call.call_id, err)
-
-
-def percentile_ms(values: Sequence[float], q: float) -> float:
-    """``q``-th percentile of seconds, in milliseconds (nan when empty)."""
-    if not values:
-        return math.nan
-    s = sorted(values)
-    k = min(len(s) - 1, max(0, math.ceil(q / 100.0 * len(s)) - 1))
-    return s[k] * 1000.0
 
 
 __all__ = ["AvatarSession", "BargeIn"]

@@ -308,3 +308,24 @@ async def test_realtime_barge_in_reports_the_played_position() -> None:
 def test_lookahead_must_fit_the_rollback_window() -> None:
     with pytest.raises(ConfigurationError):
         MotionClient(FakeGenerator(), lookahead=8, config=GeneratorConfig(max_rollback_steps=8))
+
+
+async def test_builtin_and_plugin_exemplars_through_the_default_loader(tmp_path) -> None:  # type: ignore[no-untyped-def]
+    from echoagent.motion.bvh import write_bvh
+    from echoagent.motion.exemplars import load_exemplar
+    from echoagent.tools import Action, builtin_registry
+
+    lib = builtin_registry().actions.copy()
+    clip = load_exemplar("builtin:raise_up_right_hand")
+    write_bvh(tmp_path / "wave.bvh", clip)
+    np.savez(tmp_path / "nod.npz", root_pos=clip.root_pos, rotations=clip.rotations, fps=clip.fps)
+    lib.add(Action("wave", "Wave a hand.", "gesture", str(tmp_path / "wave.bvh"), plugin="test"))
+    lib.add(Action("nod", "Nod.", "gesture", str(tmp_path / "nod.npz"), plugin="test"))
+    lib.add(Action("broken", "Missing clip.", "gesture", str(tmp_path / "nope.bvh"), plugin="test"))
+    gen = FakeGenerator()
+    async with MotionClient(gen, realtime=False, actions=lib) as c:
+        for name in ("raise_up_right_hand", "wave", "nod"):
+            assert (await c.send_action(name))["action"] == name
+        with pytest.raises(ToolError, match="nope.bvh"):
+            await c.send_action("broken")
+    assert gen.exemplars_encoded == ["raise_up_right_hand", "wave", "nod"]

@@ -11,6 +11,7 @@ Used for the training corpus (dance locked to the beats) and the product's bundl
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -128,7 +129,7 @@ def _midi(note: float) -> float:
     return float(440.0 * 2 ** ((note - 69) / 12))
 
 
-def _chord_voice(notes: list[float], dur: float, sr: int, timbre: str) -> F64:
+def _chord_voice(notes: Sequence[float], dur: float, sr: int, timbre: str) -> F64:
     t = np.arange(int(dur * sr)) / sr
     x = np.zeros_like(t)
     for nt in notes:

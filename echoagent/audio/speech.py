@@ -489,4 +489,96 @@ def _spread_words(words: list[str], times: F64, pauses: list[tuple[float, float]
     return starts, ends
 
 
-__all__ = ["SpeechAudio", "analyse_syllables", "speak", "synthesize_babble"]
+# A small vocabulary for seeded sentences (function words, then content words).
+_FUNCTION = ("the", "a", "and", "to", "of", "in", "it", "is", "that", "you", "we", "they",
+             "this", "for", "on", "with", "but", "so", "not", "was", "are", "can", "be",
+             "have", "just", "what", "if", "or", "my", "your", "there", "about", "then")
+_CONTENT = ("really", "think", "know", "people", "time", "little", "great", "morning",
+            "music", "weather", "problem", "answer", "question", "yesterday", "tomorrow",
+            "wonderful", "probably", "actually", "remember", "together", "beautiful",
+            "computer", "garden", "window", "coffee", "friends", "journey", "story",
+            "important", "simple", "different", "moment", "evening", "city", "river",
+            "mountain", "happy", "quickly", "maybe", "absolutely", "interesting", "light",
+            "voice", "dinner", "travel", "family", "picture", "summer", "winter", "idea",
+            "perfect", "nothing", "everything", "somebody", "world", "language", "party",
+            "doctor", "library", "animal", "ocean", "planet", "minute", "number", "reason",
+            "start", "finish", "open", "listen", "explain", "imagine", "believe", "understand")
+
+
+def random_sentences(rng: np.random.Generator, n_words: int) -> str:
+    """Seeded English-like sentences of about `n_words` words (for espeak-ng)."""
+    out: list[str] = []
+    count = 0
+    while count < n_words:
+        n = int(rng.integers(4, 12))
+        words = [str(rng.choice(_CONTENT if rng.random() < 0.45 else _FUNCTION))
+                 for _ in range(n)]
+        if rng.random() < 0.3 and n > 6:
+            words[n // 2] += ","
+        words[0] = words[0].capitalize()
+        out.append(" ".join(words) + str(rng.choice([".", ".", ".", "?", "!"])))
+        count += n
+    return " ".join(out)
+
+
+def espeak_available() -> bool:
+    return shutil.which("espeak-ng") is not None
+
+
+def synthesize_speech(seconds: float, seed: int, sr: int = SAMPLE_RATE,
+                      engine: str = "babble") -> SpeechAudio:
+    """Exactly `seconds` of seeded speech: ``engine="babble"`` (`synthesize_babble`) or
+    ``"espeak"`` (random sentences through espeak-ng, cut at a pause and padded with
+    silence to the length; falls back to babble when espeak-ng is missing)."""
+    if engine == "babble" or not espeak_available():
+        return synthesize_babble(seconds, seed, sr)
+    if engine != "espeak":
+        raise ValueError(f"unknown speech engine {engine!r}; use 'babble' or 'espeak'")
+    rng = np.random.default_rng(np.random.SeedSequence([seed, 0xE5E]))
+    n = int(round(seconds * sr))
+    lead = min(float(rng.uniform(0.1, 0.5)), 0.2 * seconds)
+    text = random_sentences(rng, int(seconds * 2.9) + 4)
+    spoken = speak(text, seed=seed, sr=sr)
+    if spoken.sample_rate != sr or not spoken.text:
+        return synthesize_babble(seconds, seed, sr)
+    start = int(lead * sr)
+    room = n - start
+    audio = spoken.audio
+    cut = len(audio)
+    if cut > room:
+        # Cut inside the last pause that fits, else hard at the end with a short fade.
+        ends = [int(0.5 * (a + b) * sr) for a, b in spoken.pauses if 0.5 * (a + b) * sr <= room]
+        cut = max(ends) if ends and max(ends) > 0.5 * room else room
+    piece = audio[:cut].astype(np.float32).copy()
+    fade = min(len(piece), int(0.02 * sr))
+    if fade:
+        piece[-fade:] *= np.linspace(1.0, 0.0, fade, dtype=np.float32)
+    out = np.zeros(n, dtype=np.float32)
+    out[start:start + len(piece)] = piece
+    out += (rng.standard_normal(n) * 10 ** (-62 / 20)).astype(np.float32)
+    end_t = cut / sr
+    keep = spoken.syllable_times < end_t - 0.05
+    pauses = [(0.0, lead)] + [(a + lead, min(b, end_t) + lead) for a, b in spoken.pauses
+                              if a < end_t] + [(lead + end_t, seconds)]
+    w_keep = spoken.word_starts < end_t
+    return SpeechAudio(
+        audio=np.clip(out, -1.0, 1.0),
+        sample_rate=sr,
+        syllable_times=spoken.syllable_times[keep] + lead,
+        stressed=spoken.stressed[keep],
+        word_starts=spoken.word_starts[w_keep] + lead,
+        word_ends=np.minimum(spoken.word_ends[w_keep], end_t) + lead,
+        pauses=[(float(a), float(b)) for a, b in pauses if b - a > 0.05],
+        text=text,
+    )
+
+
+__all__ = [
+    "SpeechAudio",
+    "analyse_syllables",
+    "espeak_available",
+    "random_sentences",
+    "speak",
+    "synthesize_babble",
+    "synthesize_speech",
+]

@@ -76,6 +76,25 @@ def held_targets(
     return out
 
 
+def hand_shape(ch: Channels, w: F64, side: str, shape: str) -> None:
+    """Blend a hand shape: open, relaxed, fist, point, thumbs_up, cup."""
+    curls = {
+        "open": (4, 4, 4, 4, 0.0, 1.2),
+        "flat": (2, 2, 2, 2, 5.0, 0.0),
+        "relaxed": (18, 20, 22, 24, 12, 0.3),
+        "fist": (100, 102, 102, 100, 55, 0.0),
+        "point": (0, 95, 98, 95, 50, 0.0),
+        "thumbs_up": (100, 102, 102, 100, -15, 0.0),
+        "cup": (35, 35, 38, 40, 25, 0.5),
+        "pinch": (45, 30, 30, 30, 40, 0.2),
+    }[shape]
+    for f, c in zip(FINGERS[1:], curls[:4], strict=True):
+        ch.blend(f"{side}_curl_{f}", c * D, w)
+    ch.blend(f"{side}_thumb_curl", curls[4] * D, w)
+    ch.blend(f"{side}_spread", curls[5], w)
+
+
+
 # --- idle: breathing, sway, weight shifts, glances ---------------------------------------
 
 
@@ -197,7 +216,8 @@ def add_cospeech(ch: Channels, rng: np.random.Generator, timing: SpeechTiming,
         return float(loud[min(len(loud) - 1, max(0, int(x * fps)))]) if len(loud) else 0.5
 
     # Speaking posture: slight forward engagement while talking.
-    talk = np.clip(np.convolve(loud, np.ones(fps) / fps, mode="same"), 0, 1) if len(loud) else 0.0
+    k = max(1, min(fps, len(loud)))
+    talk = np.clip(np.convolve(loud, np.ones(k) / k, mode="same"), 0, 1) if len(loud) else 0.0
     ch.add("spine_pitch", 2.5 * D * talk * energy)
     ch.add("head_pitch", -1.5 * D * talk)
 
@@ -227,10 +247,10 @@ def add_cospeech(ch: Channels, rng: np.random.Generator, timing: SpeechTiming,
             ch.add(f"{s}_elbow", hold * lift * rng.uniform(50, 80) * D)
             ch.add(f"{s}_pron", hold * (rng.uniform(50, 80) if palm_up else rng.uniform(-10, 25)) * D)
             ch.add(f"{s}_wrist_flex", hold * rng.uniform(-12, 0) * D)
-            # Open hand while gesturing.
-            for f in FINGERS[1:]:
-                ch.add(f"{s}_curl_{f}", -hold * rng.uniform(6, 12) * D)
-            ch.add(f"{s}_spread", hold * rng.uniform(0.5, 1.5))
+            # A hand shape per phrase: mostly open palms, sometimes a precision grip,
+            # a loose hand or an index finger out.
+            shape = str(rng.choice(["open", "open", "open", "pinch", "relaxed", "point"]))
+            hand_shape(ch, hold * rng.uniform(0.7, 1.0), s, shape)
             # Beats: a quick downward stroke whose extreme sits on the stressed syllable.
             a = amps * rng.uniform(0.8, 1.2) * energy
             stroke = pulse_train(t, beats, rng.uniform(0.07, 0.1), a)
@@ -341,24 +361,32 @@ def _add_steps(ch: Channels, rng: np.random.Generator, beats: F64, spb: float,
             b = beats[i + k]
             foot, dx, dz = _pattern_step(pattern, k, rng)
             if turn and k < 4:
-                heading += (np.pi / 2) * (1 if (i // 8) % 2 == 0 else -1)
+                heading += (np.pi / 4) * (1 if (i // 8) % 2 == 0 else -1)
                 foot = "l" if k % 2 == 0 else "r"
                 dx, dz = 0.0, 0.0
             if foot is None:
                 continue
             c, s = np.cos(heading), np.sin(heading)
-            local_x = (STANCE_X if foot == "l" else -STANCE_X) + dx
-            wx = center[0] + c * local_x + s * dz
-            wz = center[1] - s * local_x + c * dz
             yaw = heading + (STANCE_YAW if foot == "l" else -STANCE_YAW)
-            steps[foot].append((b - swing, b, wx, wz, yaw))
-            pos[foot] = [wx, wz, yaw]
-            if turn and k < 4:  # the other foot pivots in place to the new heading
+            if turn and k < 4:
+                # Step around the planted foot to stance width in the new heading (so the
+                # feet never cross); the planted foot pivots in place.
                 other = "r" if foot == "l" else "l"
                 ox, oz, _ = pos[other]
+                side = 2 * STANCE_X * (1.0 if foot == "l" else -1.0)
+                wx, wz = ox + c * side, oz - s * side
                 oyaw = heading + (STANCE_YAW if other == "l" else -STANCE_YAW)
                 steps[other].append((b - swing, b, ox, oz, oyaw))
                 pos[other] = [ox, oz, oyaw]
+            else:
+                local_x = (STANCE_X if foot == "l" else -STANCE_X) + dx
+                wx = center[0] + c * local_x + s * dz
+                wz = center[1] - s * local_x + c * dz
+            steps[foot].append((b - swing, b, wx, wz, yaw))
+            pos[foot] = [wx, wz, yaw]
+            if turn and k == 3:  # later steps of the phrase are about the new stance
+                center = np.array([(pos["l"][0] + pos["r"][0]) / 2,
+                                   (pos["l"][1] + pos["r"][1]) / 2])
         # Keep the dancer near the origin: next phrase's centre is where the feet are.
         center = np.array([(pos["l"][0] + pos["r"][0]) / 2, (pos["l"][1] + pos["r"][1]) / 2])
         i += bars

@@ -26,7 +26,7 @@ import numpy.typing as npt
 from echoagent.motion.skeleton import JOINT_INDEX, OFFSETS
 
 from . import _quat as Q
-from ._layers import D, envelope, noise, smoothstep
+from ._layers import D, envelope, hand_shape, noise, smoothstep
 from ._pose import FINGERS, REST, Channels
 
 F64 = npt.NDArray[np.float64]
@@ -142,24 +142,6 @@ def _blend_pose(ch: Channels, w: F64, side: str, pose: dict[str, float]) -> None
         ch.blend(f"{side}_{k}", v, w)
 
 
-def _hand_shape(ch: Channels, w: F64, side: str, shape: str) -> None:
-    """Blend a hand shape: open, relaxed, fist, point, thumbs_up, cup."""
-    curls = {
-        "open": (4, 4, 4, 4, 0.0, 1.2),
-        "flat": (2, 2, 2, 2, 5.0, 0.0),
-        "relaxed": (18, 20, 22, 24, 12, 0.3),
-        "fist": (100, 102, 102, 100, 55, 0.0),
-        "point": (0, 95, 98, 95, 50, 0.0),
-        "thumbs_up": (100, 102, 102, 100, -15, 0.0),
-        "cup": (35, 35, 38, 40, 25, 0.5),
-        "pinch": (45, 30, 30, 30, 40, 0.2),
-    }[shape]
-    for f, c in zip(FINGERS[1:], curls[:4], strict=True):
-        ch.blend(f"{side}_curl_{f}", c * D, w)
-    ch.blend(f"{side}_thumb_curl", curls[4] * D, w)
-    ch.blend(f"{side}_spread", curls[5], w)
-
-
 def _gesture_env(ch: Channels, rng: np.random.Generator, t0: float, t1: float,
                  attack: tuple[float, float] = (0.35, 0.55),
                  release: tuple[float, float] = (0.4, 0.6)) -> F64:
@@ -181,6 +163,12 @@ def _keys(t: F64, times: list[float], values: list[float]) -> F64:
     return out
 
 
+def _own_head(ch: Channels, w: F64) -> None:
+    """The action takes over the head: glances and idle head turns fade out under `w`."""
+    for k in ("head_yaw", "neck_yaw", "head_pitch", "neck_pitch"):
+        ch.blend(k, 0.0, w)
+
+
 def _side_sign(side: str) -> float:
     return 1.0 if side == "l" else -1.0  # +X is the character's left
 
@@ -200,7 +188,7 @@ def _raise(sides: tuple[str, ...]) -> Apply:
                 "arm_twist": rng.uniform(-10, 10) * D, "elbow": rng.uniform(6, 18) * D,
                 "pron": rng.uniform(-15, 15) * D, "wrist_flex": rng.uniform(-10, 5) * D,
             })
-            _hand_shape(ch, w, s, "open")
+            hand_shape(ch, w, s, "open")
             ch.add(f"{s}_shrug", w * rng.uniform(6, 12) * D)
             ch.add(f"{s}_arm_abd", w * noise(rng, ch.t, 0.5, 2.5 * D))
         if len(sides) == 1:
@@ -220,7 +208,7 @@ def _point(side: str) -> Apply:
             "arm_twist": 0.0, "elbow": rng.uniform(2, 10) * D, "pron": rng.uniform(-10, 10) * D,
             "wrist_flex": rng.uniform(-8, 2) * D, "wrist_dev": 0.0,
         })
-        _hand_shape(ch, w, side, "point")
+        hand_shape(ch, w, side, "point")
         # Emphasis: one or two small pushes along the point.
         n = int(rng.integers(1, 3))
         for k in range(n):
@@ -236,6 +224,7 @@ def _point(side: str) -> Apply:
 
 def _look_around(ch: Channels, rng: np.random.Generator, t0: float, t1: float) -> None:
     dur = t1 - t0
+    _own_head(ch, envelope(ch.t, t0, t1, 0.25, 0.3))
     amp = rng.uniform(50, 68) * D
     amp2 = rng.uniform(50, 68) * D
     times = [t0, t0 + 0.28 * dur, t0 + 0.42 * dur, t0 + 0.72 * dur, t0 + 0.84 * dur, t1]
@@ -256,7 +245,7 @@ def _thinking(ch: Channels, rng: np.random.Generator, t0: float, t1: float) -> N
                            "elbow": 135 * D, "pron": 70 * D, "wrist_flex": 20 * D},
                      end=(0.08, -0.01, 0.02))
     _blend_pose(ch, w, "r", pose)
-    _hand_shape(ch, w, "r", "relaxed")
+    hand_shape(ch, w, "r", "relaxed")
     ch.blend("r_curl_Index", 50 * D, w)
     ch.add("head_roll", -w * rng.uniform(3, 8) * D)
     ch.add("head_pitch", w * rng.uniform(-6, 4) * D)
@@ -271,6 +260,7 @@ def _thinking(ch: Channels, rng: np.random.Generator, t0: float, t1: float) -> N
 
 def _disagree(ch: Channels, rng: np.random.Generator, t0: float, t1: float) -> None:
     w = _gesture_env(ch, rng, t0, t1, (0.3, 0.45))
+    _own_head(ch, envelope(ch.t, t0, t1, 0.2, 0.3))
     dur = t1 - t0
     freq = rng.uniform(2.2, 3.0)
     shake_w = envelope(ch.t, t0 + 0.1 * dur, t0 + 0.75 * dur, 0.2, 0.3)
@@ -282,7 +272,7 @@ def _disagree(ch: Channels, rng: np.random.Generator, t0: float, t1: float) -> N
         "arm_twist": rng.uniform(-10, 10) * D, "elbow": rng.uniform(88, 105) * D,
         "pron": rng.uniform(-20, 0) * D, "wrist_flex": -rng.uniform(10, 25) * D,
     })
-    _hand_shape(ch, w, "r", "open")
+    hand_shape(ch, w, "r", "open")
     wag = envelope(ch.t, t0 + 0.15 * dur, t1 - 0.25 * dur, 0.2, 0.2)
     wf = rng.uniform(2.0, 3.0)
     ch.add("r_arm_twist", w * wag * 20 * D * np.sin(2 * np.pi * wf * (ch.t - t0)))
@@ -298,7 +288,7 @@ def _give_up(ch: Channels, rng: np.random.Generator, t0: float, t1: float) -> No
                      end=KNUCKLES, shrug=up)
     for s in ("l", "r"):
         _blend_pose(ch, w, s, pose)
-        _hand_shape(ch, w, s, "open")
+        hand_shape(ch, w, s, "open")
         ch.add(f"{s}_shrug", w * up)
     ch.add("head_roll", w * rng.choice([-1, 1]) * rng.uniform(6, 12) * D)
     ch.add("head_pitch", w * rng.uniform(-4, 4) * D)
@@ -323,7 +313,7 @@ def _angry(ch: Channels, rng: np.random.Generator, t0: float, t1: float) -> None
             "elbow": rng.uniform(70, 88) * D, "pron": rng.uniform(20, 40) * D,
             "wrist_flex": rng.uniform(0, 10) * D,
         })
-        _hand_shape(ch, w, s, "fist")
+        hand_shape(ch, w, s, "fist")
         ch.add(f"{s}_shrug", w * rng.uniform(6, 10) * D)
         ch.add(f"{s}_protract", w * rng.uniform(6, 10) * D)
         # Tension: a faint tremor in the arms.
@@ -343,7 +333,7 @@ def _sad(ch: Channels, rng: np.random.Generator, t0: float, t1: float) -> None:
         ch.add(f"{s}_protract", w * rng.uniform(10, 16) * D)
         _blend_pose(ch, w, s, {"arm_abd": -84 * D, "arm_flex": rng.uniform(6, 12) * D,
                                "elbow": rng.uniform(8, 16) * D, "pron": 15 * D})
-        _hand_shape(ch, w, s, "relaxed")
+        hand_shape(ch, w, s, "relaxed")
     ch.add("root_y", -w * 0.006)
 
 
@@ -358,7 +348,7 @@ def _neutral(ch: Channels, rng: np.random.Generator, t0: float, t1: float) -> No
             ch.blend(f"{s}_{k}", REST.get(k, 0.0), w * 0.85)
         ch.blend(f"{s}_shrug", 0.0, w * 0.85)
         ch.blend(f"{s}_protract", 0.0, w * 0.85)
-        _hand_shape(ch, w * 0.85, s, "relaxed")
+        hand_shape(ch, w * 0.85, s, "relaxed")
 
 
 # --- the wider family ---------------------------------------------------------------------
@@ -373,7 +363,7 @@ def _wave(ch: Channels, rng: np.random.Generator, t0: float, t1: float) -> None:
         "arm_twist": -rng.uniform(78, 88) * D, "elbow": rng.uniform(95, 105) * D,
         "pron": rng.uniform(-10, 10) * D, "wrist_flex": -rng.uniform(0, 10) * D,
     })
-    _hand_shape(ch, w, "r", "open")
+    hand_shape(ch, w, "r", "open")
     dur = t1 - t0
     wv = envelope(ch.t, t0 + 0.2 * dur, t1 - 0.2 * dur, 0.12, 0.2)
     f = rng.uniform(2.0, 3.0)
@@ -401,7 +391,7 @@ def _clap(ch: Channels, rng: np.random.Generator, t0: float, t1: float) -> None:
         for k in together:
             v = apart[k] + (together[k] - apart[k]) * mix
             ch.blend(f"{s}_{k}", v, w)
-        _hand_shape(ch, w, s, "flat")
+        hand_shape(ch, w, s, "flat")
 
 
 def _shrug(ch: Channels, rng: np.random.Generator, t0: float, t1: float) -> None:
@@ -412,7 +402,7 @@ def _shrug(ch: Channels, rng: np.random.Generator, t0: float, t1: float) -> None
         ch.add(f"{s}_elbow", w * rng.uniform(25, 40) * D)
         ch.add(f"{s}_pron", w * rng.uniform(40, 60) * D)
         ch.add(f"{s}_arm_abd", w * 8 * D)
-        _hand_shape(ch, w, s, "open")
+        hand_shape(ch, w, s, "open")
     ch.add("head_roll", w * rng.uniform(4, 9) * D)
     ch.add("neck_pitch", -w * 4 * D)
 
@@ -421,6 +411,7 @@ def _nod(ch: Channels, rng: np.random.Generator, t0: float, t1: float) -> None:
     n = int(rng.integers(2, 4))
     dur = t1 - t0
     w = envelope(ch.t, t0, t1, 0.15, 0.3)
+    _own_head(ch, w)
     ph = np.clip((ch.t - t0) / (0.8 * dur), 0, 1)
     ch.add("head_pitch", w * rng.uniform(10, 15) * D * np.sin(np.pi * n * ph) ** 2)
     ch.add("neck_pitch", w * 4 * D * np.sin(np.pi * n * ph) ** 2)
@@ -428,6 +419,7 @@ def _nod(ch: Channels, rng: np.random.Generator, t0: float, t1: float) -> None:
 
 def _head_shake(ch: Channels, rng: np.random.Generator, t0: float, t1: float) -> None:
     w = envelope(ch.t, t0, t1, 0.15, 0.35)
+    _own_head(ch, w)
     f = rng.uniform(2.0, 2.8)
     ch.add("head_yaw", w * rng.uniform(18, 26) * D * np.sin(2 * np.pi * f * (ch.t - t0)))
     ch.add("neck_yaw", w * 5 * D * np.sin(2 * np.pi * f * (ch.t - t0)))
@@ -468,11 +460,11 @@ def _bow(ch: Channels, rng: np.random.Generator, t0: float, t1: float) -> None:
 def _thumbs_up(ch: Channels, rng: np.random.Generator, t0: float, t1: float) -> None:
     w = _gesture_env(ch, rng, t0, t1)
     _blend_pose(ch, w, "r", {
-        "arm_flex": rng.uniform(30, 45) * D, "arm_abd": rng.uniform(-62, -52) * D,
-        "elbow": rng.uniform(80, 100) * D, "pron": rng.uniform(-5, 10) * D,
-        "arm_twist": rng.uniform(5, 15) * D, "wrist_flex": 0.0,
+        "arm_flex": rng.uniform(22, 34) * D, "arm_abd": -rng.uniform(70, 78) * D,
+        "elbow": rng.uniform(80, 95) * D, "pron": rng.uniform(-5, 10) * D,
+        "arm_twist": rng.uniform(-5, 5) * D, "wrist_flex": 0.0,
     })
-    _hand_shape(ch, w, "r", "thumbs_up")
+    hand_shape(ch, w, "r", "thumbs_up")
     ch.add("head_pitch", -w * 3 * D)
 
 
@@ -482,7 +474,7 @@ def _salute(ch: Channels, rng: np.random.Generator, t0: float, t1: float) -> Non
                      {"arm_flex": 10 * D, "arm_abd": 0.0, "elbow": 130 * D, "pron": 0.0,
                       "arm_twist": 40 * D}, end=(0.16, 0.0, 0.0))
     _blend_pose(ch, w, "r", pose)
-    _hand_shape(ch, w, "r", "flat")
+    hand_shape(ch, w, "r", "flat")
     ch.add("head_pitch", -w * 3 * D)
 
 
@@ -492,7 +484,7 @@ def _hand_on_heart(ch: Channels, rng: np.random.Generator, t0: float, t1: float)
                      {"arm_flex": 20 * D, "arm_abd": -65 * D, "elbow": 120 * D, "pron": 10 * D},
                      end=KNUCKLES)
     _blend_pose(ch, w, "r", pose)
-    _hand_shape(ch, w, "r", "flat")
+    hand_shape(ch, w, "r", "flat")
     ch.add("head_pitch", w * rng.uniform(3, 8) * D)
     ch.add("head_roll", w * rng.uniform(-5, 5) * D)
 
@@ -503,7 +495,7 @@ def _facepalm(ch: Channels, rng: np.random.Generator, t0: float, t1: float) -> N
                                          "elbow": 135 * D, "pron": 20 * D},
                      end=KNUCKLES)
     _blend_pose(ch, w, "r", pose)
-    _hand_shape(ch, w, "r", "cup")
+    hand_shape(ch, w, "r", "cup")
     ch.add("neck_pitch", w * rng.uniform(8, 14) * D)
     ch.add("head_pitch", w * rng.uniform(6, 10) * D)
 
@@ -514,18 +506,19 @@ def _shh(ch: Channels, rng: np.random.Generator, t0: float, t1: float) -> None:
                      {"arm_flex": 30 * D, "arm_abd": -45 * D, "elbow": 140 * D,
                       "pron": 0.0, "arm_twist": 30 * D}, end=(0.13, 0.0, 0.0))
     _blend_pose(ch, w, "r", pose)
-    _hand_shape(ch, w, "r", "point")
+    hand_shape(ch, w, "r", "point")
     ch.add("head_pitch", w * 3 * D)
 
 
 def _stop(ch: Channels, rng: np.random.Generator, t0: float, t1: float) -> None:
     w = _gesture_env(ch, rng, t0, t1, (0.25, 0.35))
     _blend_pose(ch, w, "r", {
-        "arm_flex": rng.uniform(75, 88) * D, "arm_abd": rng.uniform(-20, -8) * D,
-        "elbow": rng.uniform(10, 25) * D, "pron": rng.uniform(-10, 10) * D,
-        "wrist_flex": -rng.uniform(55, 70) * D,
+        # Arm straight ahead (flexed from hanging), palm turned out, fingers up.
+        "arm_flex": rng.uniform(80, 90) * D, "arm_abd": -rng.uniform(76, 84) * D,
+        "elbow": rng.uniform(10, 25) * D, "pron": rng.uniform(85, 95) * D,
+        "wrist_flex": -rng.uniform(60, 72) * D,
     })
-    _hand_shape(ch, w, "r", "flat")
+    hand_shape(ch, w, "r", "flat")
     ch.add("spine_pitch", -w * 2 * D)
 
 
@@ -539,7 +532,7 @@ def _fist_pump(ch: Channels, rng: np.random.Generator, t0: float, t1: float) -> 
                              "pron": 20 * D, "arm_twist": 30 * D})
     ch.add("r_elbow", -w * pump * 35 * D)
     ch.add("r_arm_flex", -w * pump * 10 * D)
-    _hand_shape(ch, w, "r", "fist")
+    hand_shape(ch, w, "r", "fist")
     ch.add("spine_pitch", w * pump * 4 * D)
 
 
@@ -548,7 +541,7 @@ def _stretch(ch: Channels, rng: np.random.Generator, t0: float, t1: float) -> No
     for s in ("l", "r"):
         _blend_pose(ch, w, s, {"arm_abd": 80 * D, "arm_flex": -rng.uniform(15, 25) * D,
                                "elbow": rng.uniform(20, 35) * D, "pron": 60 * D})
-        _hand_shape(ch, w, s, "open")
+        hand_shape(ch, w, s, "open")
     ch.add("upper_pitch", -w * rng.uniform(6, 10) * D)
     ch.add("head_pitch", -w * rng.uniform(8, 14) * D)
 
@@ -559,7 +552,7 @@ def _scratch_head(ch: Channels, rng: np.random.Generator, t0: float, t1: float) 
                                            "elbow": 135 * D, "pron": 0.0},
                      end=KNUCKLES)
     _blend_pose(ch, w, "r", pose)
-    _hand_shape(ch, w, "r", "cup")
+    hand_shape(ch, w, "r", "cup")
     f = rng.uniform(3, 5)
     ch.add("r_wrist_flex", w * 12 * D * np.sin(2 * np.pi * f * (ch.t - t0)))
     ch.add("head_roll", w * 6 * D)
@@ -568,10 +561,10 @@ def _scratch_head(ch: Channels, rng: np.random.Generator, t0: float, t1: float) 
 def _open_arms(ch: Channels, rng: np.random.Generator, t0: float, t1: float) -> None:
     w = _gesture_env(ch, rng, t0, t1, (0.4, 0.55))
     for s in ("l", "r"):
-        _blend_pose(ch, w, s, {"arm_abd": -rng.uniform(15, 30) * D,
-                               "arm_flex": rng.uniform(25, 40) * D,
-                               "elbow": rng.uniform(15, 30) * D, "pron": 85 * D})
-        _hand_shape(ch, w, s, "open")
+        _blend_pose(ch, w, s, {"arm_abd": -rng.uniform(35, 45) * D,
+                               "arm_flex": rng.uniform(30, 42) * D,
+                               "elbow": rng.uniform(20, 35) * D, "pron": 85 * D})
+        hand_shape(ch, w, s, "open")
     ch.add("upper_pitch", -w * 4 * D)
     ch.add("head_pitch", -w * 4 * D)
 
@@ -579,9 +572,9 @@ def _open_arms(ch: Channels, rng: np.random.Generator, t0: float, t1: float) -> 
 def _point_forward(ch: Channels, rng: np.random.Generator, t0: float, t1: float) -> None:
     w = _gesture_env(ch, rng, t0, t1, (0.3, 0.45))
     _blend_pose(ch, w, "r", {"arm_flex": rng.uniform(80, 92) * D,
-                             "arm_abd": -rng.uniform(5, 15) * D,
+                             "arm_abd": -rng.uniform(74, 82) * D,
                              "elbow": rng.uniform(3, 12) * D, "pron": 0.0, "wrist_flex": 0.0})
-    _hand_shape(ch, w, "r", "point")
+    hand_shape(ch, w, "r", "point")
 
 
 def _cross_arms(ch: Channels, rng: np.random.Generator, t0: float, t1: float) -> None:
@@ -590,7 +583,7 @@ def _cross_arms(ch: Channels, rng: np.random.Generator, t0: float, t1: float) ->
         pose = solve_arm((-0.12, -0.12 + dy, 0.16), {"arm_flex": 30 * D, "arm_abd": -60 * D,
                                                      "elbow": 125 * D, "pron": 10 * D})
         _blend_pose(ch, w, s, pose)
-        _hand_shape(ch, w, s, "relaxed")
+        hand_shape(ch, w, s, "relaxed")
     ch.add("upper_pitch", -w * 3 * D)
     ch.add("head_pitch", -w * 2 * D)
 
@@ -602,7 +595,7 @@ def _hands_on_hips(ch: Channels, rng: np.random.Generator, t0: float, t1: float)
                                                "elbow": 100 * D, "pron": -30 * D,
                                                "arm_twist": -30 * D}, end=KNUCKLES)
         _blend_pose(ch, w, s, pose)
-        _hand_shape(ch, w, s, "relaxed")
+        hand_shape(ch, w, s, "relaxed")
     ch.add("upper_pitch", -w * 4 * D)
 
 
@@ -614,7 +607,7 @@ def _happy(ch: Channels, rng: np.random.Generator, t0: float, t1: float) -> None
     for s in ("l", "r"):
         ch.add(f"{s}_elbow", w * 15 * D)
         ch.add(f"{s}_arm_abd", w * 6 * D)
-        _hand_shape(ch, w, s, "open")
+        hand_shape(ch, w, s, "open")
 
 
 def _tired(ch: Channels, rng: np.random.Generator, t0: float, t1: float) -> None:
@@ -640,7 +633,8 @@ def _nervous(ch: Channels, rng: np.random.Generator, t0: float, t1: float) -> No
     ch.add("head_pitch", w * 5 * D)
 
 
-_G, _P = "gesture", "posture"
+_G: Literal["gesture"] = "gesture"
+_P: Literal["posture"] = "posture"
 
 ACTION_FAMILIES: dict[str, ActionFamily] = {f.name: f for f in [
     ActionFamily("raise_up_left_hand", _G, True, "raise the left hand high above the head",

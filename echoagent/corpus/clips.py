@@ -21,11 +21,11 @@ import numpy as np
 import numpy.typing as npt
 
 from echoagent.audio.music import GENRES, render_music
-from echoagent.audio.speech import synthesize_babble
+from echoagent.audio.speech import espeak_available, synthesize_babble, synthesize_speech
 from echoagent.constants import FPS, SAMPLE_RATE, SAMPLES_PER_FRAME
 from echoagent.motion.clip import MotionClip
 
-from ._layers import SpeechTiming, add_cospeech, add_dance, add_idle
+from ._layers import SpeechTiming, add_cospeech, add_dance, add_idle, smoothstep
 from ._pose import Channels, to_motion
 from .actions import ACTION_FAMILIES
 
@@ -33,7 +33,11 @@ F32 = npt.NDArray[np.float32]
 
 KINDS: tuple[str, ...] = ("speech", "music", "idle", "action_episode", "exemplar")
 DEFAULT_EXCLUDE: tuple[str, ...] = ("wave",)  # held out: the example plugin's action
+DEFAULT_ESPEAK_SHARE = 0.3  # of speech audio spoken by espeak-ng (when it is installed)
 _KIND_CODE = {k: i + 1 for i, k in enumerate(KINDS)}
+# Moods a `neutral` episode starts in before letting go of them.
+NEUTRAL_PRIORS: tuple[str, ...] = ("angry", "sad", "tired", "nervous", "happy", "cross_arms",
+                                   "hands_on_hips")
 
 
 @dataclass(frozen=True, eq=False)
@@ -100,9 +104,21 @@ def _num_frames(rng: np.random.Generator, seconds: float | None) -> int:
     return max(8, int(round(s * FPS)))
 
 
-def _speech_layer(ch: Channels, rng: np.random.Generator, seed: int, T: int,
-                  meta: dict[str, Any]) -> F32:
-    speech = synthesize_babble(T / FPS, seed=int(rng.integers(0, 2**31)))
+def _speech_layer(ch: Channels, rng: np.random.Generator, T: int,
+                  meta: dict[str, Any], opts: dict[str, Any]) -> F32:
+    share = float(opts.get("espeak_share", DEFAULT_ESPEAK_SHARE))
+    voice = opts.get("voice") or ("espeak" if rng.random() < share else "babble")
+    if voice not in ("babble", "espeak"):
+        raise ValueError(f"unknown voice {voice!r}; use 'babble' or 'espeak'")
+    if voice == "espeak" and not espeak_available():
+        voice = "babble"  # the corpus still builds without espeak-ng, all babble
+    speech_seed = int(rng.integers(0, 2**31))
+    if voice == "espeak":
+        speech = synthesize_speech(T / FPS, seed=speech_seed, engine="espeak")
+        meta["text"] = speech.text
+    else:
+        speech = synthesize_babble(T / FPS, seed=speech_seed)
+    meta["voice"] = voice
     audio = _fit(speech.audio, T * SAMPLES_PER_FRAME)
     loud = frame_loudness(audio)
     timing = SpeechTiming(speech.syllable_times, speech.stressed, speech.pauses, loud)
@@ -182,6 +198,8 @@ def generate_clip(kind: str, seed: int, seconds: float | None = None, **opts: An
     """One corpus clip. `seconds` defaults to a seeded length in [8, 20] s (exemplar: the
     action's own length). Options:
 
+    - speech (and speech episodes): ``voice`` ("babble" | "espeak"; default: espeak-ng
+      for ``espeak_share`` (0.3) of clips when it is installed, babble otherwise);
     - music: ``genre`` (one of `GENRES`), ``bpm``;
     - action_episode: ``action`` (default: seeded pick, 60 % built-ins), ``audio``
       ("speech" | "music" | "idle", default mostly speech), ``exemplar_seed``;
@@ -206,7 +224,7 @@ def generate_clip(kind: str, seed: int, seconds: float | None = None, **opts: An
     T = _num_frames(rng, seconds)
     ch = Channels(T)
     if kind == "speech":
-        audio = _speech_layer(ch, rng, seed, T, meta)
+        audio = _speech_layer(ch, rng, T, meta, opts)
     elif kind == "music":
         audio = _music_layer(ch, rng, T, meta, opts.get("genre"), opts.get("bpm"))
     elif kind == "idle":
@@ -215,7 +233,7 @@ def generate_clip(kind: str, seed: int, seconds: float | None = None, **opts: An
         source = opts.get("audio") or str(rng.choice(["speech", "music", "idle"],
                                                      p=[0.7, 0.15, 0.15]))
         if source == "speech":
-            audio = _speech_layer(ch, rng, seed, T, meta)
+            audio = _speech_layer(ch, rng, T, meta, opts)
         elif source == "music":
             audio = _music_layer(ch, rng, T, meta, opts.get("genre"), opts.get("bpm"))
         elif source == "idle":
@@ -235,7 +253,18 @@ def generate_clip(kind: str, seed: int, seconds: float | None = None, **opts: An
             length = min(length, 0.8 * dur_s)
             t0 = float(rng.uniform(min(1.0, 0.1 * dur_s), max(1.0, dur_s - length - 0.8)))
             t1 = t0 + length
-        fam.apply(ch, rng, t0, t1)
+        if action == "neutral":
+            # Neutral means "drop the mood": the episode starts in another posture that
+            # lets go at t0, after which the body is back to its plain audio-driven self.
+            prior = str(rng.choice(NEUTRAL_PRIORS))
+            moody = ch.copy()
+            ACTION_FAMILIES[prior].apply(moody, rng, -2.0, dur_s)
+            release = 1.0 - smoothstep((ch.t - t0) / float(rng.uniform(0.5, 0.8)))
+            for name, base in ch.c.items():
+                ch.c[name] = base + (moody.c[name] - base) * release
+            meta["prior_posture"] = prior
+        else:
+            fam.apply(ch, rng, t0, t1)
         ex_seed = int(opts.get("exemplar_seed", int(rng.integers(0, 2**31))))
         exemplar = exemplar_clip(action, ex_seed)
         meta.update(audio=source, action=action, action_kind=fam.kind,

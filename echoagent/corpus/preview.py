@@ -37,7 +37,7 @@ def _skipped_joints() -> set[int]:
 
 def _draw_pose(ax: Any, p: npt.NDArray[np.floating], view: str, cx: float, cz: float,
                skip: set[int]) -> None:
-    import matplotlib.pyplot as plt
+    from matplotlib.patches import Circle
 
     for j, parent in enumerate(PARENTS):
         if parent < 0 or j in skip:
@@ -51,7 +51,7 @@ def _draw_pose(ax: Any, p: npt.NDArray[np.floating], view: str, cx: float, cz: f
         ax.plot(xs, ys, color=_colour(JOINT_NAMES[j]), lw=1.6)
     head = p[JOINT_NAMES.index("head")]
     hx = head[0] - cx if view == "front" else head[2] - cz
-    ax.add_patch(plt.Circle((hx, head[1] + 0.1), 0.1, fill=False, color="black"))
+    ax.add_patch(Circle((hx, head[1] + 0.1), 0.1, fill=False, color="black"))
     ax.axhline(0.0, color="0.6", lw=0.8)
     ax.set_xlim(-0.9, 0.9)
     ax.set_ylim(-0.05, 2.1)

@@ -65,7 +65,7 @@ def _write_shard(path: Path, clips: list[CorpusClip]) -> str:
 
     ex = [c.exemplar for c in clips]
     empty_rot = np.zeros((0,) + clips[0].motion.rotations.shape[1:], dtype=np.float16)
-    arrays = {
+    arrays: dict[str, Any] = {
         "audio": np.concatenate([c.audio for c in clips]).astype(np.float16),
         "audio_offsets": offsets([len(c.audio) for c in clips]),
         "root_pos": np.concatenate([c.motion.root_pos for c in clips]).astype(np.float32),
@@ -229,6 +229,7 @@ def build_corpus(out_dir: str | Path, hours: float, seed: int = 0,
         "hours": float(hours),
         "mix": dict(DEFAULT_MIX if mix is None else mix),
         "exclude_actions": list(exclude_actions),
+        "espeak_ng": _espeak_version(),
         "sample_rate": SAMPLE_RATE,
         "fps": FPS,
         "clips": len(plan),
@@ -240,6 +241,22 @@ def build_corpus(out_dir: str | Path, hours: float, seed: int = 0,
     path = out / MANIFEST
     path.write_text(json.dumps(manifest, indent=2) + "\n")
     return path
+
+
+def _espeak_version() -> str | None:
+    """espeak-ng's version when installed: speech clips depend on it, so it is recorded."""
+    import shutil
+    import subprocess
+
+    exe = shutil.which("espeak-ng")
+    if exe is None:
+        return None
+    try:
+        out = subprocess.run([exe, "--version"], capture_output=True, text=True, timeout=10)
+    except (OSError, subprocess.SubprocessError):
+        return "unknown"
+    parts = out.stdout.split()
+    return parts[3] if len(parts) > 3 else out.stdout.strip()
 
 
 def read_manifest(corpus_dir: str | Path) -> dict[str, Any]:

@@ -194,7 +194,7 @@ class AudioTokenizer(nn.Module):
     # --- streaming --------------------------------------------------------------------
     def init_state(self) -> torch.Tensor:
         """Streaming state: the last ``history_samples`` samples (silence at the start)."""
-        return torch.zeros(self.config.history_samples)
+        return torch.zeros(self.config.history_samples, device=self.mel_fb.device)
 
     @torch.no_grad()
     def encode_step(
@@ -204,7 +204,7 @@ class AudioTokenizer(nn.Module):
         c = self.config
         if audio.ndim != 1 or audio.shape[0] % c.hop:
             raise ValueError(f"encode_step takes (k*{c.hop},) audio, got {tuple(audio.shape)}")
-        buf = torch.cat([state, audio.to(state.dtype)])
+        buf = torch.cat([state, audio.to(state)])
         latent = self._encode_latent_valid(buf[None])[0]  # (n/hop, latent)
         codes = self.rvq.encode(latent)
         return codes, buf[-c.history_samples :].clone()

@@ -7,8 +7,10 @@
 Stages are those of `echoagent.generator.engine`: audio encoder, audio-to-motion model,
 motion decoder, IK, face, total; mean ± std (and p50/p99 of the total) over ``steps``
 steps after ``warmup`` steps. With several sessions, all of them step once per tick
-(each on a worker thread, as concurrent `LocalSession.step` calls would), and a tick must
-finish within one step (266.7 ms) for every session to stay real time.
+as one batch (``mode="batched"``: one LM pass and one decoder pass for all, as
+`LocalGenerator` does with concurrent calls) or each on a worker thread
+(``mode="threads"``); a tick must finish within one step (266.7 ms) for every session to
+stay real time. In batched mode a session's stage times are its batch's.
 """
 
 from __future__ import annotations
@@ -78,6 +80,7 @@ class BenchReport:
     machine: str
     memory_per_session_bytes: int
     rss_per_session_bytes: int
+    mode: str = "batched"
     runs: list[RunStats] = field(default_factory=list)
 
     def to_dict(self) -> dict[str, Any]:
@@ -86,7 +89,7 @@ class BenchReport:
             "weights": self.weights, "params": self.params, "threads": self.threads,
             "machine": self.machine,
             "memory_per_session_bytes": self.memory_per_session_bytes,
-            "rss_per_session_bytes": self.rss_per_session_bytes,
+            "rss_per_session_bytes": self.rss_per_session_bytes, "mode": self.mode,
             "runs": [r.to_dict() for r in self.runs],
         }
 
@@ -106,7 +109,9 @@ class BenchReport:
             "yes" if r.realtime else "no" for r in self.runs) + " |")
         info = (f"preset `{self.preset}` ({self.params / 1e6:.1f}M LM parameters), pattern "
                 f"`{self.pattern}`, {self.weights} weights, device `{self.device}`, "
-                f"{self.threads} torch thread(s), {self.machine}; ms per 266.7 ms step, "
+                f"{self.threads} torch thread(s), {self.machine}; several sessions step "
+                + ("as one batch" if self.mode == "batched" else "on worker threads")
+                + "; ms per 266.7 ms step, "
                 f"mean ± std over {self.runs[0].steps if self.runs else 0} steps; "
                 f"state per session {self.memory_per_session_bytes / 1e6:.2f} MB "
                 f"(RSS growth per session {self.rss_per_session_bytes / 1e6:.1f} MB)")
@@ -166,6 +171,7 @@ def run_bench(
     workers: int | None = None,
     ik: bool = True,
     face: bool = True,
+    mode: str = "batched",
 ) -> BenchReport:
     import torch
 
@@ -175,12 +181,14 @@ def run_bench(
         torch.set_num_threads(threads)
     if steps < 1:
         raise ValueError("steps must be >= 1")
+    if mode not in ("batched", "threads"):
+        raise ValueError(f"mode must be 'batched' or 'threads', got {mode!r}")
     engine, source = make_engine(preset, pattern, device, weights)
     audio = bench_audio(steps + warmup).reshape(-1, SAMPLES_PER_STEP)
     report = BenchReport(
         preset=preset, pattern=engine.lm.cfg.pattern, device=device, weights=source,
         params=engine.lm.num_params(), threads=torch.get_num_threads(), machine=_machine(),
-        memory_per_session_bytes=0, rss_per_session_bytes=0,
+        memory_per_session_bytes=0, rss_per_session_bytes=0, mode=mode,
     )
     sync = torch.cuda.synchronize if device.startswith("cuda") else (lambda: None)
     for n in sessions:
@@ -195,6 +203,8 @@ def run_bench(
                 t0 = time.perf_counter()
                 if n == 1:
                     chunks = [engine.step(states[0], audio[i])]
+                elif mode == "batched":
+                    chunks = engine.step_batch(states, [audio[i]] * n)
                 else:
                     chunks = list(pool.map(lambda s, a=audio[i]: engine.step(s, a), states))
                 sync()

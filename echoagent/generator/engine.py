@@ -134,7 +134,7 @@ class StreamingEngine:
             cache=self.lm.new_cache(1, cfg.max_rollback_steps, context_latents=latents),
             generator=gen,
             audio_state=self.audio_tokenizer.init_state().to(self.device),
-            decode_state=self.motion_tokenizer.init_decode_state(),
+            decode_state=self._fresh_decode_state(),
             integrator=FeatureIntegrator(),
             face=FaceAnimator(seed=cfg.seed) if cfg.face else None,
             ik=_load_ik() if cfg.ik else None,
@@ -177,10 +177,20 @@ class StreamingEngine:
         self._set_exemplar(s, snap.exemplar)
         s.steps_done = snap.steps_done
 
+    def _fresh_decode_state(self) -> Any:
+        st = self.motion_tokenizer.init_decode_state()
+        st.codes = st.codes.to(self.device)
+        return st
+
+    def _sync(self) -> None:
+        """Wait for queued GPU work, so per-stage timings are honest on CUDA."""
+        if self.device.type == "cuda":
+            torch.cuda.synchronize(self.device)
+
     def _reset_context(self, s: SessionState) -> None:
         s.cache.reset_rows(slice(None))
         s.pending = None
-        s.decode_state = self.motion_tokenizer.init_decode_state()
+        s.decode_state = self._fresh_decode_state()
         s.exemplar = None
 
     def _set_exemplar(self, s: SessionState, ex: Exemplar | None) -> None:
@@ -221,16 +231,18 @@ class StreamingEngine:
         a = torch.from_numpy(np.ascontiguousarray(audio, dtype=np.float32)).to(self.device)
         audio_codes, s.audio_state = self.audio_tokenizer.encode_step(s.audio_state, a)
         audio_codes = audio_codes.cpu().numpy().astype(np.int64)  # (20, 2)
+        self._sync()
         t1 = time.perf_counter()
         timings["audio_encoder"] = (t1 - t0) * 1e3
 
         # 2. audio-to-motion model
         motion = self.generate_codes(s, audio_codes)  # (2, Q, P)
+        self._sync()
         t2 = time.perf_counter()
         timings["model"] = (t2 - t1) * 1e3
 
         # 3. motion decoder (codes -> features -> poses)
-        codes_pq = torch.from_numpy(motion.transpose(0, 2, 1).copy())  # (2, P, Q)
+        codes_pq = torch.from_numpy(motion.transpose(0, 2, 1).copy()).to(self.device)  # (2, P, Q)
         feats, s.decode_state = self.motion_tokenizer.decode_step(s.decode_state, codes_pq)
         root_pos, rotations = s.integrator.push(feats.cpu().numpy())
         t3 = time.perf_counter()
@@ -289,6 +301,7 @@ class StreamingEngine:
             x = torch.from_numpy(np.ascontiguousarray(a, dtype=np.float32)).to(self.device)
             ac, s.audio_state = self.audio_tokenizer.encode_step(s.audio_state, x)
             codes_list.append(ac.cpu().numpy().astype(np.int64))
+        self._sync()
         t1 = time.perf_counter()
 
         motion: list[np.ndarray | None] = [None] * n
@@ -300,15 +313,20 @@ class StreamingEngine:
             out = self._generate_group([states[i] for i in idx], [codes_list[i] for i in idx])
             for j, i in enumerate(idx):
                 motion[i] = out[j]
+        self._sync()
         t2 = time.perf_counter()
 
         feats = self._decode_group(states, [m for m in motion if m is not None])
         poses = [s.integrator.push(f) for s, f in zip(states, feats, strict=True)]
         t3 = time.perf_counter()
-        rots = [
-            _apply_ik(s.ik, rp, rot) if s.ik is not None else rot
-            for s, (rp, rot) in zip(states, poses, strict=True)
-        ]
+        rots = [rot for _, rot in poses]
+        with_ik = [i for i, s in enumerate(states) if s.ik is not None]
+        if with_ik:  # the fix is per frame: all sessions' frames in one vectorised call
+            fixed = _apply_ik(states[with_ik[0]].ik,
+                              np.concatenate([poses[i][0] for i in with_ik]),
+                              np.concatenate([poses[i][1] for i in with_ik]))
+            for j, i in enumerate(with_ik):
+                rots[i] = fixed[j * FRAMES_PER_STEP : (j + 1) * FRAMES_PER_STEP]
         t4 = time.perf_counter()
         faces = [
             np.asarray(s.face.step(a), dtype=np.float32) if s.face is not None
@@ -370,7 +388,7 @@ class StreamingEngine:
         """Streaming motion decoder for several sessions (stacked when histories align)."""
         mt = self.motion_tokenizer
         bufs = [torch.cat([s.decode_state.codes,
-                           torch.from_numpy(m.transpose(0, 2, 1).copy())])
+                           torch.from_numpy(m.transpose(0, 2, 1).copy()).to(self.device)])
                 for s, m in zip(states, motion, strict=True)]
         out: list[np.ndarray | None] = [None] * len(states)
         by_len: dict[int, list[int]] = {}
@@ -379,7 +397,7 @@ class StreamingEngine:
         keep = mt.config.decoder_history_latents
         n_frames = self.lm.cfg.layout.latents_per_step * mt.config.downsample
         for idx in by_len.values():
-            feats = mt.decode(torch.stack([bufs[i] for i in idx]).to(self.device))
+            feats = mt.decode(torch.stack([bufs[i] for i in idx]))
             for j, i in enumerate(idx):
                 out[i] = feats[j, -n_frames:].cpu().numpy()
                 st = states[i].decode_state
@@ -399,8 +417,18 @@ class StreamingEngine:
             out.append(codes[0].cpu().numpy())
         return np.stack(out)
 
+    @torch.no_grad()
     def encode_exemplar(self, name: str, clip: Any) -> Exemplar:
-        tokens = self.motion_tokenizer.encode_exemplar(clip)  # (T/4, P)
+        """First-RVQ-layer codes (T/4, P) of a reference clip (on the engine's device)."""
+        from echoagent.motion.features import clip_to_features
+
+        mt = self.motion_tokenizer
+        feats = np.asarray(clip_to_features(clip), dtype=np.float32)
+        t = feats.shape[0] - feats.shape[0] % mt.config.downsample
+        if t == 0:
+            raise ValueError(f"an exemplar clip needs at least {mt.config.downsample} frames")
+        x = torch.from_numpy(feats[:t]).to(self.device)[None]
+        tokens = mt.encode(x)[0][..., 0].cpu().numpy()  # (T/4, P)
         return Exemplar(name=name, tokens=np.asarray(tokens, dtype=np.int64))
 
     def memory_bytes(self, s: SessionState) -> int:

@@ -29,7 +29,6 @@ import math
 import sys
 import time
 from collections.abc import Callable
-from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -88,12 +87,32 @@ def generate(
     controls: Callable[[int], Control | None] | None = None,
 ) -> MotionClip:
     """Stream ``audio`` through one fresh session; the concatenated motion."""
-    s = engine.new_session(GeneratorConfig(seed=seed, temperature=spec.temperature,
-                                           top_k=spec.top_k, face=False))
-    chunks = []
-    for i, a in enumerate(audio.reshape(-1, SAMPLES_PER_STEP)):
-        chunks.append(engine.step(s, a, controls(i) if controls else None).to_clip())
-    return MotionClip.concat(chunks)
+    return generate_many(engine, [audio], [seed], spec, [controls])[0]
+
+
+def generate_many(
+    engine: Any, audios: list[np.ndarray], seeds: list[int], spec: EvalSpec,
+    controls: list[Callable[[int], Control | None] | None] | None = None,
+    batch: int = 24,
+) -> list[MotionClip]:
+    """Stream several audios through fresh sessions, stepped as batches."""
+    out: list[MotionClip] = []
+    ctls = controls or [None] * len(audios)
+    for lo in range(0, len(audios), batch):
+        idx = list(range(lo, min(lo + batch, len(audios))))
+        states = [engine.new_session(GeneratorConfig(
+            seed=seeds[i], temperature=spec.temperature, top_k=spec.top_k, face=False))
+            for i in idx]
+        steps = [audios[i].reshape(-1, SAMPLES_PER_STEP) for i in idx]
+        chunks: list[list[MotionClip]] = [[] for _ in idx]
+        for t in range(max(len(x) for x in steps)):
+            live = [j for j in range(len(idx)) if t < len(steps[j])]
+            c = [ctls[idx[j]](t) if ctls[idx[j]] else None for j in live]  # type: ignore[misc]
+            res = engine.step_batch([states[j] for j in live], [steps[j][t] for j in live], c)
+            for j, r in zip(live, res, strict=True):
+                chunks[j].append(r.to_clip())
+        out.extend(MotionClip.concat(c) for c in chunks)
+    return out
 
 
 def reconstruct(engine: Any, clip: MotionClip) -> MotionClip:
@@ -218,29 +237,26 @@ def action_adherence(engine: Any, spec: EvalSpec) -> dict[str, dict[str, float]]
     start = lead * 8
     exemplars = {a: engine.encode_exemplar(a, load_exemplar(f"builtin:{a}")) for a in names}
 
-    def one(job: tuple[str | None, int]) -> tuple[str | None, int, dict[str, bool]]:
-        action, seed = job
-        ctl: Callable[[int], Control | None] | None = None
-        if action is not None:
-            ex = exemplars[action]
-            posture = ACTION_FAMILIES[action].kind == "posture"
-            hold = int(math.ceil(len(ex.tokens) / 2))  # 2 latents per step
+    def controller(action: str) -> Callable[[int], Control | None]:
+        ex = exemplars[action]
+        posture = ACTION_FAMILIES[action].kind == "posture"
+        hold = int(math.ceil(len(ex.tokens) / 2))  # 2 latents per step
 
-            def ctl(i: int, ex: Any = ex, hold: int = hold, posture: bool = posture
-                    ) -> Control | None:
-                on = i >= lead and (posture or i < lead + hold)
-                return Control(exemplar=ex) if on else None
+        def ctl(i: int) -> Control | None:
+            on = i >= lead and (posture or i < lead + hold)
+            return Control(exemplar=ex) if on else None
 
-        clip = generate(engine, audios[seed], seed, spec, ctl)
+        return ctl
+
+    seeds = list(range(spec.action_seeds))
+    results: list[tuple[str | None, int, dict[str, bool]]] = []
+    for action in (*names, None):
+        ctls = [controller(action) if action is not None else None for _ in seeds]
+        clips = generate_many(engine, audios, seeds, spec, ctls)  # type: ignore[arg-type]
         targets = names if action is None else (action,)
-        return action, seed, {a: bool(detect_action(a, clip, start_frame=start))
-                              for a in targets}
-
-    jobs: list[tuple[str | None, int]] = [(a, s) for a in names for s in
-                                          range(spec.action_seeds)]
-    jobs += [(None, s) for s in range(spec.action_seeds)]
-    with ThreadPoolExecutor(max_workers=spec.workers) as pool:
-        results = list(pool.map(one, jobs))
+        for seed, clip in zip(seeds, clips, strict=True):
+            results.append((action, seed, {a: bool(detect_action(a, clip, start_frame=start))
+                                           for a in targets}))
     out: dict[str, dict[str, float]] = {a: {"with": 0.0, "without": 0.0} for a in names}
     for action, _, hits in results:
         for a, hit in hits.items():
@@ -323,9 +339,7 @@ def run_quality(
     ratio: dict[str, float] = {}
     for name, engine in models.items():
         say(f"generating with {name} ...")
-        with ThreadPoolExecutor(max_workers=spec.workers) as pool:
-            gen = list(pool.map(lambda ih, e=engine: generate(e, ih[1].audio, ih[0], spec),
-                                enumerate(held)))
+        gen = generate_many(engine, [h.audio for h in held], list(range(len(held))), spec)
         rows[name] = score_row(gen, held, gt_pos)
         ratio[name] = silence_ratio(engine, spec, rows[name]["speech_speed"])
     rows["baseline: static mean pose"] = score_row([mean_pose_clip(gt, c) for c in gt], held,

@@ -310,12 +310,13 @@ class Sampler:
         if 0 < self.top_k < x.shape[-1]:
             kth = torch.topk(x, self.top_k, dim=-1).values[..., -1:]
             x = x.masked_fill(x < kth, float("-inf"))
-        probs = torch.softmax(x, dim=-1)
+        # Generators live on the CPU (seeded streams that do not depend on the device).
+        probs = torch.softmax(x, dim=-1).cpu()
         rows = [
             torch.multinomial(probs[b], 1, generator=g)[:, 0]
             for b, g in enumerate(self.generators)
         ]
-        return torch.stack(rows)
+        return torch.stack(rows).to(logits.device)
 
 
 # --- the model ------------------------------------------------------------------------

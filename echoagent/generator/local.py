@@ -12,6 +12,7 @@ face and IK state); the same seed and the same inputs give the same motion.
 from __future__ import annotations
 
 import threading
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -91,12 +92,95 @@ def random_engine(
     )
 
 
+@dataclass(eq=False)
+class _Request:
+    state: SessionState
+    audio: npt.NDArray[np.float32]
+    control: Control | None
+    done: threading.Event = field(default_factory=threading.Event)
+    lead: bool = False  # handed the batcher's leadership while waiting
+    result: MotionChunk | None = None
+    error: BaseException | None = None
+
+
+class _Batcher:
+    """Continuous batching of concurrent steps of different sessions.
+
+    Each step call (in its own worker thread) queues a request. If no batch is running,
+    the caller becomes the *leader*: it takes every queued request (up to ``max_batch``),
+    runs them as one `StreamingEngine.step_batch`, and repeats until its own request is
+    done; then it hands leadership to the oldest waiting request, so no caller serves
+    others for long. Requests that arrive while a batch runs join the next one: under
+    load, batches grow by themselves, with no waiting when there is no load.
+    """
+
+    def __init__(self, engine: StreamingEngine, max_batch: int = 16) -> None:
+        self.engine = engine
+        self.max_batch = max_batch
+        self._lock = threading.Lock()
+        self._queue: list[_Request] = []
+        self._busy = False
+
+    def step(self, state: SessionState, audio: npt.NDArray[np.float32],
+             control: Control | None) -> MotionChunk:
+        req = _Request(state, audio, control)
+        with self._lock:
+            self._queue.append(req)
+            lead = not self._busy
+            self._busy = True
+        while not lead:
+            req.done.wait()
+            if req.lead and req.result is None and req.error is None:
+                req.done.clear()
+                lead = True
+            else:
+                break
+        if lead:
+            self._lead(req)
+        if req.error is not None:
+            raise req.error
+        assert req.result is not None
+        return req.result
+
+    def _lead(self, mine: _Request) -> None:
+        while True:
+            with self._lock:
+                if mine.result is not None or mine.error is not None:
+                    if self._queue:  # hand over: the oldest waiter leads next
+                        nxt = self._queue[0]
+                        nxt.lead = True
+                        nxt.done.set()
+                    else:
+                        self._busy = False
+                    return
+                batch = self._queue[: self.max_batch]
+                del self._queue[: self.max_batch]
+            try:
+                if len(batch) == 1:
+                    chunks = [self.engine.step(batch[0].state, batch[0].audio, batch[0].control)]
+                else:
+                    chunks = self.engine.step_batch([r.state for r in batch],
+                                                    [r.audio for r in batch],
+                                                    [r.control for r in batch])
+                for r, c in zip(batch, chunks, strict=True):
+                    r.result = c
+            except BaseException as err:  # every caller of the batch sees the failure
+                for r in batch:
+                    r.error = err
+            for r in batch:
+                if r is not mine:
+                    r.done.set()
+
+
 class LocalSession:
     """One motion stream of a `LocalGenerator`."""
 
-    def __init__(self, engine: StreamingEngine, state: SessionState) -> None:
+    def __init__(
+        self, engine: StreamingEngine, state: SessionState, batcher: _Batcher | None = None
+    ) -> None:
         self._engine = engine
         self._state = state
+        self._batcher = batcher
         self._lock = anyio.Lock()  # step/rollback are serialised per session
         self._closed = False
 
@@ -119,8 +203,9 @@ class LocalSession:
     ) -> MotionChunk:
         self._check_open()
         a = check_step_audio(audio)
+        step = self._batcher.step if self._batcher is not None else self._engine.step
         async with self._lock:
-            return await anyio.to_thread.run_sync(self._engine.step, self._state, a, control)
+            return await anyio.to_thread.run_sync(step, self._state, a, control)
 
     async def rollback(self, n_steps: int) -> None:
         self._check_open()
@@ -142,7 +227,11 @@ class LocalGenerator:
     threads: torch intra-op threads for the process. The model is bound by the latency of
              many small ops, for which one thread is fastest (and leaves the other cores to
              other sessions); None leaves torch's setting alone;
-    engine:  a ready `StreamingEngine` (tests, benchmarks); overrides ``weights``.
+    engine:  a ready `StreamingEngine` (tests, benchmarks); overrides ``weights``;
+    batch:   step concurrent sessions as one batch (continuous batching: one LM and one
+             decoder pass for every session whose step is waiting). Results equal
+             unbatched stepping up to float rounding; ``batch=False`` makes every session
+             bit-for-bit independent of the others' timing.
     The models load on first use, in a worker thread.
     """
 
@@ -153,21 +242,24 @@ class LocalGenerator:
         device: str = "cpu",
         threads: int | None = 1,
         engine: StreamingEngine | None = None,
+        batch: bool = True,
     ) -> None:
         self._weights = weights
         self._device = device
         self._threads = threads
         self._engine = engine
+        self._batch = batch
+        self._batcher: _Batcher | None = None
         self._load_lock = threading.Lock()
 
     @classmethod
     def random_init(
         cls, preset: str = "tiny", *, pattern: str = "parallel", seed: int = 0,
-        device: str = "cpu", threads: int | None = 1, **overrides: Any,
+        device: str = "cpu", threads: int | None = 1, batch: bool = True, **overrides: Any,
     ) -> LocalGenerator:
         """Random-init models of the shipped shapes (tests, GPU benchmarks of ``paper``)."""
         engine = random_engine(preset, pattern=pattern, seed=seed, device=device, **overrides)
-        return cls(engine=engine, threads=threads)
+        return cls(engine=engine, threads=threads, batch=batch)
 
     @property
     def info(self) -> GeneratorInfo:
@@ -188,12 +280,14 @@ class LocalGenerator:
                     torch.set_num_threads(self._threads)
             if self._engine is None:
                 self._engine = build_engine(self._weights, device=self._device)
+            if self._batch and (self._batcher is None or self._batcher.engine is not self._engine):
+                self._batcher = _Batcher(self._engine)
             return self._engine
 
     async def open(self, config: GeneratorConfig | None = None) -> LocalSession:
         engine = await anyio.to_thread.run_sync(self.engine)
         state = await anyio.to_thread.run_sync(engine.new_session, config or GeneratorConfig())
-        return LocalSession(engine, state)
+        return LocalSession(engine, state, self._batcher if self._batch else None)
 
     async def encode_exemplar(self, name: str, clip: MotionClip) -> Exemplar:
         engine = await anyio.to_thread.run_sync(self.engine)

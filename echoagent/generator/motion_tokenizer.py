@@ -374,7 +374,7 @@ class MotionTokenizer(nn.Module):
     ) -> tuple[torch.Tensor, EncodeState]:
         """(state, features (k*4, D)) -> (codes (k, P, Q), new state); equals `encode`."""
         self._check_frames(features.shape[0])
-        buf = torch.cat([state.features, features.to(state.features.dtype)])
+        buf = torch.cat([state.features, features.to(state.features)])
         codes = self.encode(buf[None])[0]
         n_new = features.shape[0] // self.config.downsample
         keep = self.config.encoder_history_frames
@@ -383,7 +383,8 @@ class MotionTokenizer(nn.Module):
 
     def init_decode_state(self) -> DecodeState:
         cfg = self.config
-        return DecodeState(torch.zeros(0, self.num_parts, cfg.num_quantizers, dtype=torch.long))
+        return DecodeState(torch.zeros(0, self.num_parts, cfg.num_quantizers, dtype=torch.long,
+                                       device=self.feat_mean.device))
 
     @torch.no_grad()
     def decode_step(
@@ -391,7 +392,7 @@ class MotionTokenizer(nn.Module):
     ) -> tuple[torch.Tensor, DecodeState]:
         """(state, codes (k, P, Q)) -> (features (4k, D), new state); equals `decode`."""
         assert codes.ndim == 3 and codes.shape[1] == self.num_parts, codes.shape
-        buf = torch.cat([state.codes, codes.to(torch.long)])
+        buf = torch.cat([state.codes, codes.to(state.codes.device, torch.long)])
         feats = self.decode(buf[None])[0]  # (4 h, D)
         n_frames = codes.shape[0] * self.config.downsample
         keep = self.config.decoder_history_latents

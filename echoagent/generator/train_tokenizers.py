@@ -68,6 +68,35 @@ def _variant(table: dict[str, Any], name: str | None, default: str) -> Any:
     return table[key]
 
 
+def recreate_command(stage: str, opts: TrainOptions, steps: int) -> str:
+    """The exact command line that reproduces a run (recorded in the weights manifest)."""
+    parts = []
+    src = ""
+    if opts.corpus is not None:
+        try:
+            from echoagent.corpus.shards import read_manifest as read_corpus_manifest
+
+            cm = read_corpus_manifest(opts.corpus)
+            parts.append(f"echoagent corpus build --hours {cm['hours']:g} --out {opts.corpus} "
+                         f"--seed {cm['seed']}")
+        except Exception:  # noqa: BLE001 - only the command text suffers
+            pass
+        src += f" --corpus {opts.corpus}"
+    if opts.data is not None:
+        src += f" --data {opts.data}"
+        if opts.joint_map:
+            src += f" --joint-map {opts.joint_map}"
+    cmd = f"echoagent train {stage}{src} --steps {steps} --seed {opts.seed}"
+    if opts.variant:
+        cmd += f" --variant {opts.variant}"
+    if opts.batch_size:
+        cmd += f" --batch-size {opts.batch_size}"
+    if opts.lr:
+        cmd += f" --lr {opts.lr:g}"
+    parts.append(cmd)
+    return " && ".join(parts)
+
+
 def _threads(opts: TrainOptions) -> None:
     if opts.threads:
         torch.set_num_threads(opts.threads)
@@ -151,8 +180,9 @@ def train_audio_tokenizer(opts: TrainOptions) -> TrainResult:
         meta = {"steps": loop.step, "seed": opts.seed, "train_seconds": round(loop.seconds),
                 "eval": metrics, "variant": opts.variant or "default",
                 "params": model.num_params()}
-        result.weights.append(save_weights("audio_tokenizer", model.state_dict(), cfg.to_dict(),
-                                           opts.out, meta=meta))
+        result.weights.append(save_weights(
+            "audio_tokenizer", model.state_dict(), cfg.to_dict(), opts.out, meta=meta,
+            command=recreate_command("audio-tokenizer", opts, steps)))
     write_eval(loop.ckpt_dir, "audio-tokenizer", result)
     return result
 
@@ -302,7 +332,8 @@ def train_motion_tokenizer(opts: TrainOptions) -> TrainResult:
         meta = {"steps": loop.step, "seed": opts.seed, "train_seconds": round(loop.seconds),
                 "eval": metrics, "variant": opts.variant or "parts",
                 "params": model.num_params(), "window_frames": window, "fk_losses": use_fk}
-        result.weights.append(save_weights(name, model.state_dict(), model.config.to_dict(),
-                                           opts.out, meta=meta))
+        result.weights.append(save_weights(
+            name, model.state_dict(), model.config.to_dict(), opts.out, meta=meta,
+            command=recreate_command("motion-tokenizer", opts, steps)))
     write_eval(loop.ckpt_dir, "motion-tokenizer", result)
     return result

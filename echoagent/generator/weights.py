@@ -143,6 +143,8 @@ def load_weights(name: str, directory: Path | str | None = None) -> dict[str, An
     entry = read_manifest(d)["files"].get(path.name)
     if entry is None:
         raise WeightsError(f"weights file {path} is not listed in {manifest_path}; {fix}")
+    if entry.get("command"):
+        fix = f"re-create it with: {entry['command']}"
     if not path.exists():
         raise WeightsError(f"weights file {path} is missing; {fix}")
     data = path.read_bytes()

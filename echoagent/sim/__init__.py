@@ -8,7 +8,14 @@ service) through `AvatarSession` and records the result.
 
 from __future__ import annotations
 
-from echoagent.sim.brain import ActionInfo, AgentTurn, Brain, LLMBrain, PlannedToolCall, ScriptedBrain
+from echoagent.sim.brain import (
+    ActionInfo,
+    AgentTurn,
+    Brain,
+    LLMBrain,
+    PlannedToolCall,
+    ScriptedBrain,
+)
 from echoagent.sim.run import (
     AGENTS,
     FAKE_FALLBACK_WARNING,

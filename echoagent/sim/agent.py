@@ -50,7 +50,7 @@ def _make_server_class() -> type:
     """The server subclass, built lazily so `echoagent.sim` imports without `adapters`."""
     from adapters.testing import FakeElevenLabsServer
 
-    class _PacedElevenLabsServer(FakeElevenLabsServer):  # type: ignore[misc]
+    class _PacedElevenLabsServer(FakeElevenLabsServer):
         """The fake ElevenLabs server, paced by the listener's backlog instead of a
         fixed speed-up, with a bookkeeping of what it is doing for the simulation."""
 
@@ -60,11 +60,24 @@ def _make_server_class() -> type:
             self.samples_sent = 0  # 24 kHz samples of audio sent (stale ones included)
             self.state = "starting"  # idle | thinking | speaking | waiting_room
             self.pending_inputs = 0
+            self._voiced = -1
+            self.clock_target = 0.0
             self.sent_types: Counter[str] = Counter()  # message types sent, for the settle check
 
         async def send_json(self, conn: Any, msg: dict[str, Any]) -> None:
             self.sent_types[str(msg.get("type"))] += 1
             await super().send_json(conn, msg)
+
+        async def _wait_clock(self, seconds: float) -> None:
+            clock = self.owner.clock
+            if clock is None or seconds <= 0:
+                return
+            target = clock() + seconds
+            self.state = "waiting_clock"
+            self.clock_target = target
+            while clock() < target:
+                await anyio.sleep(self.owner.poll_seconds)
+            self.state = "speaking"
 
         async def pace(self, ms: float) -> None:
             backlog = self.owner.backlog
@@ -78,6 +91,10 @@ def _make_server_class() -> type:
 
         async def _send_audio(self, conn: Any, piece: Any, eid: int, resampler: Any, *,
                               flush: bool = False, stale: bool = False) -> None:
+            if eid != self._voiced and not stale:
+                # Time to first audio: the LLM's tool calls are out, the TTS is not yet.
+                self._voiced = eid
+                await self._wait_clock(self.owner.response_delay)
             self.samples_sent += int(piece.size)
             await super()._send_audio(conn, piece, eid, resampler, flush=flush, stale=stale)
 
@@ -111,6 +128,9 @@ class SimulatedVoiceAgent:
     backlog:      ``() -> seconds`` of agent audio sent but not yet played; None paces at
                   ``speed`` times real time instead (tests that need no listener).
     lead_seconds: how far ahead of playout the voice stream may run.
+    response_delay: playout seconds from the user's line to the reply's first audio (a
+                  real agent's LLM + TTS latency); tool calls planned at word 0 go first.
+    clock:        ``() -> seconds`` on the playout clock (None: no response delay).
     """
 
     agent_id = "agent_echoagent_sim"
@@ -122,6 +142,8 @@ class SimulatedVoiceAgent:
         seed: int = 0,
         backlog: Callable[[], float] | None = None,
         lead_seconds: float = 0.8,
+        response_delay: float = 0.6,
+        clock: Callable[[], float] | None = None,
         poll_seconds: float = 0.002,
         speed: float = 20.0,
         output_format: str = "pcm_24000",
@@ -130,6 +152,8 @@ class SimulatedVoiceAgent:
         self.seed = seed
         self.backlog = backlog
         self.lead_seconds = lead_seconds
+        self.response_delay = response_delay
+        self.clock = clock
         self.poll_seconds = poll_seconds
         self.replies: list[SpokenReply] = []
         self.errors: list[str] = []
@@ -174,6 +198,8 @@ class SimulatedVoiceAgent:
         answered = len(s.tool_results) >= len(s.tool_calls_sent)
         if s.pending_inputs > 0 or not answered:
             return False
+        if s.state == "waiting_clock":
+            return self.clock is not None and self.clock() < s.clock_target
         return s.state == "idle" or (
             s.state == "waiting_room"
             and self.backlog is not None
@@ -196,7 +222,6 @@ class SimulatedVoiceAgent:
 
     async def _respond(self, user_text: str) -> Any:
         from adapters.testing import ScriptedToolCall, Turn
-
         from echoagent.audio.speech import speak
 
         index = len(self.replies)

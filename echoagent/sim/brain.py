@@ -119,7 +119,7 @@ class ScriptedBrain:
         if "stop" in words and ("music" in words or "song" in words or "dancing" in words or len(words) <= 3):
             return AgentTurn(
                 "Okay, stopping the music. That was fun!",
-                (PlannedToolCall("stop_music", {}, after_words=2),),
+                (PlannedToolCall("stop_music", {}, after_words=0),),
             )
         if words & set(_MUSIC_WORDS) and not self._match_action(user_text):
             title = self._music_title(user_text)

@@ -42,12 +42,9 @@ from echoagent.constants import SAMPLE_RATE, STEP_SECONDS, step_pts
 from echoagent.errors import ConfigurationError, EchoAgentError
 from echoagent.events import (
     AgentAudio,
-    AgentTranscript,
     Disconnected,
     Event,
-    Interruption,
     ToolCall,
-    TurnEnded,
 )
 from echoagent.generator.base import (
     Control,
@@ -190,7 +187,7 @@ class _WatchedAgent:
             self._iter = self.inner.__aiter__()
         while True:
             try:
-                ev = await self._iter.__anext__()
+                ev: Event = await self._iter.__anext__()
             except StopAsyncIteration:
                 self.ended = True
                 raise
@@ -244,9 +241,9 @@ class _GatedSession:
         t0 = time.perf_counter()
         chunk = await self.inner.step(audio, control)
         self.timings.setdefault("generator step", []).append(time.perf_counter() - t0)
-        for stage, seconds in (chunk.timings or {}).items():
-            if isinstance(seconds, int | float) and stage != "total":
-                self.timings.setdefault(f"  {stage}", []).append(float(seconds))
+        for stage, ms in (chunk.timings or {}).items():  # MotionChunk.timings are in ms
+            if isinstance(ms, int | float) and stage != "total":
+                self.timings.setdefault(f"  {stage}", []).append(float(ms) / 1000.0)
         return chunk
 
     async def rollback(self, n_steps: int) -> None:
@@ -315,6 +312,14 @@ class _Director:
         self.done_pts: float | None = None
         self.interactive_queue: list[str] = []
         self.interactive_eof = False
+
+    def now(self) -> float:
+        """The playout position the simulated agent times itself by."""
+        if self.client is None:
+            return 0.0
+        if self.options.realtime or self.options.interactive or self.options.agent != "sim":
+            return float(self.client.played_seconds())
+        return step_pts(self.client.next_seq)
 
     # the backlog the simulated agent paces itself by
     def backlog(self) -> float:
@@ -459,7 +464,7 @@ class _Director:
 
 async def open_generator(spec: str, say: Callable[[LiveLine], None]) -> tuple[MotionGenerator, bool]:
     """``local`` (the reference model; FakeGenerator only when its weights are missing),
-    ``fake`` or ``ws://host:port``. Returns the generator and whether it is the fallback."""
+    ``fake``, ``ws://host:port``, or ``random`` (the reference model untrained: timing only). Returns the generator and whether it is the fallback."""
     if spec.startswith(("ws://", "wss://")):
         from echoagent.generator.remote import RemoteGenerator
 
@@ -470,6 +475,12 @@ async def open_generator(spec: str, say: Callable[[LiveLine], None]) -> tuple[Mo
         from echoagent.testing import FakeGenerator
 
         return FakeGenerator(), False
+    if spec == "random":  # the reference architecture untrained: for timing, not for looks
+        from echoagent.generator.local import LocalGenerator
+
+        rand = LocalGenerator.random_init()
+        await anyio.to_thread.run_sync(rand.engine)
+        return rand, False
     if spec != "local":
         raise ConfigurationError(f"--generator takes local, fake or ws://host:port; got {spec!r}")
     from echoagent.errors import WeightsError
@@ -507,12 +518,16 @@ def _real_adapter(agent: str, registry: Any) -> Any:
     """The real service's adapter; keys and URLs from the environment as the adapters
     define (a ConfigurationError naming the missing variable otherwise)."""
     if agent == "elevenlabs":
-        from adapters.elevenlabs import ElevenLabsAgent, ElevenLabsConfig
-
         import os
 
+        from adapters.elevenlabs import ElevenLabsAgent, ElevenLabsConfig
+
         return ElevenLabsAgent(ElevenLabsConfig(requires_auth=bool(os.environ.get("ELEVENLABS_API_KEY"))))
-    from adapters.openai_realtime import OpenAIRealtimeAgent, OpenAIRealtimeConfig, tools_from_registry
+    from adapters.openai_realtime import (
+        OpenAIRealtimeAgent,
+        OpenAIRealtimeConfig,
+        tools_from_registry,
+    )
 
     return OpenAIRealtimeAgent(OpenAIRealtimeConfig(tools=tools_from_registry(registry)))
 
@@ -524,12 +539,15 @@ async def run_simulation(
     on_progress: Callable[[float], None] | None = None,
     input_lines: AsyncIterator[str] | None = None,
     on_live_url: Callable[[str], None] | None = None,
+    tools: Any = None,
 ) -> SimulationResult:
     """Run one conversation and write the recording (see the module docstring).
 
     on_line:      the running commentary (user / agent lines, tool calls, barge-ins).
     on_progress:  playout seconds so far, once per step.
     input_lines:  interactive mode: the user's lines as they are typed.
+    tools:        a `ToolRegistry` (default: built-ins + installed plugins); its actions
+                  are what the agent can do and what the scripted brain recognises.
     """
     from echoagent.session import AvatarSession
     from echoagent.sinks.recorder import Recorder
@@ -548,9 +566,11 @@ async def run_simulation(
         if on_line is not None:
             on_line(line)
 
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")  # plugin warnings are in registry.warnings
-        registry = default_registry()
+    registry = tools
+    if registry is None:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")  # plugin warnings are in registry.warnings
+            registry = default_registry()
     for message in registry.warnings:
         say(LiveLine(0.0, "note", f"plugin warning: {message}"))
 
@@ -575,6 +595,7 @@ async def run_simulation(
         director = _Director(lines, watched, sim, options, say)
         if sim is not None:
             sim.backlog = director.backlog
+            sim.clock = director.now
         gated = _GatedGenerator(generator, director.gate if not realtime else _no_gate)
         recorder = Recorder(out_dir, title="echoagent simulate")
         narrator = _Narrator(say, on_progress)
@@ -744,8 +765,9 @@ class _Narrator:
         for e in packet.events:
             kind = self._KINDS.get(e.kind)
             if e.kind == "tool_call":
-                entry = {"call_id": e.data.get("call_id"), "name": e.data.get("name"),
+                entry: dict[str, Any] | None = {"call_id": e.data.get("call_id"), "name": e.data.get("name"),
                          "arguments": e.data.get("arguments"), "pts": packet.pts, "ok": None}
+                assert entry is not None
                 self._calls[str(entry["call_id"])] = entry
                 self.tool_calls.append(entry)
             elif e.kind == "tool_result":

@@ -54,6 +54,33 @@ def describe_event(event: PacketEvent) -> str:
     return k if not d else f"{k}: {json.dumps(d, default=str)[:200]}"
 
 
+def timeline_header(packet: Packet) -> dict[str, Any]:
+    """`Packet.header()` with each event's own ``kind`` kept: a data field of that name
+    (``action_started`` has ``kind: gesture``) is written as ``<event>_kind``."""
+    events = []
+    for e in packet.events:
+        data = {(f"{e.kind.split('_')[0]}_kind" if k == "kind" else k): v for k, v in e.data.items()}
+        events.append({"kind": e.kind, **data})
+    return {"seq": packet.seq, "pts": round(packet.pts, 6), "events": events}
+
+
+def read_timeline(path: str | Path) -> tuple[list[dict[str, Any]], list[int]]:
+    """A recorded ``timeline.jsonl`` as played: (final packet headers in seq order, the
+    flushes' from_seq). A flush drops the packets from its seq on, as it did live."""
+    packets: dict[int, dict[str, Any]] = {}
+    flushes: list[int] = []
+    with Path(path).open(encoding="utf-8") as f:
+        for row in f:
+            record = json.loads(row)
+            if record.get("type") == "flush":
+                flushes.append(int(record["from_seq"]))
+                for seq in [s for s in packets if s >= record["from_seq"]]:
+                    del packets[seq]
+            elif record.get("type") == "packet":
+                packets[int(record["seq"])] = record
+    return [packets[s] for s in sorted(packets)], flushes
+
+
 class Recorder:
     """Sink: collects packets, writes the recording on `close()`."""
 
@@ -68,7 +95,7 @@ class Recorder:
     # -- Sink protocol -------------------------------------------------------------
     async def on_packet(self, packet: Packet) -> None:
         self._packets[packet.seq] = packet
-        self._log({"type": "packet", **packet.header()})
+        self._log({"type": "packet", **timeline_header(packet)})
 
     async def on_flush(self, from_seq: int) -> None:
         for seq in [s for s in self._packets if s >= from_seq]:

@@ -10,7 +10,8 @@ blendshape names, actions), then one binary frame per packet:
     uint32 LE header length | header JSON | pad to 4 | float32 positions (frames, J, 3)
     | float32 face (frames, 52) | int16 audio (samples)
 
-and a JSON ``flush`` when packets are dropped after a barge-in. The page sends JSON
+and a JSON ``flush`` when packets are dropped after a barge-in (``reset`` when a new
+stream starts from seq 0: the page restarts its clock). The page sends JSON
 commands back (``send_action``, ``play_music``, ``stop_music``), which go to the
 `AvatarControl` the viewer was given; the result comes back as a JSON ``result``.
 """
@@ -30,9 +31,9 @@ from websockets.datastructures import Headers
 from websockets.exceptions import ConnectionClosed
 from websockets.http11 import Request, Response
 
-from echoagent.constants import FPS, SAMPLE_RATE
+from echoagent.constants import FPS, SAMPLE_RATE, step_pts
 from echoagent.errors import ToolError
-from echoagent.packets import Packet
+from echoagent.packets import Packet, PacketEvent
 from echoagent.sinks.recorder import describe_event
 from echoagent.sinks.replay import web_asset
 
@@ -106,6 +107,8 @@ class LiveViewer:
             headers = Headers({"Content-Type": "text/html; charset=utf-8",
                                "Content-Length": str(len(body)), "Cache-Control": "no-store"})
             return Response(HTTPStatus.OK, "OK", headers, body)
+        if path == "/favicon.ico":  # browsers ask; an empty answer keeps the console clean
+            return Response(HTTPStatus.NO_CONTENT, "No Content", Headers({"Content-Length": "0"}), b"")
         return connection.respond(HTTPStatus.NOT_FOUND, "not found\n")
 
     async def start(self) -> LiveViewer:
@@ -168,8 +171,82 @@ class LiveViewer:
         self._backlog.clear()
         await self._broadcast(json.dumps({"type": "flush", "from_seq": from_seq}))
 
+    async def reset(self) -> None:
+        """A new stream starts at seq 0 (e.g. the next client of `echoagent serve`)."""
+        self._backlog.clear()
+        await self._broadcast(json.dumps({"type": "reset"}))
+
     async def close(self) -> None:
         if self._server is not None:
             self._server.close()
             await self._server.wait_closed()
             self._server = None
+
+
+class _TapSession:
+    def __init__(self, tap: ViewerTap, inner: Any) -> None:
+        self.tap, self.inner, self.seq = tap, inner, 0
+
+    @property
+    def steps_done(self) -> int:
+        return int(self.inner.steps_done)
+
+    async def step(self, audio: Any, control: Any = None) -> Any:
+        chunk = await self.inner.step(audio, control)
+        if self.tap.current is self:
+            events = (PacketEvent("action_started", {"action": control.exemplar.name})
+                      if control is not None and control.exemplar is not None
+                      and control.exemplar.name != self.tap.last_action else None)
+            if control is not None and control.exemplar is not None:
+                self.tap.last_action = control.exemplar.name
+            packet = Packet(self.seq, step_pts(self.seq), np.asarray(audio, np.float32), chunk,
+                            (events,) if events else ())
+            await self.tap.viewer.on_packet(packet)
+        self.seq += 1
+        return chunk
+
+    async def rollback(self, n_steps: int) -> None:
+        await self.inner.rollback(n_steps)
+        self.seq -= n_steps
+        if self.tap.current is self:
+            await self.tap.viewer.on_flush(self.seq)
+
+    async def close(self) -> None:
+        await self.inner.close()
+
+
+class ViewerTap:
+    """A `MotionGenerator` that shows what it generates in a `LiveViewer`.
+
+    For ``echoagent serve --viewer``: the server's generator is wrapped, and the newest
+    client session plays in the page (its input audio and the motion made from it).
+
+        viewer = await LiveViewer(port=8780).start()
+        server = MotionServer(ViewerTap(LocalGenerator(), viewer), port=8765)
+    """
+
+    def __init__(self, inner: Any, viewer: LiveViewer) -> None:
+        self.inner = inner
+        self.viewer = viewer
+        self.current: _TapSession | None = None
+        self.last_action: str | None = None
+
+    @property
+    def info(self) -> Any:
+        return self.inner.info
+
+    async def open(self, config: Any = None) -> _TapSession:
+        session = _TapSession(self, await self.inner.open(config))
+        self.current = session
+        self.last_action = None
+        await self.viewer.reset()
+        return session
+
+    async def encode_exemplar(self, name: str, clip: Any) -> Any:
+        return await self.inner.encode_exemplar(name, clip)
+
+    async def aclose(self) -> None:
+        await self.inner.aclose()
+
+
+__all__ = ["LiveViewer", "ViewerTap", "encode_packet_frame"]

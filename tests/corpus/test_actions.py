@@ -109,3 +109,38 @@ def test_wave_is_held_out_by_default() -> None:
     assert set(BUILTIN_ACTIONS) - {"wave"} <= actions  # half an hour covers all built-ins
     included = {o.get("action") for _, _, o in plan_corpus(1.0, seed=0, exclude_actions=())}
     assert "wave" in included
+
+
+def test_example_plugin_wave_bvh_is_the_current_wave_exemplar() -> None:
+    """The plugin ships exemplar_clip("wave", 0) as BVH; regenerate it with
+    examples/echoagent-example-plugin/make_wave_bvh.py when the wave family changes."""
+    from pathlib import Path
+
+    from echoagent.motion.exemplars import load_exemplar
+
+    path = (Path(__file__).parents[2] / "examples" / "echoagent-example-plugin" / "src"
+            / "echoagent_example_plugin" / "wave.bvh")
+    shipped = load_exemplar(str(path))
+    fresh = exemplar_clip("wave", 0)
+    assert shipped.num_frames == fresh.num_frames
+    a = forward_kinematics(shipped.root_pos, shipped.rotations)
+    b = forward_kinematics(fresh.root_pos, fresh.rotations)
+    assert np.max(np.abs(a - b)) < 0.01
+    assert detect_action("wave", shipped, window_s=shipped.duration)
+
+
+def test_neutral_episode_lets_go_of_a_prior_mood() -> None:
+    from echoagent.corpus.clips import NEUTRAL_PRIORS
+
+    for seed in range(40):
+        clip = generate_clip("action_episode", seed=seed, seconds=10.0, action="neutral",
+                             audio="speech")
+        assert clip.meta["prior_posture"] in NEUTRAL_PRIORS
+        if clip.meta["prior_posture"] == "sad" and clip.meta["action_start_frame"] >= 45:
+            break
+    else:
+        pytest.fail("no sad-then-neutral episode in 40 seeds")
+    s = clip.meta["action_start_frame"]
+    assert detect_action("sad", clip.motion, window_s=s / 30.0)
+    assert not detect_action("sad", clip.motion, start_frame=s + 30)
+    assert detect_action("neutral", clip.motion, start_frame=s)

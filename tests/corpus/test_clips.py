@@ -130,3 +130,35 @@ def test_speech_clip_audio_matches_its_syllables() -> None:
         if b - a > 0.3:
             mid = int((a + b) / 2 * 30)
             assert rms[mid] < 0.05 * rms.max()
+
+
+def test_espeak_voice_clips_are_aligned_and_fall_back_to_babble(
+        monkeypatch: pytest.MonkeyPatch) -> None:
+    import shutil
+
+    import echoagent.corpus.clips as clips_mod
+
+    if shutil.which("espeak-ng"):
+        clip = generate_clip("speech", seed=4, seconds=9.0, voice="espeak")
+        assert clip.meta["voice"] == "espeak" and clip.meta["text"]
+        assert len(clip.audio) == clip.motion.num_frames * SAMPLES_PER_FRAME
+        syl = np.array(clip.meta["syllable_times"])
+        assert len(syl) > 10 and syl.max() < 9.0
+        again = generate_clip("speech", seed=4, seconds=9.0, voice="espeak")
+        assert np.array_equal(clip.audio, again.audio)
+    monkeypatch.setattr(clips_mod, "espeak_available", lambda: False)
+    clip = generate_clip("speech", seed=4, seconds=9.0, voice="espeak")
+    assert clip.meta["voice"] == "babble"
+    with pytest.raises(ValueError, match="unknown voice"):
+        generate_clip("speech", seed=4, seconds=3.0, voice="opera")
+
+
+@pytest.mark.parametrize("kind", ["speech", "music", "idle", "action_episode"])
+@pytest.mark.parametrize("seconds", [0.3, 1.0])
+def test_very_short_clips_still_align(kind: str, seconds: float) -> None:
+    clip = generate_clip(kind, seed=1, seconds=seconds)
+    assert len(clip.audio) == clip.motion.num_frames * SAMPLES_PER_FRAME
+    assert np.all(np.isfinite(clip.motion.rotations)) and np.all(np.isfinite(clip.audio))
+    if kind == "action_episode":
+        assert 0 <= clip.meta["action_start_frame"] < clip.meta["action_end_frame"]
+        assert clip.meta["action_end_frame"] <= clip.motion.num_frames

@@ -113,3 +113,10 @@ def test_cli_build_show_export_round_trip(tmp_path: Path) -> None:
     r = subprocess.run(exe + ["corpus", "show", str(tmp_path / "nothing")],
                        capture_output=True, text=True, timeout=60)
     assert r.returncode == 2 and "no corpus manifest" in r.stderr
+
+
+def test_parallel_build_writes_the_same_shards(tmp_path: Path) -> None:
+    a = json.loads(build_corpus(tmp_path / "a", hours=0.004, seed=2).read_text())
+    b = json.loads(build_corpus(tmp_path / "b", hours=0.004, seed=2, workers=2).read_text())
+    assert [s["sha256"] for s in a["shards"]] == [s["sha256"] for s in b["shards"]]
+    assert a["counts"] == b["counts"]

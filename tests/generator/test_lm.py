@@ -137,3 +137,30 @@ def test_presets() -> None:
     assert cfg.pattern == "flattened" and isinstance(cfg.layout, CodeLayout)
     with pytest.raises(ValueError):
         preset("huge")
+
+
+@pytest.mark.parametrize("pattern", ["parallel", "flattened"])
+def test_exemplar_sent_mid_stream_equals_training_visibility(pattern: str) -> None:
+    """Setting the prefix at latent 3 of a stream equals the batch pass whose prefix is
+    visible from latent 3 on (how exemplar episodes are trained)."""
+    model = small(pattern)
+    t, onset = 6, 3
+    audio, motion = random_codes(t, seed=2)
+    ex = np.random.default_rng(8).integers(0, 16, size=(2, 3))
+    pids = torch.from_numpy(model.pattern.prefix(ex))[None]
+    pmask = torch.ones(pids.shape[:2], dtype=torch.bool)
+    vis = torch.zeros(1, t, dtype=torch.bool)
+    vis[:, onset:] = True
+    ids = torch.from_numpy(model.pattern.build(audio, motion))[None]
+    with torch.no_grad():
+        batch = model(ids, torch.from_numpy(motion)[None], pids, pmask, vis)[0]
+    cache = model.new_cache(1)
+    forcing = Forcing(pattern, motion)
+    pending = None
+    for i in range(t):
+        if i == onset:
+            model.set_prefix(cache, 0, model.prefix_kv(ex))
+        a = torch.from_numpy(model.pattern.audio_block(audio[i]))[None]
+        _, pending = model.decode_latent(cache, pending, a, forcing)
+    stream = torch.stack(forcing.logits).reshape(t, 6, 3, -1)
+    torch.testing.assert_close(stream, batch, atol=2e-4, rtol=1e-3)  # float32 rounding

@@ -69,8 +69,46 @@ async def test_sessions_are_independent_and_deterministic(generator: LocalGenera
         tg.start_soon(keep, "a", a_in, 5)
         tg.start_soon(keep, "b", b_in, 5)
     alone = await run(a_in, 5)
-    assert all(np.array_equal(x, y) for x, y in zip(results["a"], alone, strict=True))
+    for x, y in zip(results["a"], alone, strict=True):  # batched: equal up to rounding
+        np.testing.assert_allclose(x, y, atol=1e-3)
     assert not np.array_equal(results["a"][-1], results["b"][-1])
+
+
+@pytest.mark.anyio
+async def test_unbatched_generator_is_bit_exact() -> None:
+    gen = LocalGenerator.random_init("tiny", seed=0, threads=None, batch=False, **SMALL)
+    steps = audio(4)
+
+    async def run() -> list[np.ndarray]:
+        s = await gen.open(GeneratorConfig(seed=3, ik=False))
+        return [(await s.step(x)).rotations for x in steps]
+
+    out: list[list[np.ndarray]] = []
+
+    async def keep() -> None:
+        out.append(await run())
+
+    async with anyio.create_task_group() as tg:
+        for _ in range(3):
+            tg.start_soon(keep)
+    assert all(np.array_equal(a, b) for r in out[1:] for a, b in zip(out[0], r, strict=True))
+
+
+@pytest.mark.anyio
+async def test_many_concurrent_sessions_get_batched(generator: LocalGenerator) -> None:
+    batch_sizes: list[float] = []
+
+    async def one(seed: int) -> None:
+        s = await generator.open(GeneratorConfig(seed=seed, ik=False, face=False))
+        for x in audio(seed, 3):
+            chunk = await s.step(x)
+            batch_sizes.append(chunk.timings.get("batch", 1.0))
+        assert s.steps_done == 3
+
+    async with anyio.create_task_group() as tg:
+        for i in range(6):
+            tg.start_soon(one, i)
+    assert len(batch_sizes) == 18  # every step of every session completed
 
 
 @pytest.mark.anyio

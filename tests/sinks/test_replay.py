@@ -87,3 +87,34 @@ def test_replay_plays_in_browser(tmp_path, browser):
             if max(r, g, b) > 150:
                 bright += 1
     assert bright > 200, bright
+
+
+@pytest.mark.browser
+def test_replay_of_a_real_simulation(tmp_path, browser):
+    """A `run_simulation` recording: loads clean, plays, draws the body, lists the turns."""
+    import anyio
+
+    from echoagent.sim import ScriptLine, SimulationOptions, run_simulation
+
+    script = [ScriptLine("Hi there!", after=0.2), ScriptLine("Raise both hands", after=0.3)]
+    result = anyio.run(lambda: run_simulation(SimulationOptions(
+        script=script, generator="fake", out=tmp_path / "rec")))
+    browser.goto(result.files["replay"].as_uri())
+    browser.pump(0.5)
+    frames = browser.evaluate("window.echoagentReplay.frames")
+    assert frames == int(round(result.duration_s * FPS))
+    rows = browser.evaluate("[...document.querySelectorAll('#events > *')].map(e => e.textContent)")
+    assert any("Raise both hands" in r for r in rows)
+    assert any("send_action" in r for r in rows)
+    browser.evaluate("document.getElementById('play').click()")
+    browser.pump(1.0)
+    assert browser.evaluate("window.echoagentReplay.frame") > 5
+    assert browser.errors() == []
+    width, height, rows_px = browser.screenshot()
+    bright = sum(
+        1
+        for y in range(height // 4, 3 * height // 4)
+        for x in range(width // 4, width // 2, 2)
+        if max(rows_px[y][3 * x:3 * x + 3]) > 150
+    )
+    assert bright > 200, bright

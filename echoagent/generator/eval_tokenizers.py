@@ -1,0 +1,136 @@
+"""Tokenizer evaluation: the Table 1-style comparison and the shipped tokenizers' numbers.
+
+    python -m echoagent.generator.eval_tokenizers --corpus corpus --steps 300 --out runs/table1
+
+trains the three motion tokenizer variants of Table 1 (causal conv, attention, attention
++ body parts) with identical settings and step budgets (resuming whatever is already in
+``--out``), evaluates them and the shipped tokenizers on the held-out corpus clips, and
+prints a markdown table (also written to ``OUT/table1.md`` and ``OUT/table1.json``).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import time
+from pathlib import Path
+from typing import Any
+
+import torch
+
+from echoagent.generator.data import load_corpus_clips, split_clips
+from echoagent.generator.train import TrainOptions, run_stage
+from echoagent.generator.train_tokenizers import (
+    evaluate_audio_tokenizer,
+    evaluate_motion_tokenizer,
+)
+from echoagent.generator.weights import (
+    load_audio_tokenizer,
+    load_motion_tokenizer,
+    read_manifest,
+    weights_size,
+)
+
+TABLE1_VARIANTS = (
+    ("conv", "causal conv RVQ"),
+    ("attention", "attention"),
+    ("parts", "attention + body parts"),
+)
+
+
+def _decode_step_ms(model: Any, reps: int = 30) -> float:
+    """Mean wall time of one streaming decode step (2 latents -> 8 frames)."""
+    state = model.init_decode_state()
+    codes = torch.zeros(2, model.num_parts, model.config.num_quantizers, dtype=torch.long)
+    for _ in range(model.config.decoder_history_latents // 2 + 2):
+        _, state = model.decode_step(state, codes)
+    t = time.perf_counter()
+    for _ in range(reps):
+        model.decode_step(state, codes)
+    return 1000.0 * (time.perf_counter() - t) / reps
+
+
+def _encode_step_ms(model: Any, reps: int = 30) -> float:
+    state = model.init_state()
+    audio = torch.zeros(6400)
+    model.encode_step(state, audio)
+    t = time.perf_counter()
+    for _ in range(reps):
+        model.encode_step(state, audio)
+    return 1000.0 * (time.perf_counter() - t) / reps
+
+
+def _row(label: str, m: dict[str, Any]) -> str:
+    def f(key: str, fmt: str) -> str:
+        return format(m[key], fmt) if key in m else "-"
+
+    return (f"| {label} | {f('steps', 'd')} | {f('fid_k', '.2f')} | {f('fid_g', '.2f')} | "
+            f"{f('mpjpe_mm', '.1f')} | {f('trans_1e-4m', '.1f')} | {f('feature_l1', '.3f')} | "
+            f"{f('params', ',d')} | {f('decode_step_ms', '.1f')} | {f('train_s', '.0f')} |")
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--corpus", type=Path, required=True)
+    ap.add_argument("--out", type=Path, default=Path("runs/table1"))
+    ap.add_argument("--steps", type=int, default=300)
+    ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--no-train", action="store_true", help="only evaluate what exists")
+    args = ap.parse_args(argv)
+    torch.set_num_threads(args.threads)
+    _, val = split_clips(load_corpus_clips(args.corpus))
+    rows: list[tuple[str, dict[str, Any]]] = []
+    for variant, label in TABLE1_VARIANTS:
+        out = args.out / variant
+        if not args.no_train:
+            run_stage("motion-tokenizer", TrainOptions(
+                out=out, corpus=args.corpus, steps=args.steps, seed=args.seed, variant=variant,
+                resume=True, threads=args.threads, ckpt_every=100))
+        if not (out / "motion_tokenizer.pt").exists():
+            continue
+        model = load_motion_tokenizer(out)
+        meta = read_manifest(out)["files"]["motion_tokenizer.pt"]["meta"]
+        m = evaluate_motion_tokenizer(model, val)
+        m.update(steps=meta["steps"], params=model.num_params(), train_s=meta["train_seconds"],
+                 decode_step_ms=_decode_step_ms(model))
+        rows.append((f"{label} ({args.steps} steps)", m))
+    try:
+        shipped = load_motion_tokenizer()
+        meta = read_manifest()["files"]["motion_tokenizer.pt"]["meta"]
+        m = evaluate_motion_tokenizer(shipped, val)
+        m.update(steps=meta["steps"], params=shipped.num_params(), train_s=meta["train_seconds"],
+                 decode_step_ms=_decode_step_ms(shipped))
+        rows.append(("shipped: attention + body parts", m))
+        audio = load_audio_tokenizer()
+        audio_eval = evaluate_audio_tokenizer(audio, val)
+        audio_eval["encode_step_ms"] = _encode_step_ms(audio)
+        audio_eval["params"] = audio.num_params()
+    except Exception as err:  # noqa: BLE001 - the table is still useful without them
+        print(f"(shipped tokenizers not evaluated: {err})")
+        audio_eval = {}
+    lines = [
+        f"Held-out corpus clips: {len(val)} (up to 600 frames each); "
+        f"torch threads: {args.threads}.",
+        "",
+        "| variant | steps | rec. FID_k | rec. FID_g | MPJPE (mm) | trans (1e-4 m/frame) "
+        "| feature L1 | params | decode step (ms) | train time (s) |",
+        "|---|---|---|---|---|---|---|---|---|---|",
+        *(_row(label, m) for label, m in rows),
+    ]
+    if audio_eval:
+        lines += ["", "Shipped audio tokenizer (held-out): " + ", ".join(
+            f"{k} {v:.4g}" for k, v in audio_eval.items())]
+        lines += [f"Shipped weights: {weights_size() / 1e6:.2f} MB"]
+    text = "\n".join(lines)
+    print(text)
+    args.out.mkdir(parents=True, exist_ok=True)
+    (args.out / "table1.md").write_text(text + "\n")
+    (args.out / "table1.json").write_text(json.dumps(
+        {"rows": [{"variant": label, **m} for label, m in rows], "audio": audio_eval},
+        indent=2) + "\n")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,47 @@
+"""The generator quality report (structure; the numbers need the trained model)."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import pytest
+
+from echoagent.generator.evaluate import END, START, EvalSpec, run_quality, write_section
+from echoagent.generator.local import random_engine
+
+SMALL = dict(dim=32, n_layers=1, n_heads=2, n_kv_heads=1, mlp_hidden=48, depth_hidden=32)
+
+
+@pytest.fixture(scope="module")
+def report():
+    engine = random_engine("tiny", **SMALL)
+    spec = EvalSpec(n_speech=2, n_music=2, n_idle=1, seconds=4.0, action_seeds=2,
+                    actions=("wave", "sad"))
+    return run_quality({"random": engine}, spec, "cmd", action_models=("random",))
+
+
+def test_rows_and_targets(report) -> None:
+    rows = report.rows
+    assert list(rows)[:2] == ["ground truth", "tokenizer reconstruction (ceiling)"]
+    assert {"random", "baseline: static mean pose", "baseline: real clip, wrong audio"} <= set(rows)
+    gt = rows["ground truth"]
+    assert gt["fid_k"] == pytest.approx(0.0, abs=1e-6) and gt["diversity"] > 0
+    assert rows["baseline: static mean pose"]["diversity"] == pytest.approx(0.0, abs=1e-9)
+    assert 0 <= gt["ba_d"] <= 1 and 0 <= gt["ba_g"] <= 1
+    assert not math.isnan(rows["random"]["idle_speech_ratio"])
+    assert set(report.actions["random"]) == {"wave", "sad"}
+    for v in report.actions["random"].values():
+        assert 0.0 <= v["with"] <= 1.0 and 0.0 <= v["without"] <= 1.0
+    md = report.markdown()
+    assert "| ground truth |" in md and "wave (held out of training)" in md
+
+
+def test_write_section_replaces_only_its_block(tmp_path: Path) -> None:
+    p = tmp_path / "results.md"
+    p.write_text("# Results\n\n## Tokenizers\n\nkeep me\n")
+    write_section(p, "## Generator quality\n\nv1")
+    write_section(p, "## Generator quality\n\nv2")
+    text = p.read_text()
+    assert "keep me" in text and "v2" in text and "v1" not in text
+    assert text.count(START) == 1 and text.count(END) == 1

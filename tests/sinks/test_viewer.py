@@ -1,0 +1,182 @@
+"""The live viewer: a running simulation serves it; a headless chromium plays it."""
+
+from __future__ import annotations
+
+import json
+import threading
+import time
+import urllib.request
+
+import anyio
+import numpy as np
+import pytest
+from websockets.sync.client import connect
+
+from echoagent.sim import ScriptLine, SimulationOptions, run_simulation
+from echoagent.sinks.viewer import LiveViewer, encode_packet_frame
+
+
+class _LiveRun:
+    """`run_simulation(live=True)` in a thread; `url` once the viewer listens."""
+
+    def __init__(self, tmp_path, script) -> None:
+        self.url: str | None = None
+        self.ready = threading.Event()
+        self.result = None
+        self.error: BaseException | None = None
+        options = SimulationOptions(script=script, generator="fake", realtime=True, live=True,
+                                    live_port=0, out=tmp_path / "rec", tail_seconds=0.5)
+
+        def on_url(url: str) -> None:
+            self.url = url
+            self.ready.set()
+
+        def main() -> None:
+            try:
+                self.result = anyio.run(lambda: run_simulation(options, on_live_url=on_url))
+            except BaseException as err:  # surfaced by join()
+                self.error = err
+                self.ready.set()
+
+        self.thread = threading.Thread(target=main, daemon=True)
+        self.thread.start()
+
+    def join(self):
+        self.thread.join(60)
+        assert not self.thread.is_alive(), "the simulation did not end"
+        if self.error is not None:
+            raise self.error
+        return self.result
+
+
+def test_page_and_packets_over_the_websocket(tmp_path):
+    run = _LiveRun(tmp_path, [ScriptLine("ok", after=0.2)])
+    assert run.ready.wait(30) and run.url
+    page = urllib.request.urlopen(run.url, timeout=10).read().decode()
+    assert "echoagentViewer" in page and "EchoAvatarView" in page  # avatar.js inlined
+    assert "http://" not in page.replace(run.url, "") and "https://" not in page
+    with connect(run.url.replace("http://", "ws://") + "ws", max_size=2**24) as ws:
+        hello = json.loads(ws.recv(timeout=10))
+        assert hello["type"] == "hello" and len(hello["names"]) == 52
+        assert "raise_up_both_hands" in hello["actions"]
+        ws.send(json.dumps({"type": "send_action", "action": "raise_up_both_hands"}))
+        frames, result = 0, None
+        deadline = time.monotonic() + 20
+        while time.monotonic() < deadline and (frames < 5 or result is None):
+            msg = ws.recv(timeout=10)
+            if isinstance(msg, bytes):
+                frames += 1
+            elif json.loads(msg)["type"] == "result":
+                result = json.loads(msg)
+        assert frames >= 5
+        assert result is not None and result["ok"], result
+        ws.send(json.dumps({"type": "send_action", "action": "moonwalk"}))
+        while True:
+            msg = ws.recv(timeout=10)
+            if isinstance(msg, str) and json.loads(msg)["type"] == "result":
+                assert not json.loads(msg)["ok"] and "moonwalk" in json.loads(msg)["content"]
+                break
+    result = run.join()
+    assert result.tool_calls == []  # the viewer's button is not an agent tool call...
+    packets = (tmp_path / "rec" / "timeline.jsonl").read_text()
+    assert '"action_started", "action": "raise_up_both_hands"' in packets  # ...but it acted
+
+
+def test_packet_frame_layout():
+    from echoagent.packets import Packet, PacketEvent
+    from echoagent.testing import FakeGenerator
+
+    async def one():
+        session = await FakeGenerator().open()
+        return await session.step(np.zeros(6400, np.float32))
+
+    chunk = anyio.run(one)
+    frame = encode_packet_frame(Packet(3, 0.8, np.full(6400, 0.5, np.float32), chunk,
+                                       (PacketEvent("tool_call", {"name": "x"}),)))
+    hlen = int.from_bytes(frame[:4], "little")
+    header = json.loads(frame[4:4 + hlen])
+    assert header["seq"] == 3 and header["frames"] == 8 and header["samples"] == 6400
+    off = 4 + hlen + (-(4 + hlen)) % 4
+    assert len(frame) - off == 8 * 52 * 3 * 4 + 8 * 52 * 4 + 6400 * 2
+    audio = np.frombuffer(frame[-12800:], "<i2")
+    assert audio[0] == round(0.5 * 32767)
+
+
+@pytest.mark.browser
+def test_live_viewer_plays_in_browser(tmp_path, browser):
+    script = [ScriptLine("Hi there! Who are you?", after=0.2),
+              ScriptLine("Tell me a long story.", after=0.3),
+              ScriptLine("Wait, raise both hands!", barge_in=1.0)]
+    run = _LiveRun(tmp_path, script)
+    assert run.ready.wait(30) and run.url
+    browser.goto(run.url)
+    browser.pump(1.5)
+    first = browser.evaluate("window.echoagentViewer.packets")
+    browser.pump(1.5)
+    later = browser.evaluate("window.echoagentViewer.packets")
+    assert later > first > 0, (first, later)
+    assert browser.evaluate("window.echoagentViewer.frame") > 0
+    # poke the avatar by hand: the button's command reaches the session
+    browser.evaluate("[...document.querySelectorAll('#actions button')]"
+                     ".find(b => b.textContent === 'look around').click()")
+    deadline = time.monotonic() + 20
+    while time.monotonic() < deadline:
+        browser.pump(0.5)
+        events = browser.evaluate("window.echoagentViewer.events")
+        if any("look_around" in e for e in events) and browser.evaluate(
+                "window.echoagentViewer.flushes") >= 1:
+            break
+    events = browser.evaluate("window.echoagentViewer.events")
+    assert any(e.startswith("ok: ") and "look_around" in e for e in events), events[-10:]
+    assert browser.evaluate("window.echoagentViewer.flushes") >= 1  # the barge-in's flush
+    assert browser.errors() == []
+    run.join()
+
+
+def test_viewer_without_avatar_is_read_only():
+    async def go():
+        viewer = await LiveViewer(port=0).start()
+        try:
+            with anyio.fail_after(10):
+                return await viewer._command(json.dumps({"type": "stop_music"}))
+        finally:
+            await viewer.close()
+
+    out = anyio.run(go)
+    assert out == {"type": "result", "ok": False, "content": "this viewer is read-only"}
+
+
+def test_viewer_tap_shows_a_motion_server_session():
+    """`echoagent serve --viewer`: the server's generator is tapped into a LiveViewer."""
+    from echoagent.generator.remote import RemoteGenerator
+    from echoagent.server import MotionServer
+    from echoagent.sinks.viewer import ViewerTap
+    from echoagent.testing import FakeGenerator
+
+    received: list[object] = []
+
+    async def go():
+        viewer = await LiveViewer(port=0).start()
+        try:
+            async with MotionServer(ViewerTap(FakeGenerator(), viewer), port=0) as server:
+                from websockets.asyncio.client import connect as aconnect
+
+                async with aconnect(f"ws://127.0.0.1:{viewer.port}/ws", max_size=2**24) as ws:
+                    assert json.loads(await ws.recv())["type"] == "hello"
+                    remote = RemoteGenerator(server.url)
+                    session = await remote.open()
+                    for _ in range(4):
+                        await session.step(np.full(6400, 0.2, np.float32))
+                    await session.rollback(2)
+                    with anyio.fail_after(10):
+                        while len(received) < 6:  # reset, 4 packets, flush
+                            received.append(await ws.recv())
+                    await session.close()
+                    await remote.aclose()
+        finally:
+            await viewer.close()
+
+    anyio.run(go)
+    assert json.loads(received[0]) == {"type": "reset"}
+    assert all(isinstance(m, bytes) for m in received[1:5])
+    assert json.loads(received[5]) == {"type": "flush", "from_seq": 2}
