@@ -106,6 +106,7 @@ async def bench_session(gen: MotionGenerator, trials: int) -> dict[str, Any]:
     agent = FakeVoiceAgent(end=False)
     session = AvatarSession(agent, gen, realtime=True, exemplar_loader=exemplar_loader)
     marks: dict[str, Any] = {}
+    jitter = np.random.default_rng(0)
     async with session, anyio.create_task_group() as tg:
         packets = session.packets()
 
@@ -117,7 +118,8 @@ async def bench_session(gen: MotionGenerator, trials: int) -> dict[str, Any]:
         idle_level = max(idle) * 1.5 + 1e-6
         for trial in range(trials):
             rid = f"r{trial}"
-            # 1. first agent audio -> first packet carrying it
+            # 1. first agent audio -> first packet carrying it (arriving anywhere in a step)
+            await anyio.sleep(float(jitter.uniform(0.0, STEP_SECONDS)))
             t = time.monotonic()
             tg.start_soon(feed_realtime, agent, tone(3.0), rid, 0.02, f"item{trial}")
             while True:
@@ -127,6 +129,7 @@ async def bench_session(gen: MotionGenerator, trials: int) -> dict[str, Any]:
                     break
             # 2. tool call -> the packet where the action starts
             call_id = f"c{trial}"
+            await anyio.sleep(float(jitter.uniform(0.0, STEP_SECONDS)))
             marks["next_seq"] = session.client.next_seq
             t = time.monotonic()
             agent.push(ToolCall(call_id, "send_action", {"action": "raise_up_both_hands"}))
@@ -138,7 +141,9 @@ async def bench_session(gen: MotionGenerator, trials: int) -> dict[str, Any]:
                     break
             for _ in range(3):
                 await next_packet()
-            # 3. interruption -> flush, -> idle motion (on the playout clock)
+            # 3. interruption -> flush, -> idle motion (on the playout clock). Barge-ins land
+            # anywhere inside a step; a seeded delay spreads them like real users do.
+            await anyio.sleep(float(jitter.uniform(0.0, STEP_SECONDS)))
             played_at = session.client.played_seconds()
             n_barge = len(session.barge_ins)
             agent.push(Interruption(response_id=rid))

@@ -39,8 +39,16 @@ from echoagent.generator.base import (
     MotionChunk,
     MotionGenerator,
 )
+from echoagent.audio.library import MusicLibrary
+from echoagent.client import MotionClient
+from echoagent.generator.local import LocalGenerator
+from echoagent.generator.remote import RemoteGenerator
 from echoagent.motion.clip import MotionClip
 from echoagent.packets import Packet, PacketEvent
+from echoagent.session import AvatarSession
+from echoagent.sinks.base import Sink
+from echoagent.sinks.recorder import Recorder
+from echoagent.sinks.viewer import LiveViewer
 
 __all__ = [
     "FPS",
@@ -50,6 +58,7 @@ __all__ = [
     "STEP_SECONDS",
     "AudioFormatError",
     "AuthenticationError",
+    "AvatarSession",
     "ConfigurationError",
     "ConnectionError_",
     "Control",
@@ -58,14 +67,21 @@ __all__ = [
     "GeneratorConfig",
     "GeneratorError",
     "GeneratorSession",
+    "LiveViewer",
+    "LocalGenerator",
     "LocalProtocolError",
     "MotionChunk",
+    "MotionClient",
     "MotionClip",
     "MotionGenerator",
+    "MusicLibrary",
     "Packet",
     "PacketEvent",
     "ProtocolError",
+    "Recorder",
+    "RemoteGenerator",
     "RemoteProtocolError",
+    "Sink",
     "ToolError",
     "VoiceAgent",
     "WeightsError",

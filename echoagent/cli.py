@@ -535,6 +535,7 @@ def simulate(
         llm_api_key=os.environ.get("ECHOAGENT_LLM_API_KEY") or os.environ.get("OPENAI_API_KEY")
         if llm else None,
         generator=generator, realtime=rt, seed=seed, out=out, live=live, live_port=port,
+        live_wait=60.0 if live else 0.0, linger=live and not interactive and sys.stdin.isatty(),
     )
     progress = Progress(SpinnerColumn(), TextColumn("{task.description}"), TimeElapsedColumn(),
                         console=console, transient=True, disable=quiet)
@@ -559,7 +560,11 @@ def simulate(
             yield line
 
     def on_live(url: str) -> None:
-        progress.console.print(f"live viewer: {url}  (open it in a browser)", style="bold")
+        progress.console.print(f"live viewer: {url}  (open it in a browser; the conversation "
+                               "starts when it connects, or in 60 s)", style="bold")
+        if options.linger:
+            progress.console.print("after the script: type more lines, or Ctrl-D to end",
+                                   style="bold")
 
     if interactive and not quiet:
         console.print("Type what the user says, Enter to send (while the agent talks: a "
@@ -568,7 +573,8 @@ def simulate(
         with progress:
             result = anyio.run(lambda: run_simulation(
                 options, on_line=on_line, on_progress=on_progress,
-                input_lines=stdin_lines() if interactive else None, on_live_url=on_live,
+                input_lines=stdin_lines() if interactive or options.linger else None,
+                on_live_url=on_live,
             ))
     except ConfigurationError as err:
         raise _fail(str(err)) from None
@@ -581,9 +587,10 @@ def simulate(
         table.add_row(key, value)
     console.print(table)
     for name, path in result.files.items():
-        console.print(f"  {name:9s} {path}")
+        console.print(f"  {name:9s} {path.resolve()}")
     if "replay" in result.files:
-        console.print(f"open {result.files['replay']} in a browser to watch it", style="bold")
+        console.print(f"open {result.files['replay'].resolve()} in a browser to watch it",
+                      style="bold")
     if result.fallback:
         typer.secho("warning: motion from FakeGenerator (reference weights missing)", err=True,
                     fg=typer.colors.YELLOW)

@@ -140,3 +140,11 @@ def test_timeline_has_every_packet_header(demo):
     assert kinds == {"packet", "flush"}
     packets, _ = read_timeline(out / "timeline.jsonl")
     assert [p["seq"] for p in packets] == list(range(len(packets)))
+
+
+def test_unreachable_llm_fails_cleanly(tmp_path):
+    proc = run_cli("simulate", "--fast", "--generator", "fake", "--llm", "http://127.0.0.1:9/v1",
+                   "--out", str(tmp_path / "o"), "-q", timeout=60)
+    assert proc.returncode == 1
+    assert "http://127.0.0.1:9/v1/chat/completions unreachable" in proc.stderr
+    assert "Traceback" not in proc.stderr + proc.stdout

@@ -381,6 +381,7 @@ def main(argv: list[str] | None = None) -> int:
 
     ap = argparse.ArgumentParser(prog="python -m echoagent.generator.evaluate")
     ap.add_argument("--weights", default=None, help="weights dir (default: shipped)")
+    ap.add_argument("--lm-dir", default=None, help="the main LM's dir (default: --weights)")
     ap.add_argument("--variants", default="runs/generator-variants",
                     help="dir with generator_nocorrupt.pt / generator_flattened.pt")
     ap.add_argument("--out", default=None, help="markdown file to update (docs/results.md)")
@@ -393,7 +394,7 @@ def main(argv: list[str] | None = None) -> int:
                                                        seconds=8.0, action_seeds=4)
     command = "python -m echoagent.generator.evaluate " + " ".join(argv or sys.argv[1:])
     models = {"ours (tiny, parallel pattern, hierarchical corruption)":
-              build_engine(args.weights)}
+              build_engine(args.weights, lm_dir=args.lm_dir)}
     for file, label in (("generator_nocorrupt", "ours, no corruption"),
                         ("generator_uniform", "ours, uniform corruption"),
                         ("generator_flattened", "ours, flattened pattern")):

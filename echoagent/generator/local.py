@@ -72,22 +72,28 @@ def build_engine(
 
 def random_engine(
     preset: str = "tiny", *, pattern: str = "parallel", seed: int = 0, device: str = "cpu",
-    **overrides: Any,
+    small_tokenizers: bool = False, **overrides: Any,
 ) -> StreamingEngine:
-    """An engine with random-init models of the shipped shapes (tests, GPU benchmarks)."""
+    """An engine with random-init models of the shipped shapes (tests, GPU benchmarks);
+    ``small_tokenizers`` shrinks the tokenizers' widths (same code shapes) for fast tests."""
     import torch
 
-    from echoagent.generator.audio_tokenizer import AudioTokenizer
+    from echoagent.generator.audio_tokenizer import AudioTokenizer, AudioTokenizerConfig
     from echoagent.generator.engine import StreamingEngine
     from echoagent.generator.lm import MotionLM
     from echoagent.generator.lm import preset as lm_preset
-    from echoagent.generator.motion_tokenizer import MotionTokenizer
+    from echoagent.generator.motion_tokenizer import MotionTokenizer, MotionTokenizerConfig
 
     torch.manual_seed(seed)
+    at_cfg, mt_cfg = AudioTokenizerConfig(), MotionTokenizerConfig()
+    if small_tokenizers:
+        at_cfg = AudioTokenizerConfig(dim=16, layers=1)
+        mt_cfg = MotionTokenizerConfig(dim=16, heads=2, enc_layers=1, lat_layers=1,
+                                       dec_layers=1, window=8, latent_dim=16)
     return StreamingEngine(
         MotionLM(lm_preset(preset, pattern=pattern, **overrides)),
-        AudioTokenizer(),
-        MotionTokenizer(),
+        AudioTokenizer(at_cfg),
+        MotionTokenizer(mt_cfg),
         device=device,
     )
 

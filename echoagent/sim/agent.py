@@ -58,7 +58,7 @@ def _make_server_class() -> type:
             super().__init__(**kwargs)
             self.owner = owner
             self.samples_sent = 0  # 24 kHz samples of audio sent (stale ones included)
-            self.state = "starting"  # idle | thinking | speaking | waiting_room
+            self.state = "starting"  # idle | thinking | speaking | waiting_clock | waiting_room
             self.pending_inputs = 0
             self._voiced = -1
             self.clock_target = 0.0
@@ -229,7 +229,7 @@ class SimulatedVoiceAgent:
         try:
             turn: AgentTurn = await self.brain.respond(user_text)
         except Exception as err:  # an LLM that is down: say so instead of hanging
-            log.warning("the brain failed: %s", err)
+            log.info("the brain failed: %s", err)
             self.errors.append(str(err))
             turn = AgentTurn("Sorry, I lost my train of thought.")
         speech = await anyio.to_thread.run_sync(speak, turn.text, self.seed * 1000 + index,

@@ -86,6 +86,8 @@ class SimulationOptions:
     live: bool = False
     live_host: str = "127.0.0.1"
     live_port: int = 8780
+    live_wait: float = 0.0  # seconds to wait for a browser to open the viewer before starting
+    linger: bool = False  # after the script, go on with typed lines (input_lines) until EOF
     tail_seconds: float = 1.5  # idle after the last reply, before the recording ends
     reply_timeout: float = 20.0  # real agents: seconds to wait for a reply that never comes
     max_seconds: float = 900.0  # playout limit, a guard against a conversation that never ends
@@ -349,7 +351,9 @@ class _Director:
         deadline = time.monotonic() + 60.0
         while not self._settled():
             if time.monotonic() > deadline:
-                raise EchoAgentError(
+                # not an EchoAgentError: the client would hold the pose and go on; this
+                # must stop the run (it surfaces as a GeneratorError from the session)
+                raise RuntimeError(
                     f"the simulated agent did not settle (state {self.sim.state}, "
                     f"{self.sim.samples_sent - self.watched.audio_samples} samples in flight)"
                 )
@@ -406,7 +410,7 @@ class _Director:
         await w.send_text(line.user)
 
     async def _fire(self, pts: float) -> None:
-        if self.options.interactive:
+        if self.options.interactive or (self.options.linger and not self.lines):
             while self.interactive_queue:
                 await self._send(ScriptLine(self.interactive_queue.pop(0)), pts)
             last = self.replies[-1] if self.replies else None
@@ -435,7 +439,7 @@ class _Director:
         if self.client is None:
             return
         pts = step_pts(self.client.next_seq)
-        if pts > self.options.max_seconds:
+        if pts > self.options.max_seconds or (self.sim is not None and self.sim.errors):
             self._finish(pts)
         if self.finished.is_set():
             # hold the clock until the session saw the agent go, so the tail is exact
@@ -453,8 +457,9 @@ class _Director:
             if self.client is not None and self.client._t0 is not None:
                 pts = float(self.client.played_seconds())
                 self._observe(step_pts(self.client.next_seq))
-                if pts > self.options.max_seconds:
+                if pts > self.options.max_seconds or (self.sim is not None and self.sim.errors):
                     self._finish(pts)
+                    break
                 await self._fire(pts)
             await anyio.sleep(0.01)
 
@@ -614,6 +619,8 @@ async def run_simulation(
             session.sinks.append(viewer)
             if on_live_url is not None:
                 on_live_url(viewer.url)
+            if options.live_wait > 0:
+                await viewer.wait_for_client(options.live_wait)
         director.client = session.client
         # Tokenize every action's exemplar up front: a tool call then changes nothing but
         # the next step's control, however long tokenizing takes.
@@ -643,9 +650,9 @@ async def run_simulation(
                 tg.start_soon(hang_up)
                 if realtime:
                     tg.start_soon(director.drive_realtime)
-                if options.interactive and input_lines is not None:
+                if (options.interactive or options.linger) and input_lines is not None:
                     tg.start_soon(typed)
-                elif options.interactive:
+                else:
                     director.interactive_eof = True
                 await session.run()
                 director._finish(session.client.played_seconds())
@@ -660,6 +667,10 @@ async def run_simulation(
                 except Exception as err:
                     log.debug("generator close: %s", err)
     wall = time.monotonic() - t_wall
+    if sim is not None and sim.errors:  # the recording so far is written; the run failed
+        from echoagent.errors import ConnectionError_
+
+        raise ConnectionError_(f"the simulated agent's brain failed: {sim.errors[0]}")
     stats = session.client.stats
     files = {name: out_dir / f for name, f in (
         ("motion", "motion.bvh"), ("audio", "audio.wav"), ("face", "face.csv"),
@@ -667,7 +678,7 @@ async def run_simulation(
     latency: dict[str, tuple[float, float]] = {}
     for stage, values in gated.timings.items():
         latency[stage] = (_pct(values, 50), _pct(values, 95))
-    if stats.audio_latency_ms:
+    if stats.audio_latency_ms and realtime:  # in fast mode it would time the settling
         a = [v / 1000.0 for v in stats.audio_latency_ms]
         latency["agent audio -> packet"] = (_pct(a, 50), _pct(a, 95))
     if watched.tool_latency:

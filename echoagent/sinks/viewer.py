@@ -25,6 +25,7 @@ from collections import deque
 from http import HTTPStatus
 from typing import Any
 
+import anyio
 import numpy as np
 from websockets.asyncio.server import Server, ServerConnection, serve
 from websockets.datastructures import Headers
@@ -170,6 +171,13 @@ class LiveViewer:
     async def on_flush(self, from_seq: int) -> None:
         self._backlog.clear()
         await self._broadcast(json.dumps({"type": "flush", "from_seq": from_seq}))
+
+    async def wait_for_client(self, timeout: float) -> bool:
+        """Wait until a page is connected (True) or ``timeout`` seconds pass (False)."""
+        with anyio.move_on_after(timeout):
+            while not self._clients:
+                await anyio.sleep(0.05)
+        return bool(self._clients)
 
     async def reset(self) -> None:
         """A new stream starts at seq 0 (e.g. the next client of `echoagent serve`)."""

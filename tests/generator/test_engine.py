@@ -10,12 +10,20 @@ from echoagent.constants import SAMPLES_PER_STEP
 from echoagent.generator.base import Control, Exemplar, GeneratorConfig
 from echoagent.generator.local import random_engine
 
-SMALL = dict(dim=64, n_layers=2, n_heads=4, n_kv_heads=2, mlp_hidden=96, depth_hidden=64)
+SMALL = dict(dim=32, n_layers=2, n_heads=2, n_kv_heads=1, mlp_hidden=48, depth_hidden=32,
+             small_tokenizers=True)
 
 
 @pytest.fixture(scope="module", params=["parallel", "flattened"])
 def engine(request: pytest.FixtureRequest):
+    """Both patterns: for the properties the streaming machinery must guarantee."""
     return random_engine("tiny", pattern=request.param, seed=0, context_latents=4, **SMALL)
+
+
+@pytest.fixture(scope="module")
+def par_engine():
+    """Pattern-agnostic behaviour (sessions, control, config) on the fast pattern only."""
+    return random_engine("tiny", pattern="parallel", seed=0, context_latents=4, **SMALL)
 
 
 def speechy(n_steps: int, seed: int = 0) -> np.ndarray:
@@ -32,9 +40,9 @@ def run(engine, audio: np.ndarray, config: GeneratorConfig, controls=None):
     return s, chunks
 
 
-def test_first_packet_after_one_step(engine) -> None:
-    s = engine.new_session(GeneratorConfig(seed=0, ik=False))
-    chunk = engine.step(s, np.zeros(SAMPLES_PER_STEP, np.float32))
+def test_first_packet_after_one_step(par_engine) -> None:
+    s = par_engine.new_session(GeneratorConfig(seed=0, ik=False))
+    chunk = par_engine.step(s, np.zeros(SAMPLES_PER_STEP, np.float32))
     assert chunk.rotations.shape == (8, 52, 4) and chunk.face.shape == (8, 52)
     assert np.all(np.isfinite(chunk.rotations))
     np.testing.assert_allclose(np.linalg.norm(chunk.rotations, axis=-1), 1.0, atol=1e-4)
@@ -92,57 +100,59 @@ def test_rollback_restores_state_exactly(engine) -> None:
     assert not np.array_equal(other.rotations, ref[4].rotations)
 
 
-def test_rollback_limits(engine) -> None:
+def test_rollback_limits(par_engine) -> None:
     cfg = GeneratorConfig(seed=0, max_rollback_steps=2, ik=False, face=False)
-    s, _ = run(engine, speechy(4), cfg)
+    s, _ = run(par_engine, speechy(4), cfg)
     with pytest.raises(ValueError):
-        engine.rollback(s, 3)
-    engine.rollback(s, 0)
+        par_engine.rollback(s, 3)
+    par_engine.rollback(s, 0)
     assert s.steps_done == 4
 
 
-def test_seeded_and_independent_sessions(engine) -> None:
+def test_seeded_and_independent_sessions(par_engine) -> None:
     audio = speechy(3, seed=4)
-    _, a = run(engine, audio, GeneratorConfig(seed=1, ik=False))
-    _, b = run(engine, audio, GeneratorConfig(seed=1, ik=False))
-    _, c = run(engine, audio, GeneratorConfig(seed=2, ik=False))
+    _, a = run(par_engine, audio, GeneratorConfig(seed=1, ik=False))
+    _, b = run(par_engine, audio, GeneratorConfig(seed=1, ik=False))
+    _, c = run(par_engine, audio, GeneratorConfig(seed=2, ik=False))
     assert all(np.array_equal(x.rotations, y.rotations) for x, y in zip(a, b, strict=True))
     assert not all(np.array_equal(x.rotations, y.rotations) for x, y in zip(a, c, strict=True))
 
 
-def test_exemplar_conditions_generation_and_rolls_back(engine) -> None:
+def test_exemplar_conditions_generation_and_rolls_back(par_engine) -> None:
     cfg = GeneratorConfig(seed=0, temperature=0.0, ik=False, face=False)
     audio = speechy(4, seed=5)
     ex = Exemplar("test", np.random.default_rng(0).integers(0, 512, size=(6, 3)))
     ctl = {i: Control(exemplar=ex) for i in range(2, 4)}
-    _, plain = run(engine, audio, cfg)
-    s, cond = run(engine, audio, cfg, ctl)
+    _, plain = run(par_engine, audio, cfg)
+    s, cond = run(par_engine, audio, cfg, ctl)
     np.testing.assert_array_equal(plain[1].rotations, cond[1].rotations)
     assert not np.array_equal(plain[3].rotations, cond[3].rotations)
-    engine.rollback(s, 2)  # back to before the exemplar: the prefix is gone again
-    again = [engine.step(s, a) for a in audio.reshape(4, SAMPLES_PER_STEP)[2:]]
+    par_engine.rollback(s, 2)  # back to before the exemplar: the prefix is gone again
+    again = [par_engine.step(s, a) for a in audio.reshape(4, SAMPLES_PER_STEP)[2:]]
     np.testing.assert_array_equal(again[1].rotations, plain[3].rotations)
 
 
-def test_reset_clears_context(engine) -> None:
+def test_reset_clears_context(par_engine) -> None:
     cfg = GeneratorConfig(seed=0, temperature=0.0, ik=False, face=False)
     audio = speechy(3, seed=6)
-    s = engine.new_session(cfg)
-    fresh = engine.new_session(cfg)
+    s = par_engine.new_session(cfg)
+    fresh = par_engine.new_session(cfg)
     for a in audio.reshape(3, SAMPLES_PER_STEP)[:2]:
-        engine.step(s, a)
-    x = engine.step(s, audio[-SAMPLES_PER_STEP:], Control(reset=True))
-    assert int(s.cache.length[0]) == int(engine.step(fresh, audio[-SAMPLES_PER_STEP:]) and
-                                         fresh.cache.length[0])
+        par_engine.step(s, a)
+    x = par_engine.step(s, audio[-SAMPLES_PER_STEP:], Control(reset=True))
+    par_engine.step(fresh, audio[-SAMPLES_PER_STEP:])
+    # the LM context and the decoder history restarted: as long as a fresh session's
+    assert int(s.cache.length[0]) == int(fresh.cache.length[0])
+    assert s.decode_state.frames_out == fresh.decode_state.frames_out == 8
     assert x.rotations.shape == (8, 52, 4)
 
 
-def test_context_seconds(engine) -> None:
+def test_context_seconds(par_engine) -> None:
     with pytest.raises(ValueError):
-        engine.new_session(GeneratorConfig(context_seconds=0.0))
-    ppl = engine.lm.pattern.positions_per_latent
-    assert engine.new_session(GeneratorConfig(context_seconds=0.3)).cache.window == 2 * ppl
-    assert engine.new_session(GeneratorConfig()).cache.window == 4 * ppl  # the trained max
+        par_engine.new_session(GeneratorConfig(context_seconds=0.0))
+    ppl = par_engine.lm.pattern.positions_per_latent
+    assert par_engine.new_session(GeneratorConfig(context_seconds=0.3)).cache.window == 2 * ppl
+    assert par_engine.new_session(GeneratorConfig()).cache.window == 4 * ppl  # the trained max
 
 
 def test_step_batch_matches_single_stepping(engine) -> None:

@@ -18,7 +18,8 @@ from echoagent.generator.base import (
 from echoagent.generator.local import LocalGenerator
 from echoagent.motion.clip import MotionClip
 
-SMALL = dict(dim=32, n_layers=1, n_heads=2, n_kv_heads=1, mlp_hidden=48, depth_hidden=32)
+SMALL = dict(dim=32, n_layers=1, n_heads=2, n_kv_heads=1, mlp_hidden=48, depth_hidden=32,
+             small_tokenizers=True)
 
 
 @pytest.fixture(scope="module")
@@ -67,7 +68,7 @@ async def test_sessions_are_independent_and_deterministic(generator: LocalGenera
 
     async with anyio.create_task_group() as tg:  # interleaved concurrent sessions
         tg.start_soon(keep, "a", a_in, 5)
-        tg.start_soon(keep, "b", b_in, 5)
+        tg.start_soon(keep, "b", b_in, 6)
     alone = await run(a_in, 5)
     for x, y in zip(results["a"], alone, strict=True):  # batched: equal up to rounding
         np.testing.assert_allclose(x, y, atol=1e-3)

@@ -146,3 +146,60 @@ def test_llm_brain_drives_the_agent(tmp_path, chat_server):
     assert "no track matches" in result.tool_calls[1]["result"]
     said = [e["text"] for e in events_of(result) if e["kind"] == "agent_transcript"]
     assert said == ["Let me think about that for a moment.", "Music it is!"]
+
+
+# --- --agent elevenlabs / openai: the real-service path, against the shipped fakes -------
+
+
+def _short_turn(text: str) -> Any:
+    from adapters.testing import ScriptedToolCall, Turn, synth_speech
+
+    calls = [ScriptedToolCall("send_action", {"action": "thinking"}, at_ms=200)] if "think" in text else []
+    return Turn(synth_speech(0.8, seed=len(text)), f"You said: {text}", calls)
+
+
+def test_agent_elevenlabs_sends_user_messages(tmp_path, monkeypatch):
+    from adapters.testing import FakeElevenLabsServer, Script
+
+    script = [ScriptLine("please think", after=0.2), ScriptLine("thanks", after=0.3)]
+
+    async def go():
+        async with FakeElevenLabsServer(Script(brain=_short_turn)) as fake:
+            monkeypatch.setenv("ELEVENLABS_AGENT_ID", fake.agent_id)
+            monkeypatch.setenv("ELEVENLABS_BASE_URL", fake.base_url)
+            monkeypatch.delenv("ELEVENLABS_API_KEY", raising=False)
+            result = await run_simulation(SimulationOptions(
+                script=script, agent="elevenlabs", generator="fake", out=tmp_path / "rec",
+                tail_seconds=0.5))
+            return result, fake
+
+    result, fake = anyio.run(go)
+    assert result.realtime
+    assert fake.user_messages == ["please think", "thanks"]
+    assert [c["ok"] for c in result.tool_calls] == [True] and len(fake.tool_results) == 1
+    said = [e["text"] for e in events_of(result) if e["kind"] == "agent_transcript"]
+    assert said == ["You said: please think", "You said: thanks"]
+
+
+def test_agent_openai_sends_input_text_and_response_create(tmp_path, monkeypatch):
+    from adapters.testing import FakeOpenAIRealtimeServer, Script
+
+    script = [ScriptLine("please think", after=0.2)]
+
+    async def go():
+        async with FakeOpenAIRealtimeServer(Script(brain=_short_turn)) as fake:
+            monkeypatch.setenv("OPENAI_API_KEY", fake.api_key)
+            monkeypatch.setenv("OPENAI_BASE_URL", fake.base_url + "/v1")
+            result = await run_simulation(SimulationOptions(
+                script=script, agent="openai", generator="fake", out=tmp_path / "rec",
+                tail_seconds=0.5, reply_timeout=3.0))
+            return result, fake
+
+    result, fake = anyio.run(go)
+    items = fake.received_of("conversation.item.create")
+    texts = [c.get("text") for m in items for c in m["item"].get("content", [])
+             if c.get("type") == "input_text"]
+    assert texts == ["please think"]
+    assert fake.received_of("response.create")
+    assert [c["arguments"] for c in result.tool_calls] == [{"action": "thinking"}]
+    assert all(c["ok"] for c in result.tool_calls)

@@ -25,7 +25,8 @@ class _LiveRun:
         self.result = None
         self.error: BaseException | None = None
         options = SimulationOptions(script=script, generator="fake", realtime=True, live=True,
-                                    live_port=0, out=tmp_path / "rec", tail_seconds=0.5)
+                                    live_port=0, live_wait=20.0, out=tmp_path / "rec",
+                                    tail_seconds=0.5)
 
         def on_url(url: str) -> None:
             self.url = url
@@ -104,9 +105,7 @@ def test_packet_frame_layout():
 
 @pytest.mark.browser
 def test_live_viewer_plays_in_browser(tmp_path, browser):
-    script = [ScriptLine("Hi there! Who are you?", after=0.2),
-              ScriptLine("Tell me a long story.", after=0.3),
-              ScriptLine("Wait, raise both hands!", barge_in=1.0)]
+    script = [ScriptLine("ok", after=0.2), ScriptLine("Wait, raise both hands!", barge_in=1.0)]
     run = _LiveRun(tmp_path, script)
     assert run.ready.wait(30) and run.url
     browser.goto(run.url)
