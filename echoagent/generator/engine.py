@@ -31,11 +31,20 @@ import numpy as np
 import numpy.typing as npt
 import torch
 
-from echoagent.constants import FRAMES_PER_STEP
+from echoagent.constants import FRAMES_PER_STEP, SAMPLES_PER_STEP
 from echoagent.generator.base import Control, Exemplar, GeneratorConfig, MotionChunk
 from echoagent.generator.lm import KVCache, MotionLM, Sampler
 
 STAGES = ("audio_encoder", "model", "decoder", "ik", "face")
+
+# Digital silence (exact zeros, what a client sends while the agent is quiet) never occurs
+# in the training audio, whose quietest parts are room tone around -55 dBFS; its log-mel
+# sits far below anything the audio tokenizer saw. A fixed, deterministic noise floor at
+# -58 dBFS is added to the audio the *tokenizer* sees (not to the face animator's), so
+# silence looks like a quiet room. It is inaudible next to speech or music.
+DITHER_DBFS = -58.0
+_DITHER = (10 ** (DITHER_DBFS / 20) * np.random.default_rng(0).standard_normal(
+    SAMPLES_PER_STEP)).astype(np.float32)
 
 
 class _MixedSampler:
@@ -198,6 +207,7 @@ class StreamingEngine:
             return
         if ex is None:
             s.cache.pmask[0] = False
+            s.cache.pcond[0] = 0.0
         else:
             cached = s.prefix_cache.get(id(ex))
             if cached is None or cached[0] is not ex:
@@ -228,7 +238,7 @@ class StreamingEngine:
         self._set_exemplar(s, ctl.exemplar)
 
         # 1. audio encoder
-        a = torch.from_numpy(np.ascontiguousarray(audio, dtype=np.float32)).to(self.device)
+        a = torch.from_numpy(np.asarray(audio, dtype=np.float32) + _DITHER).to(self.device)
         audio_codes, s.audio_state = self.audio_tokenizer.encode_step(s.audio_state, a)
         audio_codes = audio_codes.cpu().numpy().astype(np.int64)  # (20, 2)
         self._sync()
@@ -298,7 +308,7 @@ class StreamingEngine:
             if ctl.reset:
                 self._reset_context(s)
             self._set_exemplar(s, ctl.exemplar)
-            x = torch.from_numpy(np.ascontiguousarray(a, dtype=np.float32)).to(self.device)
+            x = torch.from_numpy(np.asarray(a, dtype=np.float32) + _DITHER).to(self.device)
             ac, s.audio_state = self.audio_tokenizer.encode_step(s.audio_state, x)
             codes_list.append(ac.cpu().numpy().astype(np.int64))
         self._sync()
@@ -357,7 +367,8 @@ class StreamingEngine:
             k=torch.cat([c.k for c in caches], dim=1), v=torch.cat([c.v for c in caches], dim=1),
             kpos=torch.cat([c.kpos for c in caches]), length=torch.cat([c.length for c in caches]),
             pk=torch.cat([c.pk for c in caches], dim=1), pv=torch.cat([c.pv for c in caches], dim=1),
-            pmask=torch.cat([c.pmask for c in caches]), window=caches[0].window,
+            pmask=torch.cat([c.pmask for c in caches]), pcond=torch.cat([c.pcond for c in caches]),
+            window=caches[0].window,
         )
         pending = None if states[0].pending is None else torch.cat([s.pending for s in states])
         temps = {(s.config.temperature, s.config.top_k) for s in states}

@@ -2,8 +2,9 @@
 
     python -m echoagent.generator.eval_tokenizers --corpus corpus --steps 300 --out runs/table1
 
-trains the three motion tokenizer variants of Table 1 (causal conv, attention, attention
-+ body parts) with identical settings and step budgets (resuming whatever is already in
+trains the motion tokenizer variants of Table 1 (causal conv; attention and its three
+ablations: no dual path, no FK losses, no look-back limit; attention + body parts) with
+identical settings and step budgets (resuming whatever is already in
 ``--out``), evaluates them and the shipped tokenizers on the held-out corpus clips, and
 prints a markdown table (also written to ``OUT/table1.md`` and ``OUT/table1.json``).
 """
@@ -31,10 +32,15 @@ from echoagent.generator.weights import (
     weights_size,
 )
 
-TABLE1_VARIANTS = (
-    ("conv", "causal conv RVQ"),
-    ("attention", "attention"),
-    ("parts", "attention + body parts"),
+# (output dir, label, --variant, stage extras)
+TABLE1_VARIANTS: tuple[tuple[str, str, str, dict[str, Any]], ...] = (
+    ("conv", "causal conv RVQ", "conv", {}),
+    ("attention", "attention", "attention", {}),
+    ("attention-no-dual-path", "attention, no dual path", "attention-no-dual-path", {}),
+    ("attention-no-fk", "attention, no FK losses", "attention", {"no_fk": True}),
+    ("attention-no-look-back-limit", "attention, no look-back limit",
+     "attention-no-look-back-limit", {}),
+    ("parts", "attention + body parts", "parts", {}),
 )
 
 
@@ -42,7 +48,7 @@ def _decode_step_ms(model: Any, reps: int = 30) -> float:
     """Mean wall time of one streaming decode step (2 latents -> 8 frames)."""
     state = model.init_decode_state()
     codes = torch.zeros(2, model.num_parts, model.config.num_quantizers, dtype=torch.long)
-    for _ in range(model.config.decoder_history_latents // 2 + 2):
+    for _ in range(min(model.config.decoder_history_latents // 2 + 2, 40)):  # a full history
         _, state = model.decode_step(state, codes)
     t = time.perf_counter()
     for _ in range(reps):
@@ -81,12 +87,12 @@ def main(argv: list[str] | None = None) -> int:
     torch.set_num_threads(args.threads)
     _, val = split_clips(load_corpus_clips(args.corpus))
     rows: list[tuple[str, dict[str, Any]]] = []
-    for variant, label in TABLE1_VARIANTS:
-        out = args.out / variant
+    for key, label, variant, extra in TABLE1_VARIANTS:
+        out = args.out / key
         if not args.no_train:
             run_stage("motion-tokenizer", TrainOptions(
                 out=out, corpus=args.corpus, steps=args.steps, seed=args.seed, variant=variant,
-                resume=True, threads=args.threads, ckpt_every=100))
+                resume=True, threads=args.threads, ckpt_every=100, extra=dict(extra)))
         if not (out / "motion_tokenizer.pt").exists():
             continue
         model = load_motion_tokenizer(out)

@@ -29,7 +29,7 @@ import math
 import sys
 import time
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
@@ -388,10 +388,12 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--json", default=None)
     ap.add_argument("--quick", action="store_true", help="fewer clips and seeds")
     ap.add_argument("--threads", type=int, default=1)
+    ap.add_argument("--temperature", type=float, default=EvalSpec.temperature)
     args = ap.parse_args(argv)
     torch.set_num_threads(args.threads)
     spec = EvalSpec() if not args.quick else EvalSpec(n_speech=2, n_music=2, n_idle=1,
                                                        seconds=8.0, action_seeds=4)
+    spec = replace(spec, temperature=args.temperature)
     command = "python -m echoagent.generator.evaluate " + " ".join(argv or sys.argv[1:])
     models = {"ours (tiny, parallel pattern, hierarchical corruption)":
               build_engine(args.weights, lm_dir=args.lm_dir)}

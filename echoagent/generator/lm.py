@@ -51,6 +51,7 @@ class LMConfig:
     max_exemplar_latents: int = 24  # longer exemplars are cut (3.2 s)
     depth_hidden: int = 384  # parallel pattern: depth head MLP width
     loss_decay: float = 0.7  # hierarchical loss scaling: weight of layer q ~ decay**q
+    dropout: float = 0.1  # on residual branches and embeddings, training only
 
     def to_dict(self) -> dict[str, Any]:
         return asdict(self)
@@ -194,6 +195,7 @@ class Block(nn.Module):
         self.attn = Attention(cfg)
         self.mlp_norm = RMSNorm(cfg.dim, cfg.norm_eps)
         self.mlp = SwiGLU(cfg.dim, cfg.mlp_hidden)
+        self.drop = nn.Dropout(cfg.dropout)
 
     def forward(self, x: torch.Tensor, layer: int, ctx: AttnContext) -> torch.Tensor:
         """Context positions x (B, C, dim): attend to the prefix and the sliding window."""
@@ -205,8 +207,8 @@ class Block(nn.Module):
         if pkv is not None and ctx.pre_mask is not None:
             pm = ctx.pre_mask if ctx.pre_mask.ndim == 3 else ctx.pre_mask[:, None, :]
             keys.append((Rope.apply(q, ctx.rope_pre), pkv[0], pkv[1], pm))
-        x = x + self.attn.attend(q, keys)
-        return x + self.mlp(self.mlp_norm(x))
+        x = x + self.drop(self.attn.attend(q, keys))
+        return x + self.drop(self.mlp(self.mlp_norm(x)))
 
     def forward_prefix(
         self,
@@ -217,8 +219,8 @@ class Block(nn.Module):
         """Prefix positions (B, P, dim) attend causally among themselves; returns x, K, V."""
         q, k, v = self.attn.project(self.attn_norm(x))
         q, k = Rope.apply(q, rope), Rope.apply(k, rope)
-        x = x + self.attn.attend(q, [(q, k, v, mask)])
-        return x + self.mlp(self.mlp_norm(x)), k, v
+        x = x + self.drop(self.attn.attend(q, [(q, k, v, mask)]))
+        return x + self.drop(self.mlp(self.mlp_norm(x))), k, v
 
 
 class DepthHead(nn.Module):
@@ -241,11 +243,12 @@ class DepthHead(nn.Module):
         self.norm_in = RMSNorm(cfg.dim, cfg.norm_eps)
         self.mlp = SwiGLU(cfg.dim, cfg.depth_hidden)
         self.norm_out = RMSNorm(cfg.dim, cfg.norm_eps)
+        self.drop = nn.Dropout(cfg.dropout)
 
     offsets: torch.Tensor
 
     def _out(self, z: torch.Tensor) -> torch.Tensor:
-        return self.norm_out(z + self.mlp(self.norm_in(z)))
+        return self.norm_out(z + self.drop(self.mlp(self.norm_in(z))))
 
     def teacher(self, h: torch.Tensor, codes: torch.Tensor) -> torch.Tensor:
         """h (B, T, dim), codes (B, T, Q, P) -> features (B, T, Q, dim)."""
@@ -282,6 +285,7 @@ class KVCache:
     pk: torch.Tensor  # (L, B, P, Hkv, D) exemplar prefix keys
     pv: torch.Tensor
     pmask: torch.Tensor  # (B, P) bool
+    pcond: torch.Tensor  # (B, dim) exemplar summary vector (zero without exemplar)
     window: int  # attention window in positions
 
     @property
@@ -292,6 +296,7 @@ class KVCache:
         self.kpos[rows] = -1
         self.length[rows] = 0
         self.pmask[rows] = False
+        self.pcond[rows] = 0.0
 
 
 class Sampler:
@@ -332,6 +337,10 @@ class MotionLM(nn.Module):
         self.embed = nn.Embedding(vocab.size, cfg.dim, padding_idx=vocab.pad)
         self.blocks = nn.ModuleList(Block(cfg) for _ in range(cfg.n_layers))
         self.norm = RMSNorm(cfg.dim, cfg.norm_eps)
+        self.emb_drop = nn.Dropout(cfg.dropout)
+        # Exemplar summary: a pooled prefix vector added to every position that sees the
+        # prefix, a direct path beside attention (learnt much faster on small budgets).
+        self.cond_proj = nn.Linear(cfg.dim, cfg.dim, bias=False)
         # Untied output heads, one per motion stream (q, p).
         self.heads = nn.Parameter(
             torch.empty(lay.motion_layers, lay.motion_parts, lay.motion_codebook, cfg.dim)
@@ -373,8 +382,9 @@ class MotionLM(nn.Module):
     # --- prefix -----------------------------------------------------------------------
     def run_prefix(
         self, ids: torch.Tensor, mask: torch.Tensor
-    ) -> list[tuple[torch.Tensor, torch.Tensor]]:
-        """Prefix ids (B, P, W), mask (B, P) -> per-layer prefix (K, V) (B, P, Hkv, D)."""
+    ) -> tuple[list[tuple[torch.Tensor, torch.Tensor]], torch.Tensor]:
+        """Prefix ids (B, P, W), mask (B, P) -> (per-layer prefix (K, V) (B, P, Hkv, D),
+        exemplar summary vector (B, dim))."""
         b, p = ids.shape[:2]
         x = self.embed_ids(ids)
         pos = torch.arange(p, device=ids.device)[None].expand(b, p)
@@ -386,7 +396,9 @@ class MotionLM(nn.Module):
         for blk in self.blocks:
             x, k, v = blk.forward_prefix(x, rope, m)
             out.append((k, v))
-        return out
+        w = mask.float()[..., None]
+        pooled = (self.norm(x) * w).sum(1) / w.sum(1).clamp(min=1.0)  # (B, dim)
+        return out, self.cond_proj(pooled)
 
     # --- training ---------------------------------------------------------------------
     def forward(
@@ -410,15 +422,21 @@ class MotionLM(nn.Module):
         kpos = pos[None].expand(b, n)
         mask = self._ctx_mask(kpos, kpos)
         prefix_kv: list[tuple[torch.Tensor, torch.Tensor]] | None = None
+        cond_add: torch.Tensor | None = None
         if prefix_ids is not None and prefix_ids.shape[1] > 0:
             assert prefix_mask is not None
-            prefix_kv = self.run_prefix(prefix_ids, prefix_mask)
+            prefix_kv, cond = self.run_prefix(prefix_ids, prefix_mask)
+            on = prefix_mask.any(1).float()[:, None]  # rows that have an exemplar
+            vis = None
+            if prefix_visible is not None:
+                vis = self._visible_positions(prefix_visible)
+                on = on * vis.float()
+            cond_add = on[..., None] * cond[:, None, :]  # (B, N | 1, dim)
         pre_mask = None
         if prefix_kv is not None:
             assert prefix_mask is not None
             pre_mask = prefix_mask
-            if prefix_visible is not None:
-                vis = prefix_visible.repeat_interleave(ppl, dim=1)  # (B, N)
+            if vis is not None:
                 pre_mask = prefix_mask[:, None, :] & vis[:, :, None]  # (B, N, P)
         ctx = AttnContext(
             rope_q=self.rope.angles(kpos),
@@ -431,12 +449,22 @@ class MotionLM(nn.Module):
             ),
         )
         x = self.embed_ids(ids)
+        if cond_add is not None:
+            x = x + cond_add
+        x = self.emb_drop(x)
         for i, blk in enumerate(self.blocks):
             x = blk(x, i, ctx)
         h = self.norm(x).view(b, t, ppl, -1)
         q_off = torch.from_numpy(self.pattern.query_offsets()).to(ids.device)
         hq = h[:, :, q_off]  # (B, T, n_query, dim)
         return self._logits_teacher(hq, targets)
+
+    def _visible_positions(self, latents: torch.Tensor) -> torch.Tensor:
+        """Latent visibility (B, T) -> position visibility (B, N) as streaming has it: the
+        last position of a latent is fed with the next latent's audio (it is only known
+        after decoding), so it already sees what that next latent sees."""
+        rep = latents.repeat_interleave(self.pattern.positions_per_latent, dim=1)
+        return rep | torch.cat([rep[:, 1:], rep[:, -1:]], dim=1)
 
     def _logits_teacher(self, hq: torch.Tensor, targets: torch.Tensor) -> torch.Tensor:
         lay = self.cfg.layout
@@ -486,36 +514,43 @@ class MotionLM(nn.Module):
             pk=torch.zeros(pshape, device=dev),
             pv=torch.zeros(pshape, device=dev),
             pmask=torch.zeros(batch, self.prefix_capacity, dtype=torch.bool, device=dev),
+            pcond=torch.zeros(batch, cfg.dim, device=dev),
             window=window,
         )
 
     @torch.no_grad()
-    def prefix_kv(self, exemplar_codes: np.ndarray | None) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
-        """First-layer codes (Te, P) -> (K, V (L, P_cap, Hkv, D), mask (P_cap,)) for one row."""
+    def prefix_kv(
+        self, exemplar_codes: np.ndarray | None
+    ) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor, torch.Tensor]:
+        """First-layer codes (Te, P) -> (K, V (L, P_cap, Hkv, D), mask (P_cap,),
+        summary (dim,)) for one row; all zeros/False without an exemplar."""
         cfg = self.cfg
         cap = self.prefix_capacity
         dev = self.heads.device
         k = torch.zeros(cfg.n_layers, cap, cfg.n_kv_heads, cfg.head_dim, device=dev)
         v = torch.zeros_like(k)
         mask = torch.zeros(cap, dtype=torch.bool, device=dev)
+        cond = torch.zeros(cfg.dim, device=dev)
         if exemplar_codes is None or len(exemplar_codes) == 0:
-            return k, v, mask
+            return k, v, mask, cond
         codes = np.asarray(exemplar_codes, dtype=np.int64)[: cfg.max_exemplar_latents]
         ids = torch.from_numpy(self.pattern.prefix(codes)).to(dev)[None]  # (1, P, W)
         p = ids.shape[1]
-        kv = self.run_prefix(ids, torch.ones(1, p, dtype=torch.bool, device=dev))
+        kv, summary = self.run_prefix(ids, torch.ones(1, p, dtype=torch.bool, device=dev))
         for i, (kk, vv) in enumerate(kv):
             k[i, :p] = kk[0]
             v[i, :p] = vv[0]
         mask[:p] = True
-        return k, v, mask
+        return k, v, mask, summary[0]
 
     def set_prefix(
-        self, cache: KVCache, row: int, kvm: tuple[torch.Tensor, torch.Tensor, torch.Tensor]
+        self, cache: KVCache, row: int,
+        kvm: tuple[torch.Tensor, torch.Tensor, torch.Tensor, torch.Tensor],
     ) -> None:
         cache.pk[:, row] = kvm[0]
         cache.pv[:, row] = kvm[1]
         cache.pmask[row] = kvm[2]
+        cache.pcond[row] = kvm[3]
 
     @torch.no_grad()
     def prefill(self, cache: KVCache, ids: torch.Tensor) -> torch.Tensor:
@@ -536,6 +571,8 @@ class MotionLM(nn.Module):
             prefix_kv=lambda layer: (cache.pk[layer], cache.pv[layer]) if has_prefix else None,
         )
         x = self.embed_ids(ids)
+        if has_prefix:
+            x = x + cache.pcond[:, None, :]  # zero for rows without an exemplar
         for i, blk in enumerate(self.blocks):
             x = blk(x, i, ctx)
         cache.length += c

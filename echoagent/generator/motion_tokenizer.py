@@ -58,6 +58,7 @@ class MotionTokenizerConfig:
     num_quantizers: int = 6
     conv_kernel: int = 3  # "conv" arch: kernel of the dilated causal convs
     mlp_ratio: int = 2
+    dual_path: bool = True  # False (ablation): mean-pool down / replicate up, no MLP branch
     part_dims: dict[str, int] = field(default_factory=dict)  # filled from the feature layout
 
     def to_dict(self) -> dict[str, Any]:
@@ -181,18 +182,20 @@ def _blocks(cfg: MotionTokenizerConfig, n: int, window: int) -> nn.Sequential:
 class DualPathDown(nn.Module):
     """(B, T, C) -> (B, T/f, C): mean-pool branch + frame-concat MLP branch (DC-AE style)."""
 
-    def __init__(self, dim: int, factor: int) -> None:
+    def __init__(self, dim: int, factor: int, dual: bool = True) -> None:
         super().__init__()
         self.factor = factor
         self.pool_proj = nn.Linear(dim, dim)
         self.concat_mlp = nn.Sequential(
             nn.Linear(factor * dim, dim), nn.GELU(), nn.Linear(dim, dim)
-        )
+        ) if dual else None
 
     def forward(self, x: torch.Tensor) -> torch.Tensor:
         b, t, c = x.shape
         groups = x.reshape(b, t // self.factor, self.factor, c)  # (B, T/f, f, C)
         pooled = self.pool_proj(groups.mean(dim=2))
+        if self.concat_mlp is None:
+            return pooled
         concat = self.concat_mlp(groups.reshape(b, t // self.factor, self.factor * c))
         return pooled + concat
 
@@ -200,17 +203,19 @@ class DualPathDown(nn.Module):
 class DualPathUp(nn.Module):
     """(B, T', C) -> (B, T' f, C): temporal replication + channel-expansion MLP."""
 
-    def __init__(self, dim: int, factor: int) -> None:
+    def __init__(self, dim: int, factor: int, dual: bool = True) -> None:
         super().__init__()
         self.factor = factor
         self.rep_proj = nn.Linear(dim, dim)
         self.expand_mlp = nn.Sequential(
             nn.Linear(dim, dim), nn.GELU(), nn.Linear(dim, factor * dim)
-        )
+        ) if dual else None
 
     def forward(self, x: torch.Tensor) -> torch.Tensor:
         b, t, c = x.shape
         rep = self.rep_proj(x).repeat_interleave(self.factor, dim=1)  # (B, T f, C)
+        if self.expand_mlp is None:
+            return rep
         exp = self.expand_mlp(x).reshape(b, t * self.factor, c)
         return rep + exp
 
@@ -222,13 +227,13 @@ class PartCodec(nn.Module):
         super().__init__()
         self.enc_in = nn.Linear(in_dim, cfg.dim)
         self.enc_frames = _blocks(cfg, cfg.enc_layers, cfg.window)
-        self.down = DualPathDown(cfg.dim, cfg.downsample)
+        self.down = DualPathDown(cfg.dim, cfg.downsample, cfg.dual_path)
         self.enc_latents = _blocks(cfg, cfg.lat_layers, cfg.latent_window)
         self.enc_out = nn.Sequential(nn.LayerNorm(cfg.dim), nn.Linear(cfg.dim, cfg.latent_dim))
         self.rvq = ResidualVQ(cfg.latent_dim, cfg.codebook_size, cfg.num_quantizers)
         self.dec_in = nn.Linear(cfg.latent_dim, cfg.dim)
         self.dec_latents = _blocks(cfg, cfg.lat_layers, cfg.latent_window)
-        self.up = DualPathUp(cfg.dim, cfg.downsample)
+        self.up = DualPathUp(cfg.dim, cfg.downsample, cfg.dual_path)
         self.dec_frames = _blocks(cfg, cfg.dec_layers, cfg.window)
         self.dec_out = nn.Sequential(nn.LayerNorm(cfg.dim), nn.Linear(cfg.dim, in_dim))
 

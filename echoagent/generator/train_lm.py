@@ -58,10 +58,10 @@ class LMTrainConfig:
     window_latents: int = 40  # 5.3 s training windows (> the 4 s attention window)
     batch_size: int = 12
     lr: float = 1.5e-3
-    weight_decay: float = 0.05
+    weight_decay: float = 0.1
     steps: int = 900  # sized for ~35 min on a shared 2-core CPU
     warmup: int = 50
-    exemplar_phase: float = 0.5  # fraction of steps before exemplar episodes start
+    exemplar_phase: float = 0.35  # fraction of steps before exemplar episodes start
     exemplar_fraction: float = 0.4  # share of a phase-2 batch that are exemplar episodes
     grad_clip: float = 1.0
     weights_name: str = "generator"
@@ -508,8 +508,7 @@ def train_generator(opts: TrainOptions) -> TrainResult:
         weights.append(save_weights(
             tcfg.weights_name, {k: v for k, v in model.state_dict().items()}, lm_cfg.to_dict(),
             opts.out,
-            command=("echoagent corpus build --out corpus && echoagent train generator "
-                     f"--corpus corpus --variant {opts.variant or 'tiny'} --out {opts.out}"),
+            command=recreate_command(opts.corpus, opts.variant or "tiny", tcfg.steps, opts.seed),
             meta=meta,
         ))
     result = TrainResult(STAGE, loop.step, loop.seconds, losses, result_eval, weights)
@@ -517,9 +516,29 @@ def train_generator(opts: TrainOptions) -> TrainResult:
     return result
 
 
+def recreate_command(corpus: Path | str | None, variant: str, steps: int, seed: int,
+                     out: Path | str | None = None) -> str:
+    """The commands that rebuild the corpus (from its manifest) and retrain this LM."""
+    build = "echoagent corpus build --hours H --out CORPUS --seed S"
+    if corpus is not None:
+        try:
+            import json
+
+            m = json.loads((Path(corpus) / "manifest.json").read_text())
+            build = f"echoagent corpus build --hours {m['hours']} --out {corpus} --seed {m['seed']}"
+        except (OSError, ValueError, KeyError):
+            pass
+    train = (f"echoagent train generator --corpus {corpus or 'CORPUS'} --variant {variant} "
+             f"--steps {steps} --seed {seed} --threads 1")
+    if out is not None:
+        train += f" --out {out}"
+    return f"{build} && {train}"
+
+
 def export_checkpoint(
     ckpt_dir: Path | str, out: Path | str, variant: str = "tiny",
-    tokenizers: Path | str | None = None,
+    tokenizers: Path | str | None = None, command: str | None = None,
+    meta: dict[str, Any] | None = None,
 ) -> Path:
     """Export the latest checkpoint of a (possibly unfinished) run as generator weights."""
     import torch
@@ -545,9 +564,7 @@ def export_checkpoint(
     cfg = lm_preset(tcfg.preset, pattern=tcfg.pattern, layout=layout, **tcfg.overrides)
     model = MotionLM(cfg)
     model.load_state_dict(state["model"])
-    meta = {"variant": variant, "train": asdict(tcfg), "steps": int(state["step"]),
-            "seconds": round(float(state["seconds"]), 1), "partial": True}
+    info = {"variant": variant, "train": asdict(tcfg), "steps": int(state["step"]),
+            "seconds": round(float(state["seconds"]), 1), "partial": True, **(meta or {})}
     return save_weights(tcfg.weights_name, model.state_dict(), cfg.to_dict(), out,
-                        command=("echoagent corpus build --out corpus && echoagent train "
-                                 f"generator --corpus corpus --variant {variant} --out {out}"),
-                        meta=meta)
+                        command=command, meta=info)

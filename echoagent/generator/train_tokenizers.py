@@ -51,6 +51,10 @@ MOTION_VARIANTS: dict[str, MotionTokenizerConfig] = {
     "attention": MotionTokenizerConfig(parts=("all",), dim=128),
     "conv": MotionTokenizerConfig(parts=("all",), dim=128, arch="conv", enc_layers=3,
                                   dec_layers=3),
+    # Table 1 ablations of the attention model (no body parts)
+    "attention-no-dual-path": MotionTokenizerConfig(parts=("all",), dim=128, dual_path=False),
+    "attention-no-look-back-limit": MotionTokenizerConfig(parts=("all",), dim=128,
+                                                          window=100_000),
     # for tests
     "tiny": MotionTokenizerConfig(dim=16, heads=2, enc_layers=1, lat_layers=1, dec_layers=1,
                                   window=8, latent_dim=8, codebook_size=16, num_quantizers=6),

@@ -80,3 +80,10 @@ def test_a_few_training_steps_reduce_the_loss() -> None:
         opt.step()
         losses.append(float(out["recon"].detach()))
     assert losses[-1] < 0.7 * losses[0]
+
+
+def test_encode_step_rejects_partial_hops(model: AudioTokenizer) -> None:
+    with pytest.raises(ValueError, match="encode_step takes"):
+        model.encode_step(model.init_state(), torch.zeros(1000))
+    codes, state = model.encode_step(model.init_state(), torch.zeros(640))  # any k * 320
+    assert codes.shape == (2, 2) and state.shape == (TINY.history_samples,)

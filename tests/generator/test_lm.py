@@ -163,4 +163,4 @@ def test_exemplar_sent_mid_stream_equals_training_visibility(pattern: str) -> No
         a = torch.from_numpy(model.pattern.audio_block(audio[i]))[None]
         _, pending = model.decode_latent(cache, pending, a, forcing)
     stream = torch.stack(forcing.logits).reshape(t, 6, 3, -1)
-    torch.testing.assert_close(stream, batch, atol=2e-4, rtol=1e-3)  # float32 rounding
+    torch.testing.assert_close(stream, batch, atol=2e-5, rtol=1e-4)

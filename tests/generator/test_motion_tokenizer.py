@@ -21,6 +21,7 @@ VARIANTS = {
     "attention-parts": TINY,
     "attention-all": MotionTokenizerConfig(**{**TINY.__dict__, "parts": ("all",)}),
     "conv-parts": MotionTokenizerConfig(**{**TINY.__dict__, "arch": "conv", "enc_layers": 2}),
+    "attention-no-dual-path": MotionTokenizerConfig(**{**TINY.__dict__, "dual_path": False}),
 }
 
 
@@ -141,3 +142,27 @@ def test_default_config_matches_the_paper_shape() -> None:
     cfg = MotionTokenizerConfig()
     assert (cfg.num_quantizers, cfg.downsample, cfg.codebook_size) == (6, 4, 512)
     assert cfg.parts == ("upper", "lower", "hands")
+
+
+def test_decode_one_latent_at_a_time_equals_batch() -> None:
+    m = _trained(TINY)
+    codes = m.encode(_features(40, seed=6)[None])[0]  # (10, 3, 6)
+    state = m.init_decode_state()
+    frames = []
+    for i in range(10):
+        f, state = m.decode_step(state, codes[i : i + 1])
+        frames.append(f)
+    torch.testing.assert_close(torch.cat(frames), m.decode(codes[None])[0], atol=1e-4, rtol=1e-4)
+
+
+def test_states_are_not_mutated_so_rollback_is_keeping_the_old_state() -> None:
+    m = _trained(TINY)
+    codes = m.encode(_features(32, seed=7)[None])[0]
+    state = m.init_decode_state()
+    _, s1 = m.decode_step(state, codes[:2])
+    snapshot = s1.codes.clone()
+    a, _ = m.decode_step(s1, codes[2:4])
+    m.decode_step(s1, (codes[2:4] + 3) % m.config.codebook_size)
+    assert torch.equal(s1.codes, snapshot)
+    b, _ = m.decode_step(s1, codes[2:4])
+    assert torch.equal(a, b)

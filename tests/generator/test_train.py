@@ -218,3 +218,22 @@ def test_trains_from_a_built_corpus(tmp_path: Path) -> None:
     result = run_stage("motion-tokenizer", _opts(tmp_path, corpus=tmp_path / "corpus", steps=2,
                                                  extra={"window_frames": 32}))
     assert result.steps == 2 and (tmp_path / "out" / "motion_tokenizer.pt").exists()
+
+
+def test_joint_map_files(tmp_path: Path) -> None:
+    from echoagent.generator.data import read_joint_map
+
+    (tmp_path / "m.yaml").write_text("LeftArm: leftUpperArm\n")
+    assert read_joint_map(tmp_path / "m.yaml") == {"LeftArm": "leftUpperArm"}
+    assert read_joint_map({"a": "b"}) == {"a": "b"} and read_joint_map(None) is None
+    (tmp_path / "bad.json").write_text("[1, 2]")
+    with pytest.raises(ConfigurationError, match="name -> name"):
+        read_joint_map(tmp_path / "bad.json")
+    with pytest.raises(ConfigurationError, match="cannot read"):
+        read_joint_map(tmp_path / "missing.json")
+
+
+def test_a_kind_with_one_clip_stays_in_training() -> None:
+    data = _clips(3)  # music, speech, music
+    train, val = split_clips(data[:2])
+    assert len(train) == 2 and val == []

@@ -138,3 +138,41 @@ def test_shipped_weights_match_their_manifest() -> None:
     assert audio.config.num_quantizers == 2
     assert motion.config.parts == ("upper", "lower", "hands")
     assert motion.config.num_quantizers == 6
+
+
+def test_shipped_tokenizers_stream_and_reconstruct_corpus_motion() -> None:
+    if "motion_tokenizer.pt" not in read_manifest(WEIGHTS_DIR)["files"]:
+        pytest.skip("no shipped motion tokenizer yet")
+    from echoagent.corpus import generate_clip
+    from echoagent.generator.train_tokenizers import pose_positions
+
+    clip = generate_clip("speech", 12345, seconds=6.0)  # a seed the corpus build never uses
+    feats = torch.from_numpy(clip_to_features(clip.motion))[: 176]
+    motion = load_motion_tokenizer()
+    codes = motion.encode(feats[None])
+    recon = motion.decode(codes)[0]
+    err = (pose_positions(recon) - pose_positions(feats)).norm(dim=-1).mean()
+    assert float(err) < 0.05  # metres; the held-out mean is ~0.02
+    state = motion.init_decode_state()
+    frames = []
+    for i in range(0, codes.shape[1], 2):
+        f, state = motion.decode_step(state, codes[0, i : i + 2])
+        frames.append(f)
+    torch.testing.assert_close(torch.cat(frames), recon, atol=1e-4, rtol=1e-4)
+    audio = load_audio_tokenizer()
+    a = torch.from_numpy(clip.audio[: 6400 * 4])
+    batch = audio.encode(a[None])[0]
+    st = audio.init_state()
+    steps = []
+    for i in range(4):
+        c, st = audio.encode_step(st, a[i * 6400 : (i + 1) * 6400])
+        steps.append(c)
+    assert torch.equal(torch.cat(steps), batch)
+    assert batch.unique().numel() > 10  # speech uses many codes
+
+
+def test_unreadable_manifest(tmp_path: Path) -> None:
+    _motion(tmp_path)
+    (tmp_path / MANIFEST).write_text("{not json")
+    with pytest.raises(WeightsError, match="unreadable"):
+        load_motion_tokenizer(tmp_path)
