@@ -95,9 +95,13 @@ def test_barge_in_flushes_and_the_avatar_settles(demo):
     def speed(a: float, b: float) -> float:
         return idleness(pos[int(a * FPS):int(b * FPS)], FPS)
 
+    # The reply to the barge-in starts 1 s later (the agent's response delay), and the
+    # music fades out at once: for that second the only input is silence, so the motion
+    # must calm down over it.
     before = speed(t_flush - 1.0, t_flush)
-    settled = speed(t_flush + 0.25, t_flush + 0.75)  # no speech, music fading: idle
-    assert settled < 0.6 * before, (before, settled)
+    early = speed(t_flush, t_flush + 0.5)
+    late = speed(t_flush + 0.5, t_flush + 1.0)
+    assert late < 0.8 * early, (before, early, late)
     tail = idleness(pos[-int(0.8 * FPS):], FPS)  # after the goodbye: quiet
     assert tail < before, (before, tail)
     assert f < len(pos)

@@ -142,7 +142,7 @@ class SimulatedVoiceAgent:
         seed: int = 0,
         backlog: Callable[[], float] | None = None,
         lead_seconds: float = 0.8,
-        response_delay: float = 0.6,
+        response_delay: float = 1.0,
         clock: Callable[[], float] | None = None,
         poll_seconds: float = 0.002,
         speed: float = 20.0,
