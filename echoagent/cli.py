@@ -433,6 +433,10 @@ def serve(
     device: Annotated[str, typer.Option(help="Torch device for 'local'.")] = "cpu",
     max_sessions: Annotated[int, typer.Option(help="Concurrent sessions allowed.")] = 64,
     idle_timeout: Annotated[float, typer.Option(help="Seconds before an idle session is closed.")] = 120.0,
+    viewer: Annotated[
+        int | None,
+        typer.Option("--viewer", help="Also serve the live viewer page on this port (loopback)."),
+    ] = None,
 ) -> None:
     """Serve the motion generator over websockets (protocol: docs/protocol.md)."""
     import logging
@@ -456,6 +460,15 @@ def serve(
     try:
         if generator == "local":
             gen.engine()  # type: ignore[attr-defined]  # load now: fail before listening
+        live = None
+        if viewer is not None:
+            from echoagent.sinks.viewer import LiveViewer, ViewerTap
+            from echoagent.tools import default_registry
+
+            actions = default_registry().actions
+            live = LiveViewer("127.0.0.1", viewer, actions=list(actions.names()))
+            gen = ViewerTap(gen, live, actions)
+            live.avatar = gen  # the page's action buttons steer the newest session
         server = MotionServer(
             gen, host=host, port=port, token=token_from_env(token),
             limits=ServerLimits(max_sessions=max_sessions, idle_timeout=idle_timeout),
@@ -464,8 +477,19 @@ def serve(
         def ready(url: str) -> None:
             typer.echo(f"echoagent motion server on {url} (generator {gen.info.name}); "
                        "Ctrl-C to stop")
+            if live is not None:
+                typer.echo(f"live viewer on {live.url}")
 
-        anyio.run(serve_until_signalled, server, ready)
+        async def run() -> None:
+            if live is not None:
+                await live.start()
+            try:
+                await serve_until_signalled(server, ready)
+            finally:
+                if live is not None:
+                    await live.close()
+
+        anyio.run(run)
     except EchoAgentError as err:
         raise _fail(str(err)) from err
     except OSError as err:

@@ -186,6 +186,7 @@ class _StepRecord:
     pieces: list[_Segment]
     advanced: bool  # the generator session advanced (False: the step failed, pose held)
     packet: Packet
+    carried: list[PacketEvent] = field(default_factory=list)  # add_event events it carried
 
 
 @dataclass
@@ -385,8 +386,10 @@ class MotionClient:
 
     @property
     def next_seq(self) -> int:
-        """Seq of the first step that has not started yet (where a request takes effect)."""
-        return self._next_seq if self._in_progress is None else self._in_progress + 1
+        """Seq of the first step that has not started yet (where a request takes effect).
+        While a barge-in's rewind is pending, that is the first step to be regenerated."""
+        nxt = self._next_seq if self._in_progress is None else self._in_progress + 1
+        return nxt if self._rewind_to is None else min(nxt, self._rewind_to)
 
     def playing_seq(self) -> int:
         """Seq of the packet playing now (-1 before the first)."""
@@ -589,8 +592,10 @@ class MotionClient:
         for _ in back:
             self._records.pop()
         self._state = back[0].state_before
-        # requests applied in the taken-back steps apply again at the regenerated one
+        # requests applied in the taken-back steps apply again at the regenerated one, and
+        # the events they carried (transcripts, tool calls) ride on the regenerated packets
         self._requests = [q for r in back for q in r.requests] + self._requests
+        self._pending_events = [e for r in back for e in r.carried] + self._pending_events
         keep = [
             p for r in back for p in r.pieces
             if not any(_of(p, rid) for rid in interrupted)
@@ -736,10 +741,10 @@ class MotionClient:
         if self._flush_next:
             events.insert(0, PacketEvent("flush", {"from_seq": seq}))
             self._flush_next = False
-        events.extend(self._pending_events)
-        self._pending_events = []
+        carried, self._pending_events = self._pending_events, []
+        events.extend(carried)
         packet = Packet(seq, step_pts(seq), audio, chunk, tuple(events))
-        self._records.append(_StepRecord(seq, before, requests, pieces, advanced, packet))
+        self._records.append(_StepRecord(seq, before, requests, pieces, advanced, packet, carried))
         if self._t0 is None:
             self._t0 = self._clock()
         for p in pieces:

@@ -22,7 +22,7 @@ class PacketEvent:
     kinds: ``action_started``, ``action_ended``, ``music_started``, ``music_stopped``,
     ``flush`` (drop every packet with seq >= data["from_seq"]), ``interruption``,
     ``tool_call``, ``tool_result``, ``agent_transcript``, ``user_transcript``,
-    ``late_step``, ``disconnected``, ``reconnected``.
+    ``late_step``, ``generator_error``, ``agent_error``, ``disconnected``, ``reconnected``.
     """
 
     kind: str
@@ -42,9 +42,11 @@ class Packet:
         return self.motion.face
 
     def header(self) -> dict[str, Any]:
-        """JSON-friendly summary (for timelines and logs)."""
-        return {
-            "seq": self.seq,
-            "pts": round(self.pts, 6),
-            "events": [{"kind": e.kind, **e.data} for e in self.events],
-        }
+        """JSON-friendly summary (for timelines and logs). Each event is flattened to
+        ``{"kind": ..., **data}``; a data field that is itself called ``kind`` (as in
+        ``action_started``'s ``kind: gesture``) is written as ``<first word>_kind``."""
+        events = []
+        for e in self.events:
+            data = {(f"{e.kind.split('_')[0]}_kind" if k == "kind" else k): v for k, v in e.data.items()}
+            events.append({"kind": e.kind, **data})
+        return {"seq": self.seq, "pts": round(self.pts, 6), "events": events}

@@ -188,6 +188,29 @@ async def test_interruption_drops_exactly_the_queued_audio_and_flushed_packets()
     assert gen.sessions[0].steps_done == played[-1].seq + 1 + 1  # + the look-ahead packet
 
 
+async def test_events_on_flushed_packets_ride_on_the_regenerated_ones() -> None:
+    """A transcript attached to a packet that a barge-in takes back is not lost."""
+    from echoagent.packets import PacketEvent
+
+    packets: list[Packet] = []
+    async with client() as c:
+        c.push_audio(tone(2.0), response_id="r1")
+        async for p in c:
+            packets.append(p)
+            if p.seq == 1 and len(packets) == 2:
+                c.add_event(PacketEvent("agent_transcript", {"text": "marker"}))
+            if p.seq == 2 and len(packets) == 3:
+                before = c.next_seq
+                result = c.interrupt("r1")
+                # a request made now takes effect at the first regenerated step
+                assert c.next_seq == result.from_seq <= before
+            if len(packets) == 8:
+                break
+    assert result.flushed_packets == 1
+    marked = [p.seq for p in timeline(packets) for e in p.events if e.data.get("text") == "marker"]
+    assert marked == [3]
+
+
 async def test_rollback_is_exact_the_flushed_run_equals_a_run_that_never_had_the_audio() -> None:
     speech = tone(2.0)
 

@@ -65,6 +65,7 @@ class LMTrainConfig:
     exemplar_fraction: float = 0.4  # share of a phase-2 batch that are exemplar episodes
     grad_clip: float = 1.0
     weights_name: str = "generator"
+    init: str | None = None  # start from these weights in --out (a fine-tuning stage)
     overrides: dict[str, Any] = field(default_factory=dict)  # LMConfig overrides
 
 
@@ -77,6 +78,9 @@ VARIANTS: dict[str, LMTrainConfig] = {
                                     weights_name="generator_flattened"),
     "paper": LMTrainConfig(preset="paper", batch_size=32, lr=3e-4,
                            weights_name="generator_paper"),
+    # Curriculum stage 3 on its own: exemplar-heavy fine-tuning of generator.pt in --out.
+    "tiny-control": LMTrainConfig(steps=300, lr=4e-4, warmup=20, exemplar_phase=0.0,
+                                  exemplar_fraction=0.6, init="generator"),
 }
 
 
@@ -324,7 +328,7 @@ def _variant(opts: TrainOptions) -> LMTrainConfig:
     if opts.lr is not None:
         changes["lr"] = opts.lr
     for key in ("window_latents", "corruption", "corruption_max", "exemplar_phase",
-                "exemplar_fraction", "weights_name", "pattern"):
+                "exemplar_fraction", "weights_name", "pattern", "init"):
         if key in opts.extra:
             changes[key] = opts.extra[key]
     if "overrides" in opts.extra:
@@ -462,6 +466,13 @@ def train_generator(opts: TrainOptions) -> TrainResult:
     )
     lm_cfg = lm_preset(tcfg.preset, pattern=tcfg.pattern, layout=layout, **tcfg.overrides)
     model = MotionLM(lm_cfg).to(device)
+    if tcfg.init is not None:
+        from echoagent.generator.weights import load_state_into, load_weights
+
+        payload = load_weights(tcfg.init, opts.out)
+        load_state_into(model, payload["state_dict"], tcfg.init)
+        _say(opts, f"generator: starting from {opts.out}/{tcfg.init}.pt "
+                   f"({payload['meta'].get('steps', '?')} steps)")
     sampler = EpisodeSampler(
         data.train, tcfg.window_latents, lm_cfg.max_exemplar_latents,
         _builtin_exemplars(data.motion_tok, sorted({a for c in data.train for a, _, _ in

@@ -54,16 +54,6 @@ def describe_event(event: PacketEvent) -> str:
     return k if not d else f"{k}: {json.dumps(d, default=str)[:200]}"
 
 
-def timeline_header(packet: Packet) -> dict[str, Any]:
-    """`Packet.header()` with each event's own ``kind`` kept: a data field of that name
-    (``action_started`` has ``kind: gesture``) is written as ``<event>_kind``."""
-    events = []
-    for e in packet.events:
-        data = {(f"{e.kind.split('_')[0]}_kind" if k == "kind" else k): v for k, v in e.data.items()}
-        events.append({"kind": e.kind, **data})
-    return {"seq": packet.seq, "pts": round(packet.pts, 6), "events": events}
-
-
 def read_timeline(path: str | Path) -> tuple[list[dict[str, Any]], list[int]]:
     """A recorded ``timeline.jsonl`` as played: (final packet headers in seq order, the
     flushes' from_seq). A flush drops the packets from its seq on, as it did live."""
@@ -95,7 +85,7 @@ class Recorder:
     # -- Sink protocol -------------------------------------------------------------
     async def on_packet(self, packet: Packet) -> None:
         self._packets[packet.seq] = packet
-        self._log({"type": "packet", **timeline_header(packet)})
+        self._log({"type": "packet", **packet.header()})
 
     async def on_flush(self, from_seq: int) -> None:
         for seq in [s for s in self._packets if s >= from_seq]:

@@ -200,6 +200,8 @@ class _TapSession:
         return int(self.inner.steps_done)
 
     async def step(self, audio: Any, control: Any = None) -> Any:
+        if self.tap.current is self:
+            control = self.tap._inject(control)
         chunk = await self.inner.step(audio, control)
         if self.tap.current is self:
             events = (PacketEvent("action_started", {"action": control.exemplar.name})
@@ -233,11 +235,57 @@ class ViewerTap:
         server = MotionServer(ViewerTap(LocalGenerator(), viewer), port=8765)
     """
 
-    def __init__(self, inner: Any, viewer: LiveViewer) -> None:
+    def __init__(self, inner: Any, viewer: LiveViewer, actions: Any = None) -> None:
         self.inner = inner
         self.viewer = viewer
         self.current: _TapSession | None = None
         self.last_action: str | None = None
+        self.actions = actions  # an echoagent.tools.ActionLibrary (default: the registry's)
+        self._exemplars: dict[str, Any] = {}
+        self._injected: tuple[Any, int | None] | None = None  # (exemplar, steps left or None)
+
+    # -- AvatarControl, for the viewer's buttons ------------------------------------
+    # The page's action buttons inject an exemplar into the newest session's next steps
+    # (when its client sends no action of its own); a gesture for its duration, a posture
+    # until replaced. Music is mixed by the client session, which the server never sees.
+
+    async def send_action(self, action: str) -> dict[str, Any]:
+        import math
+
+        from echoagent.constants import STEP_SECONDS
+        from echoagent.errors import ToolError
+        from echoagent.motion.exemplars import load_exemplar
+
+        if self.actions is None:
+            from echoagent.tools import default_registry
+
+            self.actions = default_registry().actions
+        spec = self.actions.get(action)
+        if spec is None:
+            raise ToolError(f"unknown action {action!r}; known: {', '.join(self.actions.names())}")
+        if action not in self._exemplars:
+            self._exemplars[action] = await self.inner.encode_exemplar(action, load_exemplar(spec.exemplar))
+        steps = None if spec.kind == "posture" else max(1, math.ceil(spec.duration_s / STEP_SECONDS))
+        self._injected = (self._exemplars[action], steps)
+        return {"status": "started", "action": action, "kind": spec.kind}
+
+    async def play_music(self, title: str | None = None) -> dict[str, Any]:
+        from echoagent.errors import ToolError
+
+        raise ToolError("music is mixed by the client session; the motion server only hears its audio")
+
+    async def stop_music(self) -> dict[str, Any]:
+        return await self.play_music()
+
+    def _inject(self, control: Any) -> Any:
+        from echoagent.generator.base import Control
+
+        if self._injected is None or (control is not None and control.exemplar is not None):
+            return control
+        exemplar, left = self._injected
+        if left is not None:
+            self._injected = (exemplar, left - 1) if left > 1 else None
+        return Control(exemplar=exemplar, reset=bool(control is not None and control.reset))
 
     @property
     def info(self) -> Any:

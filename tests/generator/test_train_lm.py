@@ -93,3 +93,22 @@ def test_train_resume_export_and_load(tokenizers: Path, tmp_path: Path) -> None:
     s = engine.new_session()
     chunk = engine.step(s, np.zeros(6400, np.float32))
     assert chunk.rotations.shape == (8, 52, 4)
+
+
+def test_fine_tuning_starts_from_existing_weights(tokenizers: Path, tmp_path: Path) -> None:
+    from echoagent.generator.local import load_lm
+
+    out = tmp_path / "w"
+    extra = {"clips": synthetic_clips(), "tokenizers": str(tokenizers), "overrides": SMALL,
+             "window_latents": 8}
+    common = dict(out=out, batch_size=2, progress=False, ckpt_every=10, log_every=1)
+    train_generator(TrainOptions(steps=1, ckpt_dir=tmp_path / "a", extra=extra, lr=0.05,
+                                 **common))  # one big step: far from the seed-0 init
+    before = load_lm(out).state_dict()
+    tuned = dict(extra, init="generator", weights_name="generator_tuned", exemplar_phase=0.0)
+    train_generator(TrainOptions(steps=1, ckpt_dir=tmp_path / "b", extra=tuned, lr=1e-12,
+                                 **common))
+    after = load_lm(out, "generator_tuned").state_dict()
+    # a (near) zero learning rate keeps the weights where the first run left them
+    for k, v in before.items():
+        torch.testing.assert_close(after[k], v, atol=1e-6, rtol=0.0)

@@ -179,3 +179,48 @@ def test_viewer_tap_shows_a_motion_server_session():
     assert json.loads(received[0]) == {"type": "reset"}
     assert all(isinstance(m, bytes) for m in received[1:5])
     assert json.loads(received[5]) == {"type": "flush", "from_seq": 2}
+
+
+def test_viewer_tap_buttons_inject_actions_into_the_newest_session():
+    """`serve --viewer`: an action button steers the served session for the gesture's length."""
+    import pytest
+
+    from echoagent.errors import ToolError
+    from echoagent.sinks.viewer import ViewerTap
+    from echoagent.testing import FakeGenerator
+
+    async def go():
+        viewer = LiveViewer(port=0)  # not started: packets go to no browser
+        shown = []
+
+        async def on_packet(packet):
+            shown.append(packet)
+
+        viewer.on_packet = on_packet
+        tap = ViewerTap(FakeGenerator(), viewer)
+        session = await tap.open()
+        quiet = np.zeros(6400, np.float32)
+        await session.step(quiet)
+        result = await tap.send_action("raise_up_both_hands")
+        for _ in range(12):
+            await session.step(quiet)
+        with pytest.raises(ToolError, match="unknown action 'jump'"):
+            await tap.send_action("jump")
+        with pytest.raises(ToolError, match="mixed by the client"):
+            await tap.play_music("anything")
+        return result, shown
+
+    result, shown = anyio.run(go)
+    assert result == {"status": "started", "action": "raise_up_both_hands", "kind": "gesture"}
+    started = [p.seq for p in shown for e in p.events if e.kind == "action_started"]
+    assert started == [1]
+    # the gesture runs for its duration (2 s = 8 steps), then the arms come back down
+    from echoagent.motion.skeleton import JOINT_INDEX
+
+    def arm_moved(p):  # angle between the left upper arm's rotation now and at the start
+        a = shown[0].motion.rotations[-1, JOINT_INDEX["leftUpperArm"]]
+        b = p.motion.rotations[-1, JOINT_INDEX["leftUpperArm"]]
+        return 2 * np.arccos(min(1.0, abs(float(np.dot(a, b)))))
+
+    assert arm_moved(shown[5]) > 0.5
+    assert arm_moved(shown[-1]) < 0.1
