@@ -11,6 +11,8 @@ from __future__ import annotations
 __version__ = "0.1.0"
 
 from echoagent.agent import VoiceAgent
+from echoagent.audio.library import MusicLibrary
+from echoagent.client import MotionClient
 from echoagent.constants import (
     FPS,
     FRAMES_PER_STEP,
@@ -39,8 +41,6 @@ from echoagent.generator.base import (
     MotionChunk,
     MotionGenerator,
 )
-from echoagent.audio.library import MusicLibrary
-from echoagent.client import MotionClient
 from echoagent.generator.local import LocalGenerator
 from echoagent.generator.remote import RemoteGenerator
 from echoagent.motion.clip import MotionClip

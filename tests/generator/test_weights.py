@@ -132,7 +132,8 @@ def test_shipped_weights_match_their_manifest() -> None:
         pytest.skip("no shipped motion tokenizer yet")
     for name, entry in manifest["files"].items():
         assert (WEIGHTS_DIR / name).stat().st_size == entry["bytes"], name
-    assert weights_size(WEIGHTS_DIR) < 20 * 1024 * 1024
+    # the package budget: tokenizers ~5.5 MB + the tiny LM ~27 MB (fp16), stated in the README
+    assert weights_size(WEIGHTS_DIR) < 40 * 1024 * 1024
     audio = load_audio_tokenizer()
     motion = load_motion_tokenizer()
     assert audio.config.num_quantizers == 2
