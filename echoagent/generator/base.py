@@ -31,7 +31,7 @@ from echoagent.motion.skeleton import NUM_JOINTS
 @dataclass(frozen=True)
 class GeneratorConfig:
     seed: int = 0  # seeds sampling; same seed + same inputs = same motion
-    temperature: float = 0.8  # 0 means argmax
+    temperature: float = 0.5  # 0 means argmax; 0.5 suits the shipped `tiny` weights (docs/results.md)
     top_k: int = 0  # 0 means no top-k filtering
     context_seconds: float = 4.0  # sliding context of the autoregressive model
     max_rollback_steps: int = 8  # how many recent steps `rollback` can undo
