@@ -66,6 +66,13 @@ class LMTrainConfig:
     grad_clip: float = 1.0
     weights_name: str = "generator"
     init: str | None = None  # start from these weights in --out (a fine-tuning stage)
+    # Loss weight of the action's latents in exemplar episodes (1: plain mean). The span is
+    # a few latents of a 40-latent window, so unweighted it barely steers the gradient.
+    action_weight: float = 1.0
+    # Add the motion layer-0 embeddings to the exemplar-token embeddings before training:
+    # the exemplar rows are their own vocabulary, learnt only from the few exemplar
+    # episodes; seeded this way the prefix starts out meaning the poses the model knows.
+    seed_exemplar_embed: bool = False
     overrides: dict[str, Any] = field(default_factory=dict)  # LMConfig overrides
 
 
@@ -81,6 +88,10 @@ VARIANTS: dict[str, LMTrainConfig] = {
     # Curriculum stage 3 on its own: exemplar-heavy fine-tuning of generator.pt in --out.
     "tiny-control": LMTrainConfig(steps=300, lr=4e-4, warmup=20, exemplar_phase=0.0,
                                   exemplar_fraction=0.6, init="generator"),
+    # Longer stage 3: action-span loss weight and exemplar embeddings seeded from motion.
+    "tiny-control2": LMTrainConfig(steps=1800, lr=5e-4, warmup=30, exemplar_phase=0.0,
+                                   exemplar_fraction=0.6, init="generator", action_weight=3.0,
+                                   seed_exemplar_embed=True),
 }
 
 
@@ -249,6 +260,7 @@ class EpisodeSampler:
         prefix = np.zeros((batch, self.max_exemplar, lay_p), dtype=np.int64)
         prefix_len = np.zeros(batch, dtype=np.int64)
         visible = np.zeros((batch, w), dtype=bool)
+        span = np.zeros((batch, w), dtype=bool)  # the action's latents (exemplar episodes)
         n_ex = int(round(batch * exemplar_fraction)) if self.occurrences else 0
         names = self.action_names
         for b in range(batch):
@@ -264,6 +276,7 @@ class EpisodeSampler:
                 prefix_len[b] = len(ex)
                 onset = max(0, a0 - start - int(rng.integers(0, 3)))  # sent a moment early
                 visible[b, onset:n] = True
+                span[b, max(0, a0 - start):max(0, min(a1 - start, n))] = True
             else:
                 ci = int(rng.choice(len(self.clips), p=self.probs))
                 c, start, n = self._window(rng, ci)
@@ -271,7 +284,7 @@ class EpisodeSampler:
             motion[b, :n] = c.motion[start : start + n]
             valid[b, :n] = True
         return {"audio": audio, "motion": motion, "valid": valid, "prefix": prefix,
-                "prefix_len": prefix_len, "visible": visible}
+                "prefix_len": prefix_len, "visible": visible, "span": span}
 
 
 def build_tensors(model: Any, batch: dict, corruption: str, rate: float,
@@ -312,6 +325,19 @@ def build_tensors(model: Any, batch: dict, corruption: str, rate: float,
     return out
 
 
+def seed_exemplar_embeddings(model: Any) -> None:
+    """exemplar row e[p, k] += motion row m[0, p, k] (first RVQ layer, same part, code)."""
+    import torch
+
+    vocab = model.pattern.vocab
+    lay = model.cfg.layout
+    n = lay.motion_parts * lay.motion_codebook
+    with torch.no_grad():
+        w = model.embed.weight
+        w[vocab.exemplar_offset:vocab.exemplar_offset + n] += w[
+            vocab.motion_offset:vocab.motion_offset + n].clone()
+
+
 # --- the stage ------------------------------------------------------------------------
 
 
@@ -328,7 +354,8 @@ def _variant(opts: TrainOptions) -> LMTrainConfig:
     if opts.lr is not None:
         changes["lr"] = opts.lr
     for key in ("window_latents", "corruption", "corruption_max", "exemplar_phase",
-                "exemplar_fraction", "weights_name", "pattern", "init"):
+                "exemplar_fraction", "weights_name", "pattern", "init", "action_weight",
+                "seed_exemplar_embed"):
         if key in opts.extra:
             changes[key] = opts.extra[key]
     if "overrides" in opts.extra:
@@ -473,6 +500,8 @@ def train_generator(opts: TrainOptions) -> TrainResult:
         load_state_into(model, payload["state_dict"], tcfg.init)
         _say(opts, f"generator: starting from {opts.out}/{tcfg.init}.pt "
                    f"({payload['meta'].get('steps', '?')} steps)")
+    if tcfg.seed_exemplar_embed:
+        seed_exemplar_embeddings(model)
     sampler = EpisodeSampler(
         data.train, tcfg.window_latents, lm_cfg.max_exemplar_latents,
         _builtin_exemplars(data.motion_tok, sorted({a for c in data.train for a, _, _ in
@@ -500,7 +529,11 @@ def train_generator(opts: TrainOptions) -> TrainResult:
         rate = float(data_rng.uniform(0.1, tcfg.corruption_max))
         t = build_tensors(model, batch, tcfg.corruption, rate, data_rng, device)
         logits = model(t["ids"], t["targets"], t["prefix_ids"], t["prefix_mask"], t["visible"])
-        loss, per_layer = model.loss(logits, t["targets"], t["valid"])
+        weight = t["valid"].float()
+        if tcfg.action_weight != 1.0:
+            span = torch.from_numpy(batch["span"]).to(device)
+            weight = weight * (1.0 + (tcfg.action_weight - 1.0) * span.float())
+        loss, per_layer = model.loss(logits, t["targets"], weight)
         optim.zero_grad(set_to_none=True)
         loss.backward()
         torch.nn.utils.clip_grad_norm_(model.parameters(), tcfg.grad_clip)

@@ -70,6 +70,55 @@ def test_episode_sampler_shows_the_exemplar_from_the_action_onset() -> None:
     assert not b["visible"][2:].any()
 
 
+def test_episode_sampler_marks_the_action_span() -> None:
+    rng = np.random.default_rng(1)
+    clips = [TokenClip(f"c{i}", "action", np.zeros((40, 10, 2), np.int16),
+                       np.full((40, 6, 3), i, np.int16), [("sad", 20, 30)]) for i in range(3)]
+    s = EpisodeSampler(clips, window=24, max_exemplar=8)
+    for _ in range(5):
+        b = s.sample(rng, 3, exemplar_fraction=0.67)
+        assert not b["span"][2].any()  # plain windows have no action span
+        for r in range(2):
+            span = b["span"][r]
+            idx = np.flatnonzero(span)
+            # the action (latents 20-30 of the clip) lies in the window, contiguous
+            assert len(idx) > 0 and np.all(np.diff(idx) == 1)
+            assert len(idx) <= 10
+            vis = b["visible"][r]
+            assert vis[idx].all()  # the exemplar is visible wherever the action is
+
+
+def test_seed_exemplar_embeddings_adds_first_layer_motion_rows() -> None:
+    from echoagent.generator.lm import MotionLM, preset
+    from echoagent.generator.patterns import CodeLayout
+    from echoagent.generator.train_lm import seed_exemplar_embeddings
+
+    torch.manual_seed(0)
+    layout = CodeLayout(audio_codebook=16, motion_codebook=8, motion_layers=2, motion_parts=3)
+    model = MotionLM(preset("tiny", pattern="parallel", layout=layout, **SMALL))
+    vocab = model.pattern.vocab
+    before = model.embed.weight.detach().clone()
+    seed_exemplar_embeddings(model)
+    after = model.embed.weight.detach()
+    codes = np.array([[1, 5, 7]])
+    ex = vocab.exemplar_ids(codes)[0]
+    mo = vocab.motion_ids(np.stack([codes, codes], axis=1))[0, 0]  # layer 0, parts 0-2
+    torch.testing.assert_close(after[ex], before[ex] + before[mo])
+    layer1 = vocab.motion_ids(np.stack([codes, codes], axis=1))[0, 1]
+    torch.testing.assert_close(after[layer1], before[layer1])  # motion rows untouched
+    torch.testing.assert_close(after[vocab.pad], before[vocab.pad])
+
+
+def test_action_weighted_training_runs(tokenizers: Path, tmp_path: Path) -> None:
+    extra = {"clips": synthetic_clips(), "tokenizers": str(tokenizers), "overrides": SMALL,
+             "window_latents": 8, "exemplar_phase": 0.0, "exemplar_fraction": 1.0,
+             "action_weight": 3.0, "seed_exemplar_embed": True}
+    res = train_generator(TrainOptions(out=tmp_path / "w", steps=2, batch_size=2,
+                                       progress=False, ckpt_every=10, log_every=1,
+                                       ckpt_dir=tmp_path / "ck", extra=extra))
+    assert res.steps == 2 and np.isfinite(res.losses["loss"])
+
+
 def test_train_resume_export_and_load(tokenizers: Path, tmp_path: Path) -> None:
     from echoagent.generator.engine import StreamingEngine
     from echoagent.generator.local import load_lm
