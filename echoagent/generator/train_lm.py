@@ -73,6 +73,10 @@ class LMTrainConfig:
     # the exemplar rows are their own vocabulary, learnt only from the few exemplar
     # episodes; seeded this way the prefix starts out meaning the poses the model knows.
     seed_exemplar_embed: bool = False
+    # Train only the exemplar pathway (exemplar-token embeddings and the summary projection),
+    # the backbone frozen: generation without an exemplar stays exactly the shipped model's,
+    # and a few hundred action episodes cannot overfit the backbone.
+    exemplar_only: bool = False
     overrides: dict[str, Any] = field(default_factory=dict)  # LMConfig overrides
 
 
@@ -92,6 +96,10 @@ VARIANTS: dict[str, LMTrainConfig] = {
     "tiny-control2": LMTrainConfig(steps=1800, lr=5e-4, warmup=30, exemplar_phase=0.0,
                                    exemplar_fraction=0.6, init="generator", action_weight=3.0,
                                    seed_exemplar_embed=True),
+    # The same with the backbone frozen (only the exemplar pathway learns).
+    "tiny-control3": LMTrainConfig(steps=1500, lr=3e-3, warmup=30, exemplar_phase=0.0,
+                                   exemplar_fraction=1.0, init="generator", action_weight=3.0,
+                                   seed_exemplar_embed=True, exemplar_only=True),
 }
 
 
@@ -338,6 +346,21 @@ def seed_exemplar_embeddings(model: Any) -> None:
             vocab.motion_offset:vocab.motion_offset + n].clone()
 
 
+def freeze_all_but_exemplar_pathway(model: Any) -> None:
+    """Only the exemplar-token embedding rows and the summary projection keep gradients."""
+    import torch
+
+    vocab = model.pattern.vocab
+    lay = model.cfg.layout
+    lo = vocab.exemplar_offset
+    hi = lo + lay.motion_parts * lay.motion_codebook
+    for name, p in model.named_parameters():
+        p.requires_grad_(name in ("embed.weight", "cond_proj.weight"))
+    rows = torch.zeros(model.embed.weight.shape[0], 1, device=model.embed.weight.device)
+    rows[lo:hi] = 1.0
+    model.embed.weight.register_hook(lambda g: g * rows)
+
+
 # --- the stage ------------------------------------------------------------------------
 
 
@@ -355,7 +378,7 @@ def _variant(opts: TrainOptions) -> LMTrainConfig:
         changes["lr"] = opts.lr
     for key in ("window_latents", "corruption", "corruption_max", "exemplar_phase",
                 "exemplar_fraction", "weights_name", "pattern", "init", "action_weight",
-                "seed_exemplar_embed"):
+                "seed_exemplar_embed", "exemplar_only"):
         if key in opts.extra:
             changes[key] = opts.extra[key]
     if "overrides" in opts.extra:
@@ -502,6 +525,8 @@ def train_generator(opts: TrainOptions) -> TrainResult:
                    f"({payload['meta'].get('steps', '?')} steps)")
     if tcfg.seed_exemplar_embed:
         seed_exemplar_embeddings(model)
+    if tcfg.exemplar_only:
+        freeze_all_but_exemplar_pathway(model)
     sampler = EpisodeSampler(
         data.train, tcfg.window_latents, lm_cfg.max_exemplar_latents,
         _builtin_exemplars(data.motion_tok, sorted({a for c in data.train for a, _, _ in
@@ -512,6 +537,8 @@ def train_generator(opts: TrainOptions) -> TrainResult:
                f"{len(data.val)} val clips, actions {sampler.action_names}")
     decay, no_decay = [], []
     for n, p in model.named_parameters():
+        if not p.requires_grad:
+            continue
         (decay if p.ndim >= 2 and "embed" not in n else no_decay).append(p)
     optim = torch.optim.AdamW(
         [{"params": decay, "weight_decay": tcfg.weight_decay},

@@ -161,3 +161,30 @@ def test_fine_tuning_starts_from_existing_weights(tokenizers: Path, tmp_path: Pa
     # a (near) zero learning rate keeps the weights where the first run left them
     for k, v in before.items():
         torch.testing.assert_close(after[k], v, atol=1e-6, rtol=0.0)
+
+
+def test_exemplar_only_training_leaves_unconditioned_generation_unchanged(
+        tokenizers: Path, tmp_path: Path) -> None:
+    from echoagent.generator.local import load_lm
+
+    out = tmp_path / "w"
+    extra = {"clips": synthetic_clips(), "tokenizers": str(tokenizers), "overrides": SMALL,
+             "window_latents": 8, "exemplar_phase": 0.0}
+    common = dict(out=out, batch_size=2, progress=False, ckpt_every=10, log_every=1)
+    train_generator(TrainOptions(steps=1, ckpt_dir=tmp_path / "a", extra=extra, **common))
+    before = load_lm(out).state_dict()
+    tuned = dict(extra, init="generator", weights_name="generator_ex", exemplar_fraction=1.0,
+                 exemplar_only=True, seed_exemplar_embed=True)
+    train_generator(TrainOptions(steps=3, ckpt_dir=tmp_path / "b", extra=tuned, lr=0.05,
+                                 **common))
+    lm = load_lm(out, "generator_ex")
+    after = lm.state_dict()
+    vocab, lay = lm.pattern.vocab, lm.cfg.layout
+    lo = vocab.exemplar_offset
+    hi = lo + lay.motion_parts * lay.motion_codebook
+    changed = [k for k, v in before.items() if not torch.equal(after[k], v)]
+    assert set(changed) <= {"embed.weight", "cond_proj.weight"} and "cond_proj.weight" in changed
+    # only the exemplar rows of the embedding moved
+    torch.testing.assert_close(after["embed.weight"][:lo], before["embed.weight"][:lo])
+    torch.testing.assert_close(after["embed.weight"][hi:], before["embed.weight"][hi:])
+    assert not torch.equal(after["embed.weight"][lo:hi], before["embed.weight"][lo:hi])
