@@ -77,6 +77,13 @@ class LMTrainConfig:
     # the backbone frozen: generation without an exemplar stays exactly the shipped model's,
     # and a few hundred action episodes cannot overfit the backbone.
     exemplar_only: bool = False
+    # Teacher forcing lets the model continue an action from its own motion context once it
+    # has begun, so the exemplar only matters where the action starts. ``onset_latents`` > 0
+    # puts ``action_weight`` on the action's first latents only; ``span_corruption`` replaces
+    # that share of the context codes inside the action with random codes, so the model has
+    # to take the action from the exemplar rather than copy it from the context.
+    onset_latents: int = 0
+    span_corruption: float = 0.0
     overrides: dict[str, Any] = field(default_factory=dict)  # LMConfig overrides
 
 
@@ -96,7 +103,12 @@ VARIANTS: dict[str, LMTrainConfig] = {
     "tiny-control2": LMTrainConfig(steps=1800, lr=5e-4, warmup=30, exemplar_phase=0.0,
                                    exemplar_fraction=0.6, init="generator", action_weight=3.0,
                                    seed_exemplar_embed=True),
-    # The same with the backbone frozen (only the exemplar pathway learns).
+    # Onset-weighted, with the action's context corrupted (see LMTrainConfig).
+    "tiny-control4": LMTrainConfig(steps=1400, lr=3e-4, warmup=30, exemplar_phase=0.0,
+                                   exemplar_fraction=0.5, init="generator", action_weight=4.0,
+                                   seed_exemplar_embed=True, onset_latents=6,
+                                   span_corruption=0.5),
+    # The same as control2 with the backbone frozen (only the exemplar pathway learns).
     "tiny-control3": LMTrainConfig(steps=1500, lr=3e-3, warmup=30, exemplar_phase=0.0,
                                    exemplar_fraction=1.0, init="generator", action_weight=3.0,
                                    seed_exemplar_embed=True, exemplar_only=True),
@@ -295,8 +307,14 @@ class EpisodeSampler:
                 "prefix_len": prefix_len, "visible": visible, "span": span}
 
 
+def onset_mask(span: np.ndarray, n: int) -> np.ndarray:
+    """(B, T) action span -> its first ``n`` latents per row."""
+    return span & (np.cumsum(span, axis=1) <= n)
+
+
 def build_tensors(model: Any, batch: dict, corruption: str, rate: float,
-                  rng: np.random.Generator, device: Any) -> dict[str, Any]:
+                  rng: np.random.Generator, device: Any,
+                  span_corruption: float = 0.0) -> dict[str, Any]:
     """Pattern ids (with the motion context corrupted) and targets as torch tensors."""
     import torch
 
@@ -309,6 +327,9 @@ def build_tensors(model: Any, batch: dict, corruption: str, rate: float,
         ctx = uniform_corrupt(motion, rate, k, rng)
     else:
         ctx = motion
+    if span_corruption > 0.0 and "span" in batch and batch["span"].any():
+        inside = batch["span"][:, :, None, None]
+        ctx = np.where(inside, uniform_corrupt(ctx, span_corruption, k, rng), ctx)
     ids = pattern.build(batch["audio"], ctx)  # (B, N, W)
     valid = batch["valid"]
     pad_latent = ~valid
@@ -378,7 +399,7 @@ def _variant(opts: TrainOptions) -> LMTrainConfig:
         changes["lr"] = opts.lr
     for key in ("window_latents", "corruption", "corruption_max", "exemplar_phase",
                 "exemplar_fraction", "weights_name", "pattern", "init", "action_weight",
-                "seed_exemplar_embed", "exemplar_only"):
+                "seed_exemplar_embed", "exemplar_only", "onset_latents", "span_corruption"):
         if key in opts.extra:
             changes[key] = opts.extra[key]
     if "overrides" in opts.extra:
@@ -554,11 +575,14 @@ def train_generator(opts: TrainOptions) -> TrainResult:
         frac = tcfg.exemplar_fraction if step >= phase2 else 0.0
         batch = sampler.sample(data_rng, tcfg.batch_size, frac)
         rate = float(data_rng.uniform(0.1, tcfg.corruption_max))
-        t = build_tensors(model, batch, tcfg.corruption, rate, data_rng, device)
+        t = build_tensors(model, batch, tcfg.corruption, rate, data_rng, device,
+                          tcfg.span_corruption)
         logits = model(t["ids"], t["targets"], t["prefix_ids"], t["prefix_mask"], t["visible"])
         weight = t["valid"].float()
         if tcfg.action_weight != 1.0:
-            span = torch.from_numpy(batch["span"]).to(device)
+            focus = batch["span"] if tcfg.onset_latents <= 0 else onset_mask(
+                batch["span"], tcfg.onset_latents)
+            span = torch.from_numpy(focus).to(device)
             weight = weight * (1.0 + (tcfg.action_weight - 1.0) * span.float())
         loss, per_layer = model.loss(logits, t["targets"], weight)
         optim.zero_grad(set_to_none=True)

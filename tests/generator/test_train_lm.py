@@ -188,3 +188,36 @@ def test_exemplar_only_training_leaves_unconditioned_generation_unchanged(
     torch.testing.assert_close(after["embed.weight"][:lo], before["embed.weight"][:lo])
     torch.testing.assert_close(after["embed.weight"][hi:], before["embed.weight"][hi:])
     assert not torch.equal(after["embed.weight"][lo:hi], before["embed.weight"][lo:hi])
+
+
+def test_onset_mask_keeps_the_first_latents_of_the_span() -> None:
+    from echoagent.generator.train_lm import onset_mask
+
+    span = np.zeros((2, 10), bool)
+    span[0, 3:9] = True
+    got = onset_mask(span, 2)
+    assert np.flatnonzero(got[0]).tolist() == [3, 4] and not got[1].any()
+
+
+def test_span_corruption_only_touches_the_action_context() -> None:
+    from echoagent.generator.lm import MotionLM, preset
+    from echoagent.generator.patterns import CodeLayout
+    from echoagent.generator.train_lm import build_tensors
+
+    layout = CodeLayout(audio_codebook=16, motion_codebook=8, motion_layers=2, motion_parts=3)
+    model = MotionLM(preset("tiny", pattern="parallel", layout=layout, **SMALL))
+    rng = np.random.default_rng(0)
+    t = 6
+    span = np.zeros((1, t), bool)
+    span[0, 2:5] = True
+    batch = {"audio": rng.integers(0, 16, (1, t, 10, 2)), "valid": np.ones((1, t), bool),
+             "motion": rng.integers(0, 8, (1, t, 2, 3)), "prefix": np.zeros((1, 4, 3), np.int64),
+             "prefix_len": np.zeros(1, np.int64), "visible": np.zeros((1, t), bool),
+             "span": span}
+    clean = build_tensors(model, batch, "none", 0.0, np.random.default_rng(1), "cpu")
+    dirty = build_tensors(model, batch, "none", 0.0, np.random.default_rng(1), "cpu",
+                          span_corruption=1.0)
+    ppl = model.pattern.positions_per_latent
+    diff = (clean["ids"] != dirty["ids"]).any(-1)[0].numpy().reshape(t, ppl).any(-1)
+    assert diff[2:5].any() and not diff[:2].any()  # only latents at/after the span's codes
+    torch.testing.assert_close(clean["targets"], dirty["targets"])  # targets stay clean
