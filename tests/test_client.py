@@ -12,7 +12,8 @@ from echoagent.constants import SAMPLES_PER_STEP, STEP_SECONDS, step_pts
 from echoagent.errors import ConfigurationError, ToolError
 from echoagent.generator.base import GeneratorConfig
 from echoagent.motion.clip import MotionClip
-from echoagent.motion.skeleton import JOINT_INDEX, NUM_JOINTS
+from echoagent.motion.skeleton import JOINT_INDEX
+from echoagent.motion.testing import still_clip
 from echoagent.packets import Packet
 from echoagent.testing import FakeGenerator, motion_energy, tone
 
@@ -26,9 +27,7 @@ def anyio_backend() -> str:
 
 
 def clip_loader(ref: str) -> MotionClip:
-    rot = np.zeros((60, NUM_JOINTS, 4), np.float32)
-    rot[..., 0] = 1.0
-    return MotionClip(np.zeros((60, 3), np.float32), rot)
+    return still_clip(60)
 
 
 def music_library() -> MusicLibrary:

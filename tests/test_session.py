@@ -20,7 +20,7 @@ from echoagent.events import (
     UserTranscript,
 )
 from echoagent.motion.clip import MotionClip
-from echoagent.motion.skeleton import NUM_JOINTS
+from echoagent.motion.testing import still_clip
 from echoagent.packets import Packet
 from echoagent.session import AvatarSession
 from echoagent.sinks.base import CollectingSink, Sink
@@ -44,9 +44,7 @@ def anyio_backend() -> str:
 
 
 def clip_loader(ref: str) -> MotionClip:
-    rot = np.zeros((30, NUM_JOINTS, 4), np.float32)
-    rot[..., 0] = 1.0
-    return MotionClip(np.zeros((30, 3), np.float32), rot)
+    return still_clip(30)
 
 
 def music() -> MusicLibrary:

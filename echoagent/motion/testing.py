@@ -50,3 +50,10 @@ def random_walk_clip(
 
 
 __all__ = ["random_walk_clip"]
+
+
+def still_clip(num_frames: int, fps: int = FPS) -> MotionClip:
+    """A clip that holds the rest pose at the origin (a stand-in exemplar for tests)."""
+    rot = np.zeros((num_frames, NUM_JOINTS, 4), np.float32)
+    rot[..., 0] = 1.0
+    return MotionClip(np.zeros((num_frames, 3), np.float32), rot, fps)
