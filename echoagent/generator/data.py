@@ -198,18 +198,51 @@ class _Sampler:
         return [(int(i), int(s)) for i, s in zip(idx, starts, strict=True)]
 
 
-class MotionWindows:
-    """Random windows of motion features: ``sample(rng, B) -> (B, window, D)``."""
+def action_span(clip: PairedClip) -> tuple[int, int] | None:
+    """The frames ``[start, end)`` where a corpus clip performs its action, if it has one."""
+    if "action_start_frame" not in clip.meta:
+        return None
+    start = int(clip.meta["action_start_frame"])
+    end = int(clip.meta.get("action_end_frame", clip.num_frames))
+    return (start, min(end, clip.num_frames)) if end > start else None
 
-    def __init__(self, clips: Sequence[PairedClip], window: int = 64) -> None:
+
+class MotionWindows:
+    """Random windows of motion features: ``sample(rng, B) -> (B, window, D)``.
+
+    ``action_share`` of the windows (on average) are drawn to overlap a clip's action span.
+    Actions are a few percent of the corpus frames, and a tokenizer trained on uniform
+    windows reconstructs the common idle and speech poses well and the rare extreme ones
+    (a pointing arm, a hand at the chin) not at all."""
+
+    def __init__(self, clips: Sequence[PairedClip], window: int = 64,
+                 action_share: float = 0.0) -> None:
         self.clips = list(clips)
         self.sampler = _Sampler([c.num_frames for c in self.clips], window, "motion")
         self.window = window
+        self.action_share = float(action_share)
+        # (clip index, first start, last start) of windows that overlap an action
+        self.action_ranges: list[tuple[int, int, int]] = []
+        for i, c in enumerate(self.clips):
+            span = action_span(c)
+            if span is None or c.num_frames < window:
+                continue
+            lo = max(0, span[0] - window // 2)
+            hi = max(lo, min(c.num_frames - window, span[1] - window // 2))
+            self.action_ranges.append((i, lo, hi))
+
+    def _action_position(self, rng: np.random.Generator) -> tuple[int, int]:
+        i, lo, hi = self.action_ranges[int(rng.integers(len(self.action_ranges)))]
+        return i, int(rng.integers(lo, hi + 1))
 
     def sample(self, rng: np.random.Generator, batch: int) -> F32:
         w = self.window
-        return np.stack([self.clips[i].features[s : s + w] for i, s in
-                         self.sampler.positions(rng, batch)])
+        positions = self.sampler.positions(rng, batch)
+        if self.action_share > 0 and self.action_ranges:
+            pick = rng.random(batch) < self.action_share
+            positions = [self._action_position(rng) if p else pos
+                         for p, pos in zip(pick, positions, strict=True)]
+        return np.stack([self.clips[i].features[s : s + w] for i, s in positions])
 
 
 class AudioWindows:

@@ -96,6 +96,10 @@ VARIANTS: dict[str, LMTrainConfig] = {
                                     weights_name="generator_flattened"),
     "paper": LMTrainConfig(preset="paper", batch_size=32, lr=3e-4,
                            weights_name="generator_paper"),
+    # The shipped recipe plus onset weighting and corrupted action context from the start
+    # (see LMTrainConfig): the action has to come from the exemplar, not from teacher forcing.
+    "tiny-onset": LMTrainConfig(action_weight=3.0, onset_latents=6, span_corruption=0.3,
+                                weights_name="generator_onset"),
     # Curriculum stage 3 on its own: exemplar-heavy fine-tuning of generator.pt in --out.
     "tiny-control": LMTrainConfig(steps=300, lr=4e-4, warmup=20, exemplar_phase=0.0,
                                   exemplar_fraction=0.6, init="generator"),

@@ -24,6 +24,7 @@ from echoagent.generator.data import (
     AudioWindows,
     MotionWindows,
     PairedClip,
+    action_span,
     feature_stats,
     load_training_clips,
     split_clips,
@@ -60,6 +61,12 @@ MOTION_VARIANTS: dict[str, MotionTokenizerConfig] = {
                                   window=8, latent_dim=8, codebook_size=16, num_quantizers=6),
 }
 
+# share of the motion tokenizer's training windows drawn over an action (see MotionWindows)
+ACTION_SHARE = 0.5
+# L1 alone fits the median of each feature column: the neck and spine barely turn in most
+# frames, so a sad or angry posture (10-20 std away in those columns) was decoded as the
+# rest pose. A small squared term pulls hard on exactly those large, rare errors.
+MSE_WEIGHT = 0.0
 FK_WEIGHTS = {"pos": 0.02, "vel": 0.2, "acc": 0.2, "foot_vel": 0.3, "foot_pos": 0.05}
 COMMIT_WEIGHT = 0.5  # eta of the paper's appendix
 AUDIO_COMMIT_WEIGHT = 0.25
@@ -216,16 +223,22 @@ def fk_losses(pred: torch.Tensor, target: torch.Tensor) -> dict[str, torch.Tenso
     }
 
 
-def motion_loss(model: MotionTokenizer, features: torch.Tensor, fk: bool = True
+def motion_loss(model: MotionTokenizer, features: torch.Tensor, fk: bool = True,
+                fk_weights: dict[str, float] | None = None, mse_weight: float = MSE_WEIGHT
                 ) -> tuple[torch.Tensor, dict[str, float]]:
+    fk_weights = fk_weights or {}
     out = model(features)
     rec = F.l1_loss(out["recon"], out["target"])
     loss = rec + COMMIT_WEIGHT * out["commit"]
     logs = {"recon": float(rec.detach()), "commit": float(out["commit"].detach())}
+    if mse_weight > 0:
+        mse = F.mse_loss(out["recon"], out["target"])
+        loss = loss + mse_weight * mse
+        logs["mse"] = float(mse.detach())
     if fk:
         terms = fk_losses(model.denormalize(out["recon"]), features)
         for k, v in terms.items():
-            loss = loss + FK_WEIGHTS[k] * v
+            loss = loss + fk_weights.get(k, FK_WEIGHTS[k]) * v
             logs[k] = float(v.detach())
     logs["loss"] = float(loss.detach())
     return loss, logs
@@ -250,6 +263,7 @@ def evaluate_motion_tokenizer(model: MotionTokenizer, clips: Sequence[PairedClip
     sq_err, root_err, l1, n_frames = 0.0, 0.0, 0.0, 0
     recon_all, real_all = [], []
     codes_all = []
+    used = []
     for c in clips:
         t = min(c.num_frames, max_frames) // ds * ds
         if t == 0:
@@ -265,6 +279,7 @@ def evaluate_motion_tokenizer(model: MotionTokenizer, clips: Sequence[PairedClip
         recon_all.append(y[0].numpy())
         real_all.append(x[0].numpy())
         codes_all.append(codes[0])
+        used.append(c)
     if n_frames == 0:
         return {}
     out: dict[str, float] = {
@@ -277,7 +292,33 @@ def evaluate_motion_tokenizer(model: MotionTokenizer, clips: Sequence[PairedClip
     for i, part in enumerate(model.config.parts):
         out[f"perplexity_{part}_l0"] = _perplexity(codes[:, i, 0], model.config.codebook_size)
     out.update(_fids(real_all, recon_all))
+    kept = action_roundtrip(used, real_all, recon_all)
+    if kept is not None:
+        out["action_roundtrip"] = kept
     return out
+
+
+def action_roundtrip(clips: Sequence[PairedClip], real: list[np.ndarray],
+                     recon: list[np.ndarray]) -> float | None:
+    """Of the held-out action clips whose action the detectors (`echoagent.eval.actions`)
+    find in the real motion, the share where they still find it after the round trip:
+    the ceiling of `send_action` adherence for any LM on these codes."""
+    from echoagent.eval.actions import ACTION_DETECTORS, DEFAULT_WINDOWS, detect_action
+    from echoagent.motion.features import features_to_clip
+
+    found = kept = 0
+    for c, x, y in zip(clips, real, recon, strict=True):
+        span = action_span(c)
+        action = c.meta.get("action")
+        if span is None or action not in ACTION_DETECTORS:
+            continue
+        if span[0] + DEFAULT_WINDOWS.get(action, 2.5) * 30 > x.shape[0]:
+            continue  # the eval window cut the action off
+        if not detect_action(action, features_to_clip(x), start_frame=span[0]):
+            continue
+        found += 1
+        kept += detect_action(action, features_to_clip(y), start_frame=span[0])
+    return kept / found if found else None
 
 
 def _world_positions(features: np.ndarray) -> np.ndarray:
@@ -310,14 +351,18 @@ def train_motion_tokenizer(opts: TrainOptions) -> TrainResult:
     model.set_normalization(torch.from_numpy(mean), torch.from_numpy(std))
     steps = opts.steps if opts.steps is not None else 3000
     batch = opts.batch_size or 32
-    sampler = MotionWindows(train_clips, window)
+    action_share = float(opts.extra.get("action_share", ACTION_SHARE))
+    sampler = MotionWindows(train_clips, window, action_share=action_share)
     use_fk = not bool(opts.extra.get("no_fk", False))
+    fk_weights = dict(opts.extra.get("fk_weights", {}))
+    mse_weight = float(opts.extra.get("mse_weight", MSE_WEIGHT))
     optimizer = torch.optim.AdamW(model.parameters(), lr=opts.lr or 1e-3, weight_decay=0.0)
     scheduler = torch.optim.lr_scheduler.LambdaLR(optimizer, step_decay(steps))
 
     def step_fn(step: int) -> dict[str, float]:
         x = torch.from_numpy(sampler.sample(rng, batch))
-        loss, logs = motion_loss(model, x, fk=use_fk)
+        loss, logs = motion_loss(model, x, fk=use_fk, fk_weights=fk_weights,
+                                 mse_weight=mse_weight)
         optimizer.zero_grad(set_to_none=True)
         loss.backward()
         torch.nn.utils.clip_grad_norm_(model.parameters(), 1.0)
@@ -335,7 +380,8 @@ def train_motion_tokenizer(opts: TrainOptions) -> TrainResult:
         name = str(opts.extra.get("weights_name", "motion_tokenizer"))
         meta = {"steps": loop.step, "seed": opts.seed, "train_seconds": round(loop.seconds),
                 "eval": metrics, "variant": opts.variant or "parts",
-                "params": model.num_params(), "window_frames": window, "fk_losses": use_fk}
+                "params": model.num_params(), "window_frames": window, "fk_losses": use_fk,
+                "action_share": action_share, "mse_weight": mse_weight}
         result.weights.append(save_weights(
             name, model.state_dict(), model.config.to_dict(), opts.out, meta=meta,
             command=recreate_command("motion-tokenizer", opts, steps)))

@@ -128,6 +128,41 @@ def test_samplers_are_deterministic_and_aligned() -> None:
         MotionWindows(data, window=100)
 
 
+def test_action_windows_overlap_the_action_span() -> None:
+    data = _clips(3, frames=200)
+    # one clip performs an action over frames 150-180; the others have none
+    acting = clip_from_motion("act", "action_episode", data[0].audio, random_walk_clip(
+        200, seed=9), {"action": "sad", "action_start_frame": 150, "action_end_frame": 180})
+    mw = MotionWindows([*data, acting], window=32, action_share=1.0)
+    rng = np.random.default_rng(0)
+    frames = acting.features
+    for window in mw.sample(rng, 20):
+        # every window comes from the acting clip and covers part of frames 150-180
+        start = next(s for s in range(200 - 32 + 1)
+                     if np.array_equal(frames[s:s + 32], window))
+        assert start < 180 and start + 32 > 150
+    uniform = MotionWindows([*data, acting], window=32)
+    picks = uniform.sample(np.random.default_rng(0), 40)
+    from_acting = sum(any(np.array_equal(acting.features[s:s + 32], w) for s in range(169))
+                      for w in picks)
+    assert from_acting < 25  # without action_share the acting clip is one clip of four
+
+
+def test_action_roundtrip_counts_only_detectable_actions() -> None:
+    from echoagent.corpus import generate_clip
+
+    c = generate_clip("action_episode", 5, action="raise_up_both_hands", audio="speech")
+    clip = clip_from_motion("ep", "action_episode", c.audio, c.motion, dict(c.meta))
+    start = int(c.meta["action_start_frame"])
+    still = clip.features.copy()
+    still[start:] = still[start]  # the action never happens in the "reconstruction"
+    assert train_tokenizers.action_roundtrip([clip], [clip.features], [clip.features]) == 1.0
+    assert train_tokenizers.action_roundtrip([clip], [clip.features], [still]) == 0.0
+    no_action = _clips(1)[0]
+    assert train_tokenizers.action_roundtrip([no_action], [no_action.features],
+                                             [no_action.features]) is None
+
+
 def test_split_is_stratified_and_deterministic() -> None:
     data = _clips(6)
     train, val = split_clips(data)
