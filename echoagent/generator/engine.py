@@ -38,13 +38,21 @@ from echoagent.generator.lm import KVCache, MotionLM, Sampler
 STAGES = ("audio_encoder", "model", "decoder", "ik", "face")
 
 # Digital silence (exact zeros, what a client sends while the agent is quiet) never occurs
-# in the training audio, whose quietest parts are room tone around -55 dBFS; its log-mel
-# sits far below anything the audio tokenizer saw. A fixed, deterministic noise floor at
-# -58 dBFS is added to the audio the *tokenizer* sees (not to the face animator's), so
-# silence looks like a quiet room. It is inaudible next to speech or music.
-DITHER_DBFS = -58.0
-_DITHER = (10 ** (DITHER_DBFS / 20) * np.random.default_rng(0).standard_normal(
-    SAMPLES_PER_STEP)).astype(np.float32)
+# in the training audio, whose quietest parts are room tone (pink noise, -58 to -42 dBFS).
+# A fixed, deterministic room tone at -50 dBFS is added to the audio the *tokenizer* sees
+# (not to the face animator's), so silence looks like the quiet rooms of the corpus. It must
+# be pink like them: a white noise floor gets audio codes that no training clip has.
+DITHER_DBFS = -50.0
+
+
+def _room_tone_floor() -> np.ndarray:
+    from echoagent.corpus.clips import room_tone
+
+    x = room_tone(SAMPLES_PER_STEP, np.random.default_rng(0)).astype(np.float64)
+    return (x / x.std() * 10 ** (DITHER_DBFS / 20)).astype(np.float32)
+
+
+_DITHER = _room_tone_floor()
 
 
 class _MixedSampler:

@@ -6,6 +6,11 @@ commitment + FK terms on global joint positions (FK of the decoded features, roo
 trajectory integrated over the window): positions 0.02, velocities 0.2, accelerations
 0.2, foot velocities 0.3, foot positions 0.05. Positions are in centimetres so those
 weights carry weight next to the normalised-feature L1 (in metres they would vanish).
+
+Beyond the paper, three things make the tokenizer keep the rare action poses (measured in
+docs/results.md): half of the training windows lie over an action (`ACTION_SHARE`), a
+0.1 x squared error on the normalised features (`MSE_WEIGHT`), and a head-orientation
+term (0.1, head axes on a 20 cm lever), since no joint position shows where the head looks.
 """
 
 from __future__ import annotations
@@ -66,8 +71,9 @@ ACTION_SHARE = 0.5
 # L1 alone fits the median of each feature column: the neck and spine barely turn in most
 # frames, so a sad or angry posture (10-20 std away in those columns) was decoded as the
 # rest pose. A small squared term pulls hard on exactly those large, rare errors.
-MSE_WEIGHT = 0.0
-FK_WEIGHTS = {"pos": 0.02, "vel": 0.2, "acc": 0.2, "foot_vel": 0.3, "foot_pos": 0.05}
+MSE_WEIGHT = 0.1
+FK_WEIGHTS = {"pos": 0.02, "vel": 0.2, "acc": 0.2, "foot_vel": 0.3, "foot_pos": 0.05,
+              "head": 0.1}
 COMMIT_WEIGHT = 0.5  # eta of the paper's appendix
 AUDIO_COMMIT_WEIGHT = 0.25
 
@@ -205,12 +211,30 @@ def _foot_indices() -> list[int]:
     return [JOINT_INDEX[n] for n in FOOT_JOINTS]
 
 
-def fk_losses(pred: torch.Tensor, target: torch.Tensor) -> dict[str, torch.Tensor]:
-    """FK auxiliary losses of features (B, T, D) in real units (not normalised)."""
-    from echoagent.motion.torch_ops import features_to_positions
+HEAD_LEVER_CM = 20.0
 
-    p = features_to_positions(pred) * 100.0  # (B, T, J, 3) cm
-    g = features_to_positions(target) * 100.0
+
+def _fk_cm(features: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+    """Joint positions (B, T, J, 3) and the head's forward and up axes (B, T, 6), in cm:
+    the axes scaled by a head-sized lever."""
+    from echoagent.motion.skeleton import JOINT_INDEX
+    from echoagent.motion.torch_ops import features_to_root_and_matrices, fk_matrices
+
+    root, mats = features_to_root_and_matrices(features)
+    pos, glob = fk_matrices(root, mats)
+    head = glob[..., JOINT_INDEX["head"], :, :]  # (B, T, 3, 3)
+    axes = torch.cat([head[..., :, 2], head[..., :, 1]], dim=-1) * HEAD_LEVER_CM
+    return pos * 100.0, axes
+
+
+def fk_losses(pred: torch.Tensor, target: torch.Tensor) -> dict[str, torch.Tensor]:
+    """FK auxiliary losses of features (B, T, D) in real units (not normalised).
+
+    ``head`` is the error of the head's orientation: turning the head moves no joint of
+    the skeleton (nothing hangs below it), so the position terms cannot see a look to the
+    side or a bowed head, and those were decoded as a head held straight."""
+    p, hp = _fk_cm(pred)
+    g, hg = _fk_cm(target)
     vp, vg = p[:, 1:] - p[:, :-1], g[:, 1:] - g[:, :-1]
     ap, ag = vp[:, 1:] - vp[:, :-1], vg[:, 1:] - vg[:, :-1]
     foot = _foot_indices()
@@ -220,6 +244,7 @@ def fk_losses(pred: torch.Tensor, target: torch.Tensor) -> dict[str, torch.Tenso
         "acc": F.l1_loss(ap, ag),
         "foot_vel": F.l1_loss(vp[:, :, foot], vg[:, :, foot]),
         "foot_pos": F.l1_loss(p[:, :, foot], g[:, :, foot]),
+        "head": F.l1_loss(hp, hg),
     }
 
 

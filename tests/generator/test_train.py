@@ -109,11 +109,25 @@ def test_audio_stage_exports_loadable_weights(tmp_path: Path, clips: list[Paired
 def test_fk_losses_are_zero_for_a_perfect_reconstruction() -> None:
     x = torch.from_numpy(clip_to_features(random_walk_clip(20, seed=1)))[None]
     terms = train_tokenizers.fk_losses(x, x)
-    assert set(terms) == {"pos", "vel", "acc", "foot_vel", "foot_pos"}
+    assert set(terms) == {"pos", "vel", "acc", "foot_vel", "foot_pos", "head"}
     assert all(float(v) == 0.0 for v in terms.values())
     moved = x.clone()
     moved[..., 4:10] += 0.3  # bend the hips: every joint moves
     assert float(train_tokenizers.fk_losses(moved, x)["pos"]) > 1.0  # centimetres
+
+
+def test_head_term_sees_a_head_turn_that_moves_no_joint() -> None:
+    from echoagent.motion.features import joint_feature_columns
+    from echoagent.motion.skeleton import JOINT_INDEX
+
+    x = torch.from_numpy(clip_to_features(random_walk_clip(20, seed=1)))[None]
+    turned = x.clone()
+    cols = joint_feature_columns(JOINT_INDEX["head"])
+    c, s = np.cos(0.8), np.sin(0.8)  # the head's local rotation: 46 degrees about +Y
+    turned[..., cols] = torch.tensor([c, 0.0, -s, 0.0, 1.0, 0.0], dtype=x.dtype)
+    terms = train_tokenizers.fk_losses(turned, x)
+    assert float(terms["pos"]) < 1e-4  # no joint moved
+    assert float(terms["head"]) > 1.0  # centimetres of the head-sized lever
 
 
 def test_samplers_are_deterministic_and_aligned() -> None:
