@@ -7,6 +7,12 @@ ablations: no dual path, no FK losses, no look-back limit; attention + body part
 identical settings and step budgets (resuming whatever is already in
 ``--out``), evaluates them and the shipped tokenizers on the held-out corpus clips, and
 prints a markdown table (also written to ``OUT/table1.md`` and ``OUT/table1.json``).
+
+    python -m echoagent.generator.eval_tokenizers --action-roundtrip 10 [--weights DIR]
+
+instead runs the action detectors on the tokenizer round trip of fresh action episodes
+(``N`` seeds per action, never in a corpus): the ceiling of `send_action` adherence for
+any LM on that tokenizer's codes.
 """
 
 from __future__ import annotations
@@ -75,9 +81,41 @@ def _row(label: str, m: dict[str, Any]) -> str:
             f"{f('params', ',d')} | {f('decode_step_ms', '.1f')} | {f('train_s', '.0f')} |")
 
 
+ACTION_SEED = 9_100_000  # fresh episodes: corpus clip seeds stay far below this
+
+
+def action_roundtrip_table(model: Any, seeds: int) -> dict[str, int]:
+    """Per action (built-ins and `wave`): in how many of ``seeds`` fresh episodes the
+    detector still finds the action after ``model``'s encode -> decode."""
+    from echoagent.corpus import BUILTIN_ACTIONS, generate_clip
+    from echoagent.eval.actions import detect_action
+    from echoagent.motion.clip import MotionClip
+    from echoagent.motion.features import clip_start_state, clip_to_features, features_to_clip
+
+    ds = model.config.downsample
+    hits: dict[str, int] = {}
+    for action in (*BUILTIN_ACTIONS, "wave"):
+        hits[action] = 0
+        for i in range(seeds):
+            c = generate_clip("action_episode", ACTION_SEED + i, action=action, audio="speech",
+                              exclude_actions=())
+            n = c.motion.num_frames // ds * ds
+            clip = MotionClip(c.motion.root_pos[:n], c.motion.rotations[:n], fps=c.motion.fps)
+            with torch.no_grad():
+                feats = torch.from_numpy(clip_to_features(clip))[None]
+                rec = model.decode(model.encode(feats))[0].numpy()
+            pos, heading = clip_start_state(clip)
+            hits[action] += detect_action(action, features_to_clip(rec, pos, heading),
+                                          start_frame=int(c.meta["action_start_frame"]))
+    return hits
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--corpus", type=Path, required=True)
+    ap.add_argument("--corpus", type=Path, default=None)
+    ap.add_argument("--action-roundtrip", type=int, default=0, metavar="SEEDS",
+                    help="only the action detectors on the round trip, SEEDS per action")
+    ap.add_argument("--weights", type=Path, default=None, help="tokenizer dir (default: shipped)")
     ap.add_argument("--out", type=Path, default=Path("runs/table1"))
     ap.add_argument("--steps", type=int, default=300)
     ap.add_argument("--seed", type=int, default=0)
@@ -85,6 +123,13 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--no-train", action="store_true", help="only evaluate what exists")
     args = ap.parse_args(argv)
     torch.set_num_threads(args.threads)
+    if args.action_roundtrip:
+        hits = action_roundtrip_table(load_motion_tokenizer(args.weights), args.action_roundtrip)
+        print(" | ".join(f"{a} {h}/{args.action_roundtrip}" for a, h in hits.items()))
+        print(f"total {sum(hits.values())} / {args.action_roundtrip * len(hits)}")
+        return 0
+    if args.corpus is None:
+        ap.error("--corpus is required (except with --action-roundtrip)")
     _, val = split_clips(load_corpus_clips(args.corpus))
     rows: list[tuple[str, dict[str, Any]]] = []
     for key, label, variant, extra in TABLE1_VARIANTS:
