@@ -143,6 +143,8 @@ class StreamingEngine:
         cfg = config or GeneratorConfig()
         if cfg.context_seconds <= 0:
             raise ValueError(f"context_seconds must be positive, got {cfg.context_seconds}")
+        if not cfg.exemplar_strength >= 0:
+            raise ValueError(f"exemplar_strength must be >= 0, got {cfg.exemplar_strength}")
         # The trained window is the most a session can use; a shorter one is allowed.
         latents = min(self.lm.cfg.context_latents, max(1, round(cfg.context_seconds * 7.5)))
         gen = torch.Generator(device="cpu").manual_seed(int(cfg.seed))
@@ -219,7 +221,8 @@ class StreamingEngine:
         else:
             cached = s.prefix_cache.get(id(ex))
             if cached is None or cached[0] is not ex:
-                kvm = self.lm.prefix_kv(np.asarray(ex.tokens, dtype=np.int64))
+                k, v, mask, summary = self.lm.prefix_kv(np.asarray(ex.tokens, dtype=np.int64))
+                kvm = (k, v, mask, summary * s.config.exemplar_strength)
                 if len(s.prefix_cache) > 32:
                     s.prefix_cache.clear()
                 s.prefix_cache[id(ex)] = (ex, kvm)

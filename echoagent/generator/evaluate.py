@@ -55,6 +55,7 @@ class EvalSpec:
     actions: tuple[str, ...] | None = None  # None: the 12 built-ins + "wave"
     temperature: float = 0.8
     top_k: int = 0
+    exemplar_strength: float = GeneratorConfig.exemplar_strength
     workers: int = 2
 
 
@@ -101,7 +102,8 @@ def generate_many(
     for lo in range(0, len(audios), batch):
         idx = list(range(lo, min(lo + batch, len(audios))))
         states = [engine.new_session(GeneratorConfig(
-            seed=seeds[i], temperature=spec.temperature, top_k=spec.top_k, face=False))
+            seed=seeds[i], temperature=spec.temperature, top_k=spec.top_k, face=False,
+            exemplar_strength=spec.exemplar_strength))
             for i in idx]
         steps = [audios[i].reshape(-1, SAMPLES_PER_STEP) for i in idx]
         chunks: list[list[MotionClip]] = [[] for _ in idx]
@@ -382,6 +384,8 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(prog="python -m echoagent.generator.evaluate")
     ap.add_argument("--weights", default=None, help="weights dir (default: shipped)")
     ap.add_argument("--lm-dir", default=None, help="the main LM's dir (default: --weights)")
+    ap.add_argument("--lm-name", default="generator",
+                    help="the main LM's file name without .pt (e.g. generator_onset)")
     ap.add_argument("--variants", default="runs/generator-variants",
                     help="dir with generator_nocorrupt.pt / generator_flattened.pt")
     ap.add_argument("--out", default=None, help="markdown file to update (docs/results.md)")
@@ -389,14 +393,16 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--quick", action="store_true", help="fewer clips and seeds")
     ap.add_argument("--threads", type=int, default=1)
     ap.add_argument("--temperature", type=float, default=EvalSpec.temperature)
+    ap.add_argument("--exemplar-strength", type=float, default=EvalSpec.exemplar_strength)
     args = ap.parse_args(argv)
     torch.set_num_threads(args.threads)
     spec = EvalSpec() if not args.quick else EvalSpec(n_speech=2, n_music=2, n_idle=1,
                                                        seconds=8.0, action_seeds=4)
-    spec = replace(spec, temperature=args.temperature)
+    spec = replace(spec, temperature=args.temperature,
+                   exemplar_strength=args.exemplar_strength)
     command = "python -m echoagent.generator.evaluate " + " ".join(argv or sys.argv[1:])
     models = {"ours (tiny, parallel pattern, hierarchical corruption)":
-              build_engine(args.weights, lm_dir=args.lm_dir)}
+              build_engine(args.weights, lm_dir=args.lm_dir, lm_name=args.lm_name)}
     for file, label in (("generator_nocorrupt", "ours, no corruption"),
                         ("generator_uniform", "ours, uniform corruption"),
                         ("generator_flattened", "ours, flattened pattern")):

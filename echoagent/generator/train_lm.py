@@ -100,6 +100,10 @@ VARIANTS: dict[str, LMTrainConfig] = {
     # (see LMTrainConfig): the action has to come from the exemplar, not from teacher forcing.
     "tiny-onset": LMTrainConfig(action_weight=3.0, onset_latents=6, span_corruption=0.3,
                                 weights_name="generator_onset"),
+    # Table 2's ablation of the shipped recipe: no hierarchical corruption of the context.
+    "tiny-onset-nocorrupt": LMTrainConfig(action_weight=3.0, onset_latents=6,
+                                          span_corruption=0.3, corruption="none",
+                                          weights_name="generator_nocorrupt"),
     # Curriculum stage 3 on its own: exemplar-heavy fine-tuning of generator.pt in --out.
     "tiny-control": LMTrainConfig(steps=300, lr=4e-4, warmup=20, exemplar_phase=0.0,
                                   exemplar_fraction=0.6, init="generator"),

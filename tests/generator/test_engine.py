@@ -132,6 +132,20 @@ def test_exemplar_conditions_generation_and_rolls_back(par_engine) -> None:
     np.testing.assert_array_equal(again[1].rotations, plain[3].rotations)
 
 
+def test_exemplar_strength_scales_only_the_conditioned_steps(par_engine) -> None:
+    audio = speechy(4, seed=5)
+    ex = Exemplar("test", np.random.default_rng(0).integers(0, 512, size=(6, 3)))
+    ctl = {i: Control(exemplar=ex) for i in range(2, 4)}
+    outs = {}
+    for g in (1.0, 3.0):
+        cfg = GeneratorConfig(seed=0, temperature=0.0, ik=False, face=False, exemplar_strength=g)
+        outs[g] = run(par_engine, audio, cfg, ctl)[1]
+    np.testing.assert_array_equal(outs[1.0][1].rotations, outs[3.0][1].rotations)
+    assert not np.array_equal(outs[1.0][3].rotations, outs[3.0][3].rotations)
+    with pytest.raises(ValueError, match="exemplar_strength"):
+        par_engine.new_session(GeneratorConfig(exemplar_strength=-1.0))
+
+
 def test_reset_clears_context(par_engine) -> None:
     cfg = GeneratorConfig(seed=0, temperature=0.0, ik=False, face=False)
     audio = speechy(3, seed=6)
