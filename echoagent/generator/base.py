@@ -36,7 +36,7 @@ class GeneratorConfig:
     # How hard an action's exemplar steers: the exemplar summary vector is scaled by this
     # (1 = as trained). Above 1 it works like classifier-free guidance's scale: measured on
     # the shipped weights in docs/results.md.
-    exemplar_strength: float = 3.0
+    exemplar_strength: float = 1.0
     context_seconds: float = 4.0  # sliding context of the autoregressive model
     max_rollback_steps: int = 8  # how many recent steps `rollback` can undo
     ik: bool = True  # run the hand/torso penetration fix

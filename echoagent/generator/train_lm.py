@@ -17,7 +17,8 @@ Pipeline:
    accuracy), then the weights are exported through `save_weights("generator", ...)`.
 
 Variants (``--variant``): ``tiny`` (the shipped model: parallel pattern, hierarchical
-corruption), ``tiny-nocorrupt`` (Table 2's ablation), ``tiny-uniform`` (uniform
+corruption, exemplar-control loss settings), ``tiny-plain`` (the same without the
+exemplar-control settings), ``tiny-nocorrupt`` (Table 2's ablation), ``tiny-uniform`` (uniform
 corruption), ``tiny-flattened`` (the paper's flattened pattern), ``paper`` (the
 Qwen2.5-0.5B shape; for GPUs).
 """
@@ -87,23 +88,24 @@ class LMTrainConfig:
     overrides: dict[str, Any] = field(default_factory=dict)  # LMConfig overrides
 
 
+# The shipped recipe's exemplar-control settings (see LMTrainConfig): onset-weighted loss
+# and corrupted context inside the action, so the action has to come from the exemplar.
+# Without them the model ignores the exemplar (docs/results.md).
+CONTROL = dict(action_weight=3.0, onset_latents=6, span_corruption=0.3)
+
 VARIANTS: dict[str, LMTrainConfig] = {
-    "tiny": LMTrainConfig(),
-    "tiny-nocorrupt": LMTrainConfig(corruption="none", weights_name="generator_nocorrupt"),
-    "tiny-uniform": LMTrainConfig(corruption="uniform", corruption_max=0.3,
-                                  weights_name="generator_uniform"),
-    "tiny-flattened": LMTrainConfig(pattern="flattened", batch_size=4, window_latents=34,
+    "tiny": LMTrainConfig(**CONTROL),  # type: ignore[arg-type]
+    # The first shipped recipe, without the exemplar-control settings.
+    "tiny-plain": LMTrainConfig(weights_name="generator_plain"),
+    "tiny-nocorrupt": LMTrainConfig(**CONTROL, corruption="none",  # type: ignore[arg-type]
+                                    weights_name="generator_nocorrupt"),
+    "tiny-uniform": LMTrainConfig(**CONTROL, corruption="uniform",  # type: ignore[arg-type]
+                                  corruption_max=0.3, weights_name="generator_uniform"),
+    "tiny-flattened": LMTrainConfig(**CONTROL, pattern="flattened",  # type: ignore[arg-type]
+                                    batch_size=4, window_latents=34,
                                     weights_name="generator_flattened"),
-    "paper": LMTrainConfig(preset="paper", batch_size=32, lr=3e-4,
-                           weights_name="generator_paper"),
-    # The shipped recipe plus onset weighting and corrupted action context from the start
-    # (see LMTrainConfig): the action has to come from the exemplar, not from teacher forcing.
-    "tiny-onset": LMTrainConfig(action_weight=3.0, onset_latents=6, span_corruption=0.3,
-                                weights_name="generator_onset"),
-    # Table 2's ablation of the shipped recipe: no hierarchical corruption of the context.
-    "tiny-onset-nocorrupt": LMTrainConfig(action_weight=3.0, onset_latents=6,
-                                          span_corruption=0.3, corruption="none",
-                                          weights_name="generator_nocorrupt"),
+    "paper": LMTrainConfig(**CONTROL, preset="paper", batch_size=32,  # type: ignore[arg-type]
+                           lr=3e-4, weights_name="generator_paper"),
     # Curriculum stage 3 on its own: exemplar-heavy fine-tuning of generator.pt in --out.
     "tiny-control": LMTrainConfig(steps=300, lr=4e-4, warmup=20, exemplar_phase=0.0,
                                   exemplar_fraction=0.6, init="generator"),

@@ -172,6 +172,18 @@ def test_shipped_tokenizers_stream_and_reconstruct_corpus_motion() -> None:
     assert batch.unique().numel() > 10  # speech uses many codes
 
 
+def test_shipped_motion_tokenizer_keeps_the_actions() -> None:
+    """The round trip must keep what the detectors look for, or no LM on these codes can
+    perform the action (the first shipped tokenizer kept 4 of 13)."""
+    if "motion_tokenizer.pt" not in read_manifest(WEIGHTS_DIR)["files"]:
+        pytest.skip("no shipped motion tokenizer yet")
+    from echoagent.generator.eval_tokenizers import action_roundtrip_table
+
+    hits = action_roundtrip_table(load_motion_tokenizer(), seeds=1)
+    missed = sorted(a for a, h in hits.items() if not h)
+    assert len(missed) <= 1, missed  # measured: only `angry` (6 of 10 seeds pass)
+
+
 def test_unreadable_manifest(tmp_path: Path) -> None:
     _motion(tmp_path)
     (tmp_path / MANIFEST).write_text("{not json")
