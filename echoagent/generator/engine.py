@@ -39,10 +39,12 @@ STAGES = ("audio_encoder", "model", "decoder", "ik", "face")
 
 # Digital silence (exact zeros, what a client sends while the agent is quiet) never occurs
 # in the training audio, whose quietest parts are room tone (pink noise, -58 to -42 dBFS).
-# A fixed, deterministic room tone at -50 dBFS is added to the audio the *tokenizer* sees
-# (not to the face animator's), so silence looks like the quiet rooms of the corpus. It must
-# be pink like them: a white noise floor gets audio codes that no training clip has.
-DITHER_DBFS = -50.0
+# A fixed, deterministic room tone is added to the audio the *tokenizer* sees (not to the
+# face animator's), so silence looks like the quiet rooms of the corpus. It must be pink
+# like them (a white floor gets audio codes no training clip has), and quiet: the corpus
+# also performs actions over room tone (its exemplar clips), and at -50 dBFS the shipped
+# model raised a hand in 12 of 12 silent starts; at -56 dBFS in 0 of 12 (docs/results.md).
+DITHER_DBFS = -56.0
 
 
 def _room_tone_floor() -> np.ndarray:
