@@ -85,6 +85,10 @@ class LMTrainConfig:
     # to take the action from the exemplar rather than copy it from the context.
     onset_latents: int = 0
     span_corruption: float = 0.0
+    # Clip kinds never used as plain (exemplar-free) windows. The corpus performs actions
+    # in "exemplar" clips (over room tone) and "action_episode" clips; as plain windows they
+    # teach the model to act unasked, e.g. to raise a hand whenever the room is quiet.
+    plain_exclude: tuple[str, ...] = ()
     overrides: dict[str, Any] = field(default_factory=dict)  # LMConfig overrides
 
 
@@ -106,6 +110,11 @@ VARIANTS: dict[str, LMTrainConfig] = {
                                     weights_name="generator_flattened"),
     "paper": LMTrainConfig(**CONTROL, preset="paper", batch_size=32,  # type: ignore[arg-type]
                            lr=3e-4, weights_name="generator_paper"),
+    # Fine-tune of the shipped weights: plain windows only from clips without actions.
+    "tiny-calm": LMTrainConfig(**CONTROL, steps=800, lr=3e-4, warmup=20,  # type: ignore[arg-type]
+                               exemplar_phase=0.0, init="generator",
+                               plain_exclude=("exemplar", "action_episode"),
+                               weights_name="generator_calm"),
     # Curriculum stage 3 on its own: exemplar-heavy fine-tuning of generator.pt in --out.
     "tiny-control": LMTrainConfig(steps=300, lr=4e-4, warmup=20, exemplar_phase=0.0,
                                   exemplar_fraction=0.6, init="generator"),
@@ -243,13 +252,17 @@ class EpisodeSampler:
     """Training windows and exemplar episodes from tokenized clips (numpy only)."""
 
     def __init__(self, clips: list[TokenClip], window: int, max_exemplar: int,
-                 exemplars: dict[str, list[np.ndarray]] | None = None) -> None:
+                 exemplars: dict[str, list[np.ndarray]] | None = None,
+                 plain_exclude: tuple[str, ...] = ()) -> None:
         self.clips = [c for c in clips if len(c.motion) >= 4]
         if not self.clips:
             raise ConfigurationError("no tokenized clip is long enough to train on")
         self.window = window
         self.max_exemplar = max_exemplar
-        lengths = np.array([len(c.motion) for c in self.clips], dtype=np.float64)
+        lengths = np.array([0 if c.kind in plain_exclude else len(c.motion)
+                            for c in self.clips], dtype=np.float64)
+        if lengths.sum() == 0:
+            raise ConfigurationError(f"every clip is of an excluded kind {plain_exclude}")
         self.probs = lengths / lengths.sum()
         # Every performance of every action: (clip index, start, end).
         self.occurrences: dict[str, list[tuple[int, int, int]]] = {}
@@ -409,7 +422,8 @@ def _variant(opts: TrainOptions) -> LMTrainConfig:
         changes["lr"] = opts.lr
     for key in ("window_latents", "corruption", "corruption_max", "exemplar_phase",
                 "exemplar_fraction", "weights_name", "pattern", "init", "action_weight",
-                "seed_exemplar_embed", "exemplar_only", "onset_latents", "span_corruption"):
+                "seed_exemplar_embed", "exemplar_only", "onset_latents", "span_corruption",
+                "plain_exclude"):
         if key in opts.extra:
             changes[key] = opts.extra[key]
     if "overrides" in opts.extra:
@@ -562,6 +576,7 @@ def train_generator(opts: TrainOptions) -> TrainResult:
         data.train, tcfg.window_latents, lm_cfg.max_exemplar_latents,
         _builtin_exemplars(data.motion_tok, sorted({a for c in data.train for a, _, _ in
                                                      c.actions})),
+        plain_exclude=tuple(tcfg.plain_exclude),
     )
     _say(opts, f"generator: {model.num_params() / 1e6:.1f}M parameters, pattern "
                f"{lm_cfg.pattern}, corruption {tcfg.corruption}, {len(data.train)} train / "

@@ -88,6 +88,22 @@ def test_episode_sampler_marks_the_action_span() -> None:
             assert vis[idx].all()  # the exemplar is visible wherever the action is
 
 
+def test_plain_windows_skip_the_excluded_kinds() -> None:
+    rng = np.random.default_rng(2)
+    clips = [TokenClip("act", "exemplar", np.zeros((40, 10, 2), np.int16),
+                       np.full((40, 6, 3), 7, np.int16), [("sad", 0, 40)]),
+             TokenClip("talk", "speech", np.zeros((40, 10, 2), np.int16),
+                       np.full((40, 6, 3), 1, np.int16), [])]
+    both = EpisodeSampler(clips, window=24, max_exemplar=8)
+    calm = EpisodeSampler(clips, window=24, max_exemplar=8, plain_exclude=("exemplar",))
+    firsts = {int(both.sample(rng, 1, 0.0)["motion"][0, 0, 0, 0]) for _ in range(30)}
+    assert firsts == {1, 7}
+    firsts = {int(calm.sample(rng, 1, 0.0)["motion"][0, 0, 0, 0]) for _ in range(30)}
+    assert firsts == {1}  # the exemplar clip never appears without its exemplar
+    # ... but it is still an exemplar episode's source
+    assert calm.sample(rng, 1, 1.0)["prefix_len"][0] > 0
+
+
 def test_seed_exemplar_embeddings_adds_first_layer_motion_rows() -> None:
     from echoagent.generator.lm import MotionLM, preset
     from echoagent.generator.patterns import CodeLayout
