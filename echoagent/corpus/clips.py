@@ -21,6 +21,7 @@ import numpy as np
 import numpy.typing as npt
 
 from echoagent.audio.music import GENRES, render_music
+from echoagent.audio.noise import pink_noise
 from echoagent.audio.speech import espeak_available, synthesize_babble, synthesize_speech
 from echoagent.constants import FPS, SAMPLE_RATE, SAMPLES_PER_FRAME
 from echoagent.motion.clip import MotionClip
@@ -83,13 +84,7 @@ def frame_loudness(audio: F32) -> npt.NDArray[np.float64]:
 def room_tone(num_samples: int, rng: np.random.Generator) -> F32:
     """Quiet room noise: pink noise (1/f power, shaped in the frequency domain) at a random
     low level, sometimes a faint mains hum."""
-    w = rng.standard_normal(num_samples, dtype=np.float32)
-    spec = np.fft.rfft(w)
-    f = np.fft.rfftfreq(num_samples, 1.0 / SAMPLE_RATE)
-    spec *= 1.0 / np.sqrt(np.maximum(f, 40.0))
-    x = np.fft.irfft(spec, num_samples)
-    x /= np.std(x) + 1e-12
-    out = x * 10 ** (rng.uniform(-58, -42) / 20)
+    out = pink_noise(num_samples, rng) * 10 ** (rng.uniform(-58, -42) / 20)
     if rng.random() < 0.3:
         t = np.arange(num_samples) / SAMPLE_RATE
         hz = float(rng.choice([50.0, 60.0]))

@@ -31,6 +31,7 @@ import numpy as np
 import numpy.typing as npt
 import torch
 
+from echoagent.audio.noise import pink_noise
 from echoagent.constants import FRAMES_PER_STEP, SAMPLES_PER_STEP
 from echoagent.generator.base import Control, Exemplar, GeneratorConfig, MotionChunk
 from echoagent.generator.lm import KVCache, MotionLM, Sampler
@@ -47,14 +48,8 @@ STAGES = ("audio_encoder", "model", "decoder", "ik", "face")
 DITHER_DBFS = -56.0
 
 
-def _room_tone_floor() -> np.ndarray:
-    from echoagent.corpus.clips import room_tone
-
-    x = room_tone(SAMPLES_PER_STEP, np.random.default_rng(0)).astype(np.float64)
-    return (x / x.std() * 10 ** (DITHER_DBFS / 20)).astype(np.float32)
-
-
-_DITHER = _room_tone_floor()
+_DITHER = (pink_noise(SAMPLES_PER_STEP, np.random.default_rng(0))
+           * 10 ** (DITHER_DBFS / 20)).astype(np.float32)
 
 
 class _MixedSampler:

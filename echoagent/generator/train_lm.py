@@ -92,29 +92,26 @@ class LMTrainConfig:
     overrides: dict[str, Any] = field(default_factory=dict)  # LMConfig overrides
 
 
-# The shipped recipe's exemplar-control settings (see LMTrainConfig): onset-weighted loss
-# and corrupted context inside the action, so the action has to come from the exemplar.
-# Without them the model ignores the exemplar (docs/results.md).
-CONTROL = dict(action_weight=3.0, onset_latents=6, span_corruption=0.3)
+# The shipped recipe: the defaults plus the exemplar-control settings (see LMTrainConfig),
+# an onset-weighted loss and corrupted context inside the action, so the action has to come
+# from the exemplar. Without them the model ignores the exemplar (docs/results.md).
+CONTROL = LMTrainConfig(action_weight=3.0, onset_latents=6, span_corruption=0.3)
 
 VARIANTS: dict[str, LMTrainConfig] = {
-    "tiny": LMTrainConfig(**CONTROL),  # type: ignore[arg-type]
+    "tiny": CONTROL,
     # The first shipped recipe, without the exemplar-control settings.
     "tiny-plain": LMTrainConfig(weights_name="generator_plain"),
-    "tiny-nocorrupt": LMTrainConfig(**CONTROL, corruption="none",  # type: ignore[arg-type]
-                                    weights_name="generator_nocorrupt"),
-    "tiny-uniform": LMTrainConfig(**CONTROL, corruption="uniform",  # type: ignore[arg-type]
-                                  corruption_max=0.3, weights_name="generator_uniform"),
-    "tiny-flattened": LMTrainConfig(**CONTROL, pattern="flattened",  # type: ignore[arg-type]
-                                    batch_size=4, window_latents=34,
-                                    weights_name="generator_flattened"),
-    "paper": LMTrainConfig(**CONTROL, preset="paper", batch_size=32,  # type: ignore[arg-type]
-                           lr=3e-4, weights_name="generator_paper"),
+    "tiny-nocorrupt": replace(CONTROL, corruption="none", weights_name="generator_nocorrupt"),
+    "tiny-uniform": replace(CONTROL, corruption="uniform", corruption_max=0.3,
+                            weights_name="generator_uniform"),
+    "tiny-flattened": replace(CONTROL, pattern="flattened", batch_size=4, window_latents=34,
+                              weights_name="generator_flattened"),
+    "paper": replace(CONTROL, preset="paper", batch_size=32, lr=3e-4,
+                     weights_name="generator_paper"),
     # Fine-tune of the shipped weights: plain windows only from clips without actions.
-    "tiny-calm": LMTrainConfig(**CONTROL, steps=800, lr=3e-4, warmup=20,  # type: ignore[arg-type]
-                               exemplar_phase=0.0, init="generator",
-                               plain_exclude=("exemplar", "action_episode"),
-                               weights_name="generator_calm"),
+    "tiny-calm": replace(CONTROL, steps=800, lr=3e-4, warmup=20, exemplar_phase=0.0,
+                         init="generator", plain_exclude=("exemplar", "action_episode"),
+                         weights_name="generator_calm"),
     # Curriculum stage 3 on its own: exemplar-heavy fine-tuning of generator.pt in --out.
     "tiny-control": LMTrainConfig(steps=300, lr=4e-4, warmup=20, exemplar_phase=0.0,
                                   exemplar_fraction=0.6, init="generator"),
