@@ -102,6 +102,7 @@ async def bench_session(gen: MotionGenerator, trials: int) -> dict[str, Any]:
     tool_steps: list[int] = []
     flush_ms: list[float] = []
     idle_ms: list[float] = []
+    gesture_idle_ms: list[float] = []  # the same with a gesture running at the barge-in
     silent_ms: list[float] = []  # until the first packet generated from silence plays
     agent = FakeVoiceAgent(end=False)
     session = AvatarSession(agent, gen, realtime=True, exemplar_loader=exemplar_loader)
@@ -116,33 +117,9 @@ async def bench_session(gen: MotionGenerator, trials: int) -> dict[str, Any]:
         # idle baseline
         idle = [frame_speeds(await next_packet()).max() for _ in range(8)][2:]
         idle_level = max(idle) * 1.5 + 1e-6
-        for trial in range(trials):
-            rid = f"r{trial}"
-            # 1. first agent audio -> first packet carrying it (arriving anywhere in a step)
-            await anyio.sleep(float(jitter.uniform(0.0, STEP_SECONDS)))
-            t = time.monotonic()
-            tg.start_soon(feed_realtime, agent, tone(3.0), rid, 0.02, f"item{trial}")
-            while True:
-                p = await next_packet()
-                if np.abs(p.audio).max() > 0:
-                    first_ms.append((time.monotonic() - t) * 1000)
-                    break
-            # 2. tool call -> the packet where the action starts
-            call_id = f"c{trial}"
-            await anyio.sleep(float(jitter.uniform(0.0, STEP_SECONDS)))
-            marks["next_seq"] = session.client.next_seq
-            t = time.monotonic()
-            agent.push(ToolCall(call_id, "send_action", {"action": "raise_up_both_hands"}))
-            while True:
-                p = await next_packet()
-                if any(e.kind == "action_started" for e in p.events):
-                    tool_ms.append((time.monotonic() - t) * 1000)
-                    tool_steps.append(p.seq - marks["next_seq"])
-                    break
-            for _ in range(3):
-                await next_packet()
-            # 3. interruption -> flush, -> idle motion (on the playout clock). Barge-ins land
-            # anywhere inside a step; a seeded delay spreads them like real users do.
+        async def barge_in(rid: str) -> float:
+            """Interrupt ``rid`` at a seeded point inside a step; flush and silent-packet
+            times are recorded, the time to idle motion (on the playout clock) returned."""
             await anyio.sleep(float(jitter.uniform(0.0, STEP_SECONDS)))
             played_at = session.client.played_seconds()
             n_barge = len(session.barge_ins)
@@ -157,11 +134,45 @@ async def bench_session(gen: MotionGenerator, trials: int) -> dict[str, Any]:
                 speeds = frame_speeds(p)
                 calm = [i for i in range(len(speeds)) if speeds[i:].max() <= idle_level]
                 if p.seq >= b.result.from_seq and calm:
-                    idle_ms.append((p.pts + (calm[0] + 1) / 30 - played_at) * 1000)
-                    break
+                    return (p.pts + (calm[0] + 1) / 30 - played_at) * 1000
                 if p.seq > b.result.from_seq + 40:
-                    idle_ms.append(math.inf)
+                    return math.inf
+
+        for trial in range(trials):
+            rid = f"r{trial}"
+            # 1. first agent audio -> first packet carrying it (arriving anywhere in a step)
+            await anyio.sleep(float(jitter.uniform(0.0, STEP_SECONDS)))
+            t = time.monotonic()
+            tg.start_soon(feed_realtime, agent, tone(3.0), rid, 0.02, f"item{trial}")
+            while True:
+                p = await next_packet()
+                if np.abs(p.audio).max() > 0:
+                    first_ms.append((time.monotonic() - t) * 1000)
                     break
+            # 2. interruption while the agent speaks -> flush, -> idle motion
+            for _ in range(3):
+                await next_packet()
+            idle_ms.append(await barge_in(rid))
+            for _ in range(4):
+                await next_packet()
+            # 3. tool call -> the packet where the action starts; then an interruption
+            # during the gesture (which ends it: the arms come down before the idle)
+            rid = f"g{trial}"
+            tg.start_soon(feed_realtime, agent, tone(3.0), rid, 0.02, f"gitem{trial}")
+            call_id = f"c{trial}"
+            await anyio.sleep(float(jitter.uniform(0.0, STEP_SECONDS)))
+            marks["next_seq"] = session.client.next_seq
+            t = time.monotonic()
+            agent.push(ToolCall(call_id, "send_action", {"action": "raise_up_both_hands"}))
+            while True:
+                p = await next_packet()
+                if any(e.kind == "action_started" for e in p.events):
+                    tool_ms.append((time.monotonic() - t) * 1000)
+                    tool_steps.append(p.seq - marks["next_seq"])
+                    break
+            for _ in range(3):
+                await next_packet()
+            gesture_idle_ms.append(await barge_in(rid))
             for _ in range(4):
                 await next_packet()
         # 4. added latency with real-time input
@@ -181,6 +192,11 @@ async def bench_session(gen: MotionGenerator, trials: int) -> dict[str, Any]:
         "interruption_to_flush_ms_p50": statistics.median(flush_ms),
         "interruption_to_flush_ms_max": max(flush_ms),
         "interruption_to_idle_ms_p50": statistics.median(idle_ms),
+        "interruption_to_idle_ms_p90": pct(idle_ms, 90),
+        "interruption_to_idle_ms_all": [round(x) if math.isfinite(x) else None for x in idle_ms],
+        "interruption_during_gesture_to_idle_ms_p50": statistics.median(gesture_idle_ms),
+        "interruption_during_gesture_to_idle_ms_all": [
+            round(x) if math.isfinite(x) else None for x in gesture_idle_ms],
         "interruption_to_silent_packet_ms_p50": statistics.median(silent_ms),
         "added_latency_ms_p50": pct(lat, 50),
         "added_latency_ms_p95": pct(lat, 95),
@@ -299,7 +315,10 @@ def report(r: dict[str, Any]) -> str:
         f"{s['interruption_to_flush_ms_max']:.2f} ms | < 20 ms |",
         f"| interruption -> first packet generated from silence plays | "
         f"{s['interruption_to_silent_packet_ms_p50']:.0f} ms | |",
-        f"| interruption -> idle motion (playout clock) | {s['interruption_to_idle_ms_p50']:.0f} ms | < 500 ms |",
+        f"| interruption while speaking -> idle motion (playout clock; p50 / p90) | "
+        f"{s['interruption_to_idle_ms_p50']:.0f} / {s['interruption_to_idle_ms_p90']:.0f} ms | < 500 ms |",
+        f"| interruption during a gesture -> idle motion (the gesture ends; p50) | "
+        f"{s['interruption_during_gesture_to_idle_ms_p50']:.0f} ms | |",
         f"| added latency audio-in -> packet-out (p50 / p95) | {s['added_latency_ms_p50']:.0f} / "
         f"{s['added_latency_ms_p95']:.0f} ms | |",
         f"| generator step, local (p50) | {rt['local_step_ms_p50']:.2f} ms | |",

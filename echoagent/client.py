@@ -22,7 +22,8 @@ starts after them; the packet of that step carries the ``action_started`` /
 Barge-in (`interrupt`): queued audio of the interrupted response is dropped; packets past
 the playout position are taken back (the generator rolls back those steps; music position
 and action state rewind to that point, requests applied in them are applied again); the
-next packet carries a ``flush`` event; the stream continues on silence so the avatar
+next packet carries a ``flush`` event; a running gesture ends there (it belonged to the
+interrupted response; a posture stays); the stream continues on silence so the avatar
 settles to idle. `interrupt` itself is synchronous, so the flush is immediate.
 """
 
@@ -163,7 +164,7 @@ class _RunningAction:
 class _Request:
     """A request applied at the start of the next step."""
 
-    kind: str  # action | music_start | music_stop
+    kind: str  # action | music_start | music_stop | end_gesture
     action: _RunningAction | None = None
     track: Track | None = None
     audio: FloatArray | None = None
@@ -551,6 +552,9 @@ class MotionClient:
             self._flush_next = True
         self.stats.dropped_samples += dropped
         self.stats.flushed_packets += flushed
+        # after any requests the rewind replays: a gesture of the interrupted response
+        # does not play on over the silence
+        self._requests.append(_Request("end_gesture"))
         self._pending_events.append(
             PacketEvent("interruption", {"from_seq": from_seq, "dropped_samples": dropped})
         )
@@ -681,6 +685,11 @@ class MotionClient:
             elif req.kind == "music_start" and req.track is not None and req.audio is not None:
                 music = self._player.start(music, req.track, req.audio)
                 events.append(PacketEvent("music_started", {"title": req.track.title, "seq": seq}))
+            elif req.kind == "end_gesture" and gesture is not None:
+                fallback = posture.name if posture else None
+                events.append(PacketEvent("action_ended", {"action": gesture.name, "fallback": fallback,
+                                                           "reason": "interrupted"}))
+                gesture = None
             elif req.kind == "music_stop" and music.playing:
                 events.append(PacketEvent("music_stopped", {"title": music.title, "seq": seq}))
                 music = self._player.stop(music)

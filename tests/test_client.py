@@ -187,6 +187,32 @@ async def test_interruption_drops_exactly_the_queued_audio_and_flushed_packets()
     assert gen.sessions[0].steps_done == played[-1].seq + 1 + 1  # + the look-ahead packet
 
 
+async def test_interruption_ends_the_running_gesture_not_the_posture() -> None:
+    gen = FakeGenerator()
+    packets: list[Packet] = []
+    async with client(gen) as c:
+        c.push_audio(tone(4.0), response_id="r1")
+        async for p in c:
+            packets.append(p)
+            if p.seq == 1 and len(packets) == 2:
+                await c.send_action("sad")
+            if p.seq == 3 and len(packets) == 4:
+                gesture = await c.send_action("raise_up_left_hand")
+            if p.seq == 6 and len(packets) == 7:
+                result = c.interrupt("r1")
+            if len(packets) == 14:
+                break
+    played = timeline(packets)
+    assert gesture["seq"] < result.from_seq < gesture["seq"] + 7  # it was still running
+    ended = [(p.seq, e.data) for p in played for e in p.events if e.kind == "action_ended"]
+    assert ended == [(result.from_seq, {"action": "raise_up_left_hand", "fallback": "sad",
+                                        "reason": "interrupted"})]
+    controls = gen.sessions[0].controls
+    assert controls[-1] is not None and controls[-1].exemplar is not None
+    assert controls[-1].exemplar.name == "sad"  # the posture persists
+    assert left_arm_angle(played[-1]) < -1.0  # the arm is back down
+
+
 async def test_events_on_flushed_packets_ride_on_the_regenerated_ones() -> None:
     """A transcript attached to a packet that a barge-in takes back is not lost."""
     from echoagent.packets import PacketEvent

@@ -89,6 +89,8 @@ class _Snapshot:
     face: Any
     exemplar: Exemplar | None
     steps_done: int
+    shadow: KVCache | None
+    shadow_length: int
 
 
 @dataclass
@@ -103,6 +105,8 @@ class SessionState:
     ik: Any | None
     pending: torch.Tensor | None = None
     exemplar: Exemplar | None = None
+    # The unconditioned twin of `cache` while an exemplar is guided (exemplar_guidance != 1).
+    shadow: KVCache | None = None
     steps_done: int = 0
     history: deque[_Snapshot] = field(default_factory=deque)
     prefix_cache: dict[int, tuple[Exemplar, tuple[torch.Tensor, ...]]] = field(
@@ -142,6 +146,8 @@ class StreamingEngine:
             raise ValueError(f"context_seconds must be positive, got {cfg.context_seconds}")
         if not cfg.exemplar_strength >= 0:
             raise ValueError(f"exemplar_strength must be >= 0, got {cfg.exemplar_strength}")
+        if not cfg.exemplar_guidance >= 0:
+            raise ValueError(f"exemplar_guidance must be >= 0, got {cfg.exemplar_guidance}")
         # The trained window is the most a session can use; a shorter one is allowed.
         latents = min(self.lm.cfg.context_latents, max(1, round(cfg.context_seconds * 7.5)))
         gen = torch.Generator(device="cpu").manual_seed(int(cfg.seed))
@@ -167,6 +173,8 @@ class StreamingEngine:
             face=s.face.state() if s.face is not None else None,
             exemplar=s.exemplar,
             steps_done=s.steps_done,
+            shadow=s.shadow,
+            shadow_length=0 if s.shadow is None else int(s.shadow.length[0]),
         )
 
     def rollback(self, s: SessionState, n_steps: int) -> None:
@@ -190,7 +198,10 @@ class StreamingEngine:
         s.integrator.set_state(snap.integrator)
         if s.face is not None:
             s.face.set_state(snap.face)
-        self._set_exemplar(s, snap.exemplar)
+        self._set_exemplar(s, snap.exemplar, fork_shadow=False)
+        s.shadow = snap.shadow  # its ring, like the main one, only needs its length reset
+        if s.shadow is not None:
+            s.shadow.length[0] = snap.shadow_length
         s.steps_done = snap.steps_done
 
     def _fresh_decode_state(self) -> Any:
@@ -208,8 +219,23 @@ class StreamingEngine:
         s.pending = None
         s.decode_state = self._fresh_decode_state()
         s.exemplar = None
+        s.shadow = None
 
-    def _set_exemplar(self, s: SessionState, ex: Exemplar | None) -> None:
+    def _fork_shadow(self, c: KVCache) -> KVCache:
+        """A copy of the context as it is now, without any exemplar: the guidance's
+        unconditioned branch. The ring is copied; the empty prefix is never read."""
+        return KVCache(k=c.k.clone(), v=c.v.clone(), kpos=c.kpos.clone(),
+                       length=c.length.clone(), pk=c.pk[:, :, :0], pv=c.pv[:, :, :0],
+                       pmask=torch.zeros_like(c.pmask[:, :0]),
+                       pcond=torch.zeros_like(c.pcond), window=c.window)
+
+    def _set_exemplar(self, s: SessionState, ex: Exemplar | None,
+                      fork_shadow: bool = True) -> None:
+        if ex is None:
+            s.shadow = None
+        elif fork_shadow and s.shadow is None and s.config.exemplar_guidance != 1.0:
+            # fork before this step's prefill: both branches then see the same new ids
+            s.shadow = self._fork_shadow(s.cache)
         if ex is s.exemplar and (ex is not None or not bool(s.cache.pmask.any())):
             return
         if ex is None:
@@ -325,7 +351,9 @@ class StreamingEngine:
         motion: list[np.ndarray | None] = [None] * n
         groups: dict[tuple[Any, ...], list[int]] = {}
         for i, s in enumerate(states):  # caches stack only when their shapes agree
-            key = (s.pending is None, s.cache.ring, s.cache.window)
+            key: tuple[Any, ...] = (s.pending is None, s.cache.ring, s.cache.window)
+            if s.shadow is not None:  # guided sessions step alone (two caches each)
+                key = ("guided", i)
             groups.setdefault(key, []).append(i)
         for idx in groups.values():
             out = self._generate_group([states[i] for i in idx], [codes_list[i] for i in idx])
@@ -432,7 +460,8 @@ class StreamingEngine:
         for i in range(lay.latents_per_step):
             block = audio_codes[i * lay.audio_frames : (i + 1) * lay.audio_frames]
             ids = torch.from_numpy(self.pattern.audio_block(block))[None].to(self.device)
-            codes, s.pending = self.lm.decode_latent(s.cache, s.pending, ids, sampler)
+            guide = None if s.shadow is None else (s.shadow, s.config.exemplar_guidance)
+            codes, s.pending = self.lm.decode_latent(s.cache, s.pending, ids, sampler, guide)
             out.append(codes[0].cpu().numpy())
         return np.stack(out)
 
@@ -452,7 +481,8 @@ class StreamingEngine:
 
     def memory_bytes(self, s: SessionState) -> int:
         """Bytes of tensors a session owns (KV ring, prefix, histories)."""
-        c = s.cache
-        n = sum(t.numel() * t.element_size() for t in (c.k, c.v, c.kpos, c.pk, c.pv, c.pmask))
+        caches = [s.cache] if s.shadow is None else [s.cache, s.shadow]
+        n = sum(t.numel() * t.element_size() for c in caches
+                for t in (c.k, c.v, c.kpos, c.pk, c.pv, c.pmask))
         n += s.audio_state.numel() * 4 + len(s.history) * s.audio_state.numel() * 4
         return int(n)

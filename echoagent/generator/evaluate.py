@@ -11,7 +11,7 @@ ground-truth motion of the same clips with `echoagent.eval`:
   silence stream) divided by the speed over the speaking frames (target < 0.3);
 * dance beat alignment against the real beats and against beats shifted by half a beat
   period (alignment must clearly beat the shifted control);
-* `send_action` adherence: every built-in action (and the held-out ``wave``) injected as
+* `send_action` adherence: every built-in action (and the example plugin's ``wave``) injected as
   an exemplar into a speech stream, 20 seeds each, scored with the action detectors of
   `echoagent.eval.actions`, next to the detection rate of the same streams without it.
 
@@ -56,6 +56,7 @@ class EvalSpec:
     temperature: float = 0.8
     top_k: int = 0
     exemplar_strength: float = GeneratorConfig.exemplar_strength
+    exemplar_guidance: float = GeneratorConfig.exemplar_guidance
     workers: int = 2
 
 
@@ -103,7 +104,8 @@ def generate_many(
         idx = list(range(lo, min(lo + batch, len(audios))))
         states = [engine.new_session(GeneratorConfig(
             seed=seeds[i], temperature=spec.temperature, top_k=spec.top_k, face=False,
-            exemplar_strength=spec.exemplar_strength))
+            exemplar_strength=spec.exemplar_strength,
+            exemplar_guidance=spec.exemplar_guidance))
             for i in idx]
         steps = [audios[i].reshape(-1, SAMPLES_PER_STEP) for i in idx]
         chunks: list[list[MotionClip]] = [[] for _ in idx]
@@ -293,7 +295,8 @@ class QualityReport:
             f"Command: `{self.command}` ({self.seconds / 60:.1f} min on this machine).", "",
             f"Held out: {self.spec.n_speech} speech, {self.spec.n_music} music and "
             f"{self.spec.n_idle} idle clips of {self.spec.seconds:g} s generated with seeds "
-            f"never used by the corpus; sampling temperature {self.spec.temperature}. "
+            f"never used by the corpus; sampling temperature {self.spec.temperature}, "
+            f"exemplar guidance {self.spec.exemplar_guidance:g}. "
             "FID vs. the ground truth of the same clips; BA as raw scores in [0, 1] "
             "(the paper prints x10).", "",
             "| method | FID_k ↓ | FID_g ↓ | Diversity | BA_G ↑ | BA_D ↑ | BA_D, beats shifted "
@@ -316,7 +319,7 @@ class QualityReport:
                       "with the exemplar vs. the same streams without it):", "",
                       "| action | with exemplar | without |", "|---|---|---|"]
             for a, v in acts.items():
-                tag = " (held out of training)" if a == "wave" else ""
+                tag = " (the example plugin's action)" if a == "wave" else ""
                 lines.append(f"| {a}{tag} | {v['with']:.0%} | {v['without']:.0%} |")
         if self.notes:
             lines += ["", *[f"- {n}" for n in self.notes]]
@@ -394,12 +397,14 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--threads", type=int, default=1)
     ap.add_argument("--temperature", type=float, default=EvalSpec.temperature)
     ap.add_argument("--exemplar-strength", type=float, default=EvalSpec.exemplar_strength)
+    ap.add_argument("--exemplar-guidance", type=float, default=EvalSpec.exemplar_guidance)
     args = ap.parse_args(argv)
     torch.set_num_threads(args.threads)
     spec = EvalSpec() if not args.quick else EvalSpec(n_speech=2, n_music=2, n_idle=1,
                                                        seconds=8.0, action_seeds=4)
     spec = replace(spec, temperature=args.temperature,
-                   exemplar_strength=args.exemplar_strength)
+                   exemplar_strength=args.exemplar_strength,
+                   exemplar_guidance=args.exemplar_guidance)
     command = "python -m echoagent.generator.evaluate " + " ".join(argv or sys.argv[1:])
     models = {"ours (tiny, parallel pattern, hierarchical corruption)":
               build_engine(args.weights, lm_dir=args.lm_dir, lm_name=args.lm_name)}

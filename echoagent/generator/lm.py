@@ -598,11 +598,22 @@ class MotionLM(nn.Module):
         pending: torch.Tensor | None,  # (B, c0, W) motion ids of the last latent, not yet fed
         audio_ids: torch.Tensor,  # (B, audio_positions, W)
         sample: Callable[[torch.Tensor], torch.Tensor],
+        guide: tuple[KVCache, float] | None = None,
     ) -> tuple[torch.Tensor, torch.Tensor]:
-        """Generate one latent: returns (codes (B, Q, P), new pending ids (B, c, W))."""
+        """Generate one latent: returns (codes (B, Q, P), new pending ids (B, c, W)).
+
+        ``guide = (uncond_cache, scale)`` turns on classifier-free guidance: the same ids
+        also go through ``uncond_cache`` (the context without the exemplar) and the logits
+        become ``u + scale * (c - u)``; both caches advance with the sampled codes."""
         lay = self.cfg.layout
         chunk = audio_ids if pending is None else torch.cat([pending, audio_ids], dim=1)
         h = self.prefill(cache, chunk)[:, -1]  # (B, dim) output at the last audio position
+        hu = None if guide is None else self.prefill(guide[0], chunk)[:, -1]
+        scale = 1.0 if guide is None else guide[1]
+
+        def mix(cond: torch.Tensor, uncond: torch.Tensor | None) -> torch.Tensor:
+            return cond if uncond is None else uncond + scale * (cond - uncond)
+
         b = h.shape[0]
         vocab = self.pattern.vocab
         if self.depth is not None:
@@ -611,6 +622,9 @@ class MotionLM(nn.Module):
             for q in range(lay.motion_layers):
                 feat = self.depth.layer(h, before, q)  # (B, dim)
                 logits = torch.einsum("bd,pkd->bpk", feat, self.heads[q])  # (B, P, K)
+                if hu is not None:
+                    feat_u = self.depth.layer(hu, before, q)
+                    logits = mix(logits, torch.einsum("bd,pkd->bpk", feat_u, self.heads[q]))
                 codes_q = sample(logits)  # (B, P)
                 layers.append(codes_q)
                 if q + 1 < lay.motion_layers:
@@ -626,11 +640,13 @@ class MotionLM(nn.Module):
         out = torch.empty(b, n, dtype=torch.long, device=h.device)
         offsets = vocab.motion_offset + torch.arange(n, device=h.device) * lay.motion_codebook
         for i in range(n):
-            logits = (h @ heads[i].T)[:, None]  # (B, 1, K)
-            out[:, i] = sample(logits)[:, 0]
+            logits = mix((h @ heads[i].T)[:, None], None if hu is None else (hu @ heads[i].T)[:, None])
+            out[:, i] = sample(logits)[:, 0]  # logits (B, 1, K)
             tok = (out[:, i] + offsets[i]).view(b, 1, 1)
             if i + 1 < n:
                 h = self.prefill(cache, tok)[:, -1]
+                if guide is not None:
+                    hu = self.prefill(guide[0], tok)[:, -1]
             else:
                 new_pending = tok
         return out.view(b, lay.motion_layers, lay.motion_parts), new_pending

@@ -146,6 +146,43 @@ def test_exemplar_strength_scales_only_the_conditioned_steps(par_engine) -> None
         par_engine.new_session(GeneratorConfig(exemplar_strength=-1.0))
 
 
+def test_exemplar_guidance(engine) -> None:
+    """Classifier-free guidance: scale 0 samples from the unconditioned branch alone, so
+    while the exemplar is active it reproduces the run without one; scale 1 is the plain
+    conditional; other scales differ, and rollback across the action restores exactly."""
+    audio = speechy(5, seed=5)
+    ex = Exemplar("test", np.random.default_rng(0).integers(0, 512, size=(6, 3)))
+    ctl = {i: Control(exemplar=ex) for i in range(2, 4)}
+
+    def cfg(g: float) -> GeneratorConfig:
+        return GeneratorConfig(seed=0, temperature=0.0, ik=False, face=False,
+                               exemplar_guidance=g)
+
+    _, plain = run(engine, audio, cfg(1.0))
+    _, cond = run(engine, audio, cfg(1.0), ctl)
+    _, g0 = run(engine, audio, cfg(0.0), ctl)
+    s, g3 = run(engine, audio, cfg(3.0), ctl)
+    for t in (2, 3):  # the exemplar's steps
+        np.testing.assert_array_equal(g0[t].rotations, plain[t].rotations)
+    assert not np.array_equal(cond[3].rotations, plain[3].rotations)
+    assert not np.array_equal(g3[3].rotations, cond[3].rotations)
+    np.testing.assert_array_equal(g3[1].rotations, cond[1].rotations)  # before the action
+    assert s.shadow is None  # dropped with the exemplar
+    engine.rollback(s, 2)  # back into the action: the twin context comes back with it
+    assert s.shadow is not None
+    redo = [engine.step(s, a, ctl.get(3 + i)) for i, a in
+            enumerate(audio.reshape(5, SAMPLES_PER_STEP)[3:])]
+    for t in range(2):
+        np.testing.assert_array_equal(redo[t].rotations, g3[3 + t].rotations)
+    batched = engine.new_session(cfg(3.0)), engine.new_session(cfg(1.0))
+    outs = [engine.step_batch(list(batched), [a, a], [ctl.get(t), ctl.get(t)])
+            for t, a in enumerate(audio.reshape(5, SAMPLES_PER_STEP))]
+    np.testing.assert_allclose(outs[3][0].rotations, g3[3].rotations, atol=1e-4)
+    np.testing.assert_allclose(outs[3][1].rotations, cond[3].rotations, atol=1e-4)
+    with pytest.raises(ValueError, match="exemplar_guidance"):
+        engine.new_session(GeneratorConfig(exemplar_guidance=-1.0))
+
+
 def test_reset_clears_context(par_engine) -> None:
     cfg = GeneratorConfig(seed=0, temperature=0.0, ik=False, face=False)
     audio = speechy(3, seed=6)

@@ -35,7 +35,7 @@ def test_rows_and_targets(report) -> None:
     for v in report.actions["random"].values():
         assert 0.0 <= v["with"] <= 1.0 and 0.0 <= v["without"] <= 1.0
     md = report.markdown()
-    assert "| ground truth |" in md and "wave (held out of training)" in md
+    assert "| ground truth |" in md and "wave (the example plugin's action)" in md
 
 
 def test_write_section_replaces_only_its_block(tmp_path: Path) -> None:
