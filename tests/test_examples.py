@@ -117,6 +117,25 @@ def test_custom_action_example_waves(tmp_path):
     assert hand[t0:t0 + 120].max() > hand[:t0].mean() + 0.3
 
 
+def test_custom_action_example_waves_with_the_shipped_model(tmp_path):
+    """Issue 6: the plugin's `wave` (a BVH exemplar) visibly waves in a simulate run with
+    the shipped reference generator: the wave detector fires from the action's start."""
+    from echoagent.eval.actions import action_score
+    from echoagent.motion.bvh import read_bvh
+    from echoagent.motion.resample import resample_clip
+
+    example = load("custom_action_simulate")
+    sys.modules.pop("echoagent_example_plugin", None)
+    anyio.run(lambda: example.main(out=str(tmp_path / "out"), generator="local"))
+    packets, _ = read_timeline(tmp_path / "out" / "timeline.jsonl")
+    t0 = next(p["pts"] for p in packets
+              if any(e["kind"] == "action_started" for e in p["events"]))
+    clip = resample_clip(read_bvh(tmp_path / "out" / "motion.bvh"), 30)
+    assert action_score("wave", clip, start_frame=int(t0 * 30)) >= 0.5
+    # and it is the exemplar's doing: before the call the hand did not wave
+    assert action_score("wave", clip, start_frame=max(0, int(t0 * 30) - 90), window_s=3.0) < 0.5
+
+
 @pytest.mark.parametrize("name", ["elevenlabs_avatar", "openai_realtime_avatar",
                                   "remote_generator", "custom_action_simulate"])
 def test_examples_import_cleanly(name):

@@ -39,8 +39,8 @@ class GeneratorConfig:
     exemplar_strength: float = 1.0
     # Classifier-free guidance while an exemplar is active: logits = u + g * (c - u), with
     # u from a shadow context that never saw the exemplar (1 = off; costs a second LM pass
-    # per step during an action only). Measured in docs/results.md.
-    exemplar_guidance: float = 1.0
+    # per step during an action only). 3 suits the shipped weights (docs/results.md).
+    exemplar_guidance: float = 3.0
     context_seconds: float = 4.0  # sliding context of the autoregressive model
     max_rollback_steps: int = 8  # how many recent steps `rollback` can undo
     ik: bool = True  # run the hand/torso penetration fix

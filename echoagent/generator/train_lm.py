@@ -112,6 +112,10 @@ VARIANTS: dict[str, LMTrainConfig] = {
     "tiny-calm": replace(CONTROL, steps=800, lr=3e-4, warmup=20, exemplar_phase=0.0,
                          init="generator", plain_exclude=("exemplar", "action_episode"),
                          weights_name="generator_calm"),
+    # The shipped second stage: tiny-calm's settings for 1600 steps on a corpus with every
+    # action (`corpus build --include-wave`), written over generator.pt in --out.
+    "tiny-finetune": replace(CONTROL, steps=1600, lr=3e-4, warmup=20, exemplar_phase=0.0,
+                             init="generator", plain_exclude=("exemplar", "action_episode")),
     # Curriculum stage 3 on its own: exemplar-heavy fine-tuning of generator.pt in --out.
     "tiny-control": LMTrainConfig(steps=300, lr=4e-4, warmup=20, exemplar_phase=0.0,
                                   exemplar_fraction=0.6, init="generator"),
@@ -643,6 +647,8 @@ def recreate_command(corpus: Path | str | None, variant: str, steps: int, seed: 
 
             m = json.loads((Path(corpus) / "manifest.json").read_text())
             build = f"echoagent corpus build --hours {m['hours']} --out {corpus} --seed {m['seed']}"
+            if not m.get("exclude_actions", ["wave"]):
+                build += " --include-wave"
         except (OSError, ValueError, KeyError):
             pass
     train = (f"echoagent train generator --corpus {corpus or 'CORPUS'} --variant {variant} "

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 import numpy as np
@@ -10,7 +11,13 @@ import torch
 
 from echoagent.generator.data import PairedClip
 from echoagent.generator.train import TrainOptions
-from echoagent.generator.train_lm import EpisodeSampler, TokenClip, clip_actions, train_generator
+from echoagent.generator.train_lm import (
+    EpisodeSampler,
+    TokenClip,
+    clip_actions,
+    recreate_command,
+    train_generator,
+)
 
 SMALL = {"dim": 32, "n_layers": 1, "n_heads": 2, "n_kv_heads": 1, "mlp_hidden": 48,
          "depth_hidden": 32, "context_latents": 4, "max_exemplar_latents": 4}
@@ -237,3 +244,15 @@ def test_span_corruption_only_touches_the_action_context() -> None:
     diff = (clean["ids"] != dirty["ids"]).any(-1)[0].numpy().reshape(t, ppl).any(-1)
     assert diff[2:5].any() and not diff[:2].any()  # only latents at/after the span's codes
     torch.testing.assert_close(clean["targets"], dirty["targets"])  # targets stay clean
+
+
+def test_recreate_command_rebuilds_the_corpus_as_it_was(tmp_path) -> None:
+    """The manifest's command must rebuild the same corpus: a corpus with every action
+    (nothing held out) needs --include-wave."""
+    for held_out, flag in ((["wave"], False), ([], True)):
+        (tmp_path / "manifest.json").write_text(json.dumps(
+            {"hours": 2.0, "seed": 5, "exclude_actions": held_out}))
+        cmd = recreate_command(tmp_path, "tiny-finetune", 1600, 0, out="W")
+        assert cmd.startswith(f"echoagent corpus build --hours 2.0 --out {tmp_path} --seed 5")
+        assert ("--include-wave" in cmd) is flag
+        assert cmd.endswith("--variant tiny-finetune --steps 1600 --seed 0 --threads 1 --out W")
