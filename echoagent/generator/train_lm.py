@@ -96,6 +96,10 @@ class LMTrainConfig:
 # an onset-weighted loss and corrupted context inside the action, so the action has to come
 # from the exemplar. Without them the model ignores the exemplar (docs/results.md).
 CONTROL = LMTrainConfig(action_weight=3.0, onset_latents=6, span_corruption=0.3)
+# Its fine-tuning stage: from generator.pt in --out, exemplar episodes from the first step,
+# plain (exemplar-free) windows never drawn from clips that perform an action.
+FINETUNE = replace(CONTROL, lr=3e-4, warmup=20, exemplar_phase=0.0, init="generator",
+                   plain_exclude=("exemplar", "action_episode"))
 
 VARIANTS: dict[str, LMTrainConfig] = {
     "tiny": CONTROL,
@@ -108,14 +112,11 @@ VARIANTS: dict[str, LMTrainConfig] = {
                               weights_name="generator_flattened"),
     "paper": replace(CONTROL, preset="paper", batch_size=32, lr=3e-4,
                      weights_name="generator_paper"),
-    # Fine-tune of the shipped weights: plain windows only from clips without actions.
-    "tiny-calm": replace(CONTROL, steps=800, lr=3e-4, warmup=20, exemplar_phase=0.0,
-                         init="generator", plain_exclude=("exemplar", "action_episode"),
-                         weights_name="generator_calm"),
+    # Fine-tune of generator.pt in --out: plain windows only from clips without actions.
+    "tiny-calm": replace(FINETUNE, steps=800, weights_name="generator_calm"),
     # The shipped second stage: tiny-calm's settings for 1600 steps on a corpus with every
     # action (`corpus build --include-wave`), written over generator.pt in --out.
-    "tiny-finetune": replace(CONTROL, steps=1600, lr=3e-4, warmup=20, exemplar_phase=0.0,
-                             init="generator", plain_exclude=("exemplar", "action_episode")),
+    "tiny-finetune": replace(FINETUNE, steps=1600),
     # Curriculum stage 3 on its own: exemplar-heavy fine-tuning of generator.pt in --out.
     "tiny-control": LMTrainConfig(steps=300, lr=4e-4, warmup=20, exemplar_phase=0.0,
                                   exemplar_fraction=0.6, init="generator"),

@@ -1,9 +1,10 @@
 """Regenerate `src/echoagent_example_plugin/wave.bvh`, the plugin's exemplar clip.
 
 The clip is the seed-0 variation of the procedural corpus's ``wave`` family. ``wave`` is
-held out of the default training corpus (``build_corpus(exclude_actions=("wave",))``), so
-the reference generator has never seen it: the plugin tests exemplar control on an
-unseen action.
+held out of the default training corpus (``build_corpus(exclude_actions=("wave",))``);
+the shipped reference generator's second stage trains on a corpus that includes the
+family (other seeds), because an unseen gesture does not come out of its exemplar
+(docs/results.md).
 
     python examples/echoagent-example-plugin/make_wave_bvh.py
 """
