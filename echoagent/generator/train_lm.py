@@ -89,6 +89,10 @@ class LMTrainConfig:
     # in "exemplar" clips (over room tone) and "action_episode" clips; as plain windows they
     # teach the model to act unasked, e.g. to raise a hand whenever the room is quiet.
     plain_exclude: tuple[str, ...] = ()
+    # Share of exemplar episodes whose exemplar is the performance itself rather than
+    # another performance of its action: a copy task, so that reading the exemplar pays
+    # off beyond recognising which of the corpus's families it shows.
+    self_exemplar: float = 0.0
     overrides: dict[str, Any] = field(default_factory=dict)  # LMConfig overrides
 
 
@@ -117,6 +121,8 @@ VARIANTS: dict[str, LMTrainConfig] = {
     # The shipped second stage: tiny-calm's settings for 1600 steps on a corpus with every
     # action (`corpus build --include-wave`), written over generator.pt in --out.
     "tiny-finetune": replace(FINETUNE, steps=1600),
+    # Experiment: the fine-tune with half of its exemplar episodes a copy task.
+    "tiny-copy": replace(FINETUNE, steps=1600, self_exemplar=0.5, weights_name="generator_copy"),
     # Curriculum stage 3 on its own: exemplar-heavy fine-tuning of generator.pt in --out.
     "tiny-control": LMTrainConfig(steps=300, lr=4e-4, warmup=20, exemplar_phase=0.0,
                                   exemplar_fraction=0.6, init="generator"),
@@ -255,8 +261,9 @@ class EpisodeSampler:
 
     def __init__(self, clips: list[TokenClip], window: int, max_exemplar: int,
                  exemplars: dict[str, list[np.ndarray]] | None = None,
-                 plain_exclude: tuple[str, ...] = ()) -> None:
+                 plain_exclude: tuple[str, ...] = (), self_exemplar: float = 0.0) -> None:
         self.clips = [c for c in clips if len(c.motion) >= 4]
+        self.self_exemplar = self_exemplar
         if not self.clips:
             raise ConfigurationError("no tokenized clip is long enough to train on")
         self.window = window
@@ -316,7 +323,11 @@ class EpisodeSampler:
                 # The action starts 0.5-3 s into the window (context before it).
                 lead = int(rng.integers(4, 23))
                 c, start, n = self._window(rng, ci, a0 - lead)
-                ex = self.exemplar_codes(rng, name, ci)
+                if self.self_exemplar > 0 and rng.random() < self.self_exemplar:
+                    ex = np.asarray(self.clips[ci].motion[a0:a1, 0][: self.max_exemplar],
+                                    dtype=np.int64)
+                else:
+                    ex = self.exemplar_codes(rng, name, ci)
                 prefix[b, : len(ex)] = ex
                 prefix_len[b] = len(ex)
                 onset = max(0, a0 - start - int(rng.integers(0, 3)))  # sent a moment early
@@ -425,7 +436,7 @@ def _variant(opts: TrainOptions) -> LMTrainConfig:
     for key in ("window_latents", "corruption", "corruption_max", "exemplar_phase",
                 "exemplar_fraction", "weights_name", "pattern", "init", "action_weight",
                 "seed_exemplar_embed", "exemplar_only", "onset_latents", "span_corruption",
-                "plain_exclude"):
+                "plain_exclude", "self_exemplar"):
         if key in opts.extra:
             changes[key] = opts.extra[key]
     if "overrides" in opts.extra:
@@ -578,7 +589,7 @@ def train_generator(opts: TrainOptions) -> TrainResult:
         data.train, tcfg.window_latents, lm_cfg.max_exemplar_latents,
         _builtin_exemplars(data.motion_tok, sorted({a for c in data.train for a, _, _ in
                                                      c.actions})),
-        plain_exclude=tuple(tcfg.plain_exclude),
+        plain_exclude=tuple(tcfg.plain_exclude), self_exemplar=tcfg.self_exemplar,
     )
     _say(opts, f"generator: {model.num_params() / 1e6:.1f}M parameters, pattern "
                f"{lm_cfg.pattern}, corruption {tcfg.corruption}, {len(data.train)} train / "

@@ -111,6 +111,23 @@ def test_plain_windows_skip_the_excluded_kinds() -> None:
     assert calm.sample(rng, 1, 1.0)["prefix_len"][0] > 0
 
 
+def test_self_exemplar_episodes_show_the_performance_itself() -> None:
+    rng = np.random.default_rng(3)
+    clips = [TokenClip(f"c{i}", "action", np.zeros((40, 10, 2), np.int16),
+                       np.full((40, 6, 3), i, np.int16), [("sad", 20, 30)]) for i in range(3)]
+    copy = EpisodeSampler(clips, window=24, max_exemplar=8, self_exemplar=1.0)
+    for _ in range(5):
+        b = copy.sample(rng, 2, exemplar_fraction=1.0)
+        for r in range(2):
+            own = b["motion"][r, np.flatnonzero(b["span"][r])[0], 0]  # the span's codes
+            assert b["prefix_len"][r] == 8  # the action's first 8 latents
+            np.testing.assert_array_equal(b["prefix"][r, :8], np.tile(own, (8, 1)))
+    # without it the exemplar is always another performance (see the onset test above)
+    other = EpisodeSampler(clips, window=24, max_exemplar=8)
+    b = other.sample(rng, 2, exemplar_fraction=1.0)
+    assert all(b["prefix"][r, 0, 0] != b["motion"][r, 0, 0, 0] for r in range(2))
+
+
 def test_seed_exemplar_embeddings_adds_first_layer_motion_rows() -> None:
     from echoagent.generator.lm import MotionLM, preset
     from echoagent.generator.patterns import CodeLayout
