@@ -145,7 +145,7 @@ def config_from_json(data: Any) -> GeneratorConfig:
         raise RemoteProtocolError(f"unknown config fields: {', '.join(sorted(unknown))}")
     try:
         return GeneratorConfig(**data)
-    except TypeError as err:
+    except (TypeError, ValueError) as err:
         raise RemoteProtocolError(f"bad config: {err}") from err
 
 

@@ -134,6 +134,11 @@ async def test_bad_messages_get_error_frames_and_the_session_lives() -> None:
             assert (await ask(step))["code"] == p.NOT_OPEN
             assert (await ask('{"type":"open","version":99}'))["code"] == p.UNSUPPORTED_VERSION
             assert (await ask('{"type":"open","config":{"bogus":1}}'))["code"] == p.BAD_MESSAGE
+            for bad in ('{"temperature": null}', '{"exemplar_guidance": -1}', '{"seed": 1.5}',
+                        '{"ik": "yes"}', '{"context_seconds": 0}'):
+                err = await ask(json.dumps({"type": "open", "config": json.loads(bad)}))
+                assert err["code"] == p.BAD_MESSAGE
+                assert json.loads(bad).popitem()[0] in err["message"]  # names the field
             assert (await ask('{"type":"open","version":1}'))["type"] == "opened"
             short = p.encode_step(0, np.zeros(100, np.float32), None)
             assert (await ask(short))["code"] == p.BAD_MESSAGE

@@ -17,7 +17,9 @@ model runs its compute in a worker thread.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+import math
+import numbers
+from dataclasses import dataclass, field, fields
 from typing import Protocol, runtime_checkable
 
 import numpy as np
@@ -45,6 +47,29 @@ class GeneratorConfig:
     max_rollback_steps: int = 8  # how many recent steps `rollback` can undo
     ik: bool = True  # run the hand/torso penetration fix
     face: bool = True  # run the face animator
+
+    def __post_init__(self) -> None:
+        # Configs arrive over the wire too: a wrong type or range is refused here, with
+        # the field's name, instead of failing somewhere inside the generator.
+        for f in fields(self):
+            value, default = getattr(self, f.name), f.default
+            if isinstance(default, bool):
+                ok, what = isinstance(value, bool), "true or false"
+            elif isinstance(value, bool):  # a bool is an int to Python, not to us
+                ok, what = False, "a number"
+            elif isinstance(default, int):
+                ok, what = isinstance(value, numbers.Integral), "an integer"
+            else:
+                ok = isinstance(value, numbers.Real) and math.isfinite(value)
+                what = "a finite number"
+            if not ok:
+                raise TypeError(f"GeneratorConfig.{f.name} must be {what}, got {value!r}")
+        for name in ("temperature", "top_k", "exemplar_strength", "exemplar_guidance",
+                     "max_rollback_steps"):
+            if getattr(self, name) < 0:
+                raise ValueError(f"GeneratorConfig.{name} must be >= 0, got {getattr(self, name)!r}")
+        if self.context_seconds <= 0:
+            raise ValueError(f"GeneratorConfig.context_seconds must be positive, got {self.context_seconds!r}")
 
 
 @dataclass(frozen=True, eq=False)

@@ -141,13 +141,7 @@ class StreamingEngine:
         from echoagent.motion.face import FaceAnimator
         from echoagent.motion.features import FeatureIntegrator
 
-        cfg = config or GeneratorConfig()
-        if cfg.context_seconds <= 0:
-            raise ValueError(f"context_seconds must be positive, got {cfg.context_seconds}")
-        if not cfg.exemplar_strength >= 0:
-            raise ValueError(f"exemplar_strength must be >= 0, got {cfg.exemplar_strength}")
-        if not cfg.exemplar_guidance >= 0:
-            raise ValueError(f"exemplar_guidance must be >= 0, got {cfg.exemplar_guidance}")
+        cfg = config or GeneratorConfig()  # GeneratorConfig validates its own fields
         # The trained window is the most a session can use; a shorter one is allowed.
         latents = min(self.lm.cfg.context_latents, max(1, round(cfg.context_seconds * 7.5)))
         gen = torch.Generator(device="cpu").manual_seed(int(cfg.seed))

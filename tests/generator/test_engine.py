@@ -183,6 +183,18 @@ def test_exemplar_guidance(engine) -> None:
         engine.new_session(GeneratorConfig(exemplar_guidance=-1.0))
 
 
+def test_generator_config_refuses_wrong_types_and_ranges() -> None:
+    assert GeneratorConfig(seed=np.int64(3), temperature=0).seed == 3  # numbers of any kind
+    for bad in (dict(temperature=None), dict(temperature=float("nan")), dict(seed=1.5),
+                dict(seed=True), dict(face="no"), dict(top_k=2.0)):
+        with pytest.raises(TypeError, match=next(iter(bad))):
+            GeneratorConfig(**bad)  # type: ignore[arg-type]
+    for bad in (dict(temperature=-0.1), dict(top_k=-1), dict(max_rollback_steps=-1),
+                dict(exemplar_guidance=-1.0), dict(context_seconds=0.0)):
+        with pytest.raises(ValueError, match=next(iter(bad))):
+            GeneratorConfig(**bad)  # type: ignore[arg-type]
+
+
 def test_reset_clears_context(par_engine) -> None:
     cfg = GeneratorConfig(seed=0, temperature=0.0, ik=False, face=False)
     audio = speechy(3, seed=6)
