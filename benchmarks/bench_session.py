@@ -82,6 +82,11 @@ def frame_speeds(packet: Any) -> np.ndarray:
     return np.asarray(np.mean(2.0 * np.arccos(dots), axis=-1))
 
 
+def rounded(values: list[float]) -> list[int | None]:
+    """Whole milliseconds for the JSON report (None: never reached)."""
+    return [round(x) if math.isfinite(x) else None for x in values]
+
+
 def pct(values: list[float], q: float) -> float:
     return float(np.percentile(values, q)) if values else math.nan
 
@@ -193,10 +198,9 @@ async def bench_session(gen: MotionGenerator, trials: int) -> dict[str, Any]:
         "interruption_to_flush_ms_max": max(flush_ms),
         "interruption_to_idle_ms_p50": statistics.median(idle_ms),
         "interruption_to_idle_ms_p90": pct(idle_ms, 90),
-        "interruption_to_idle_ms_all": [round(x) if math.isfinite(x) else None for x in idle_ms],
+        "interruption_to_idle_ms_all": rounded(idle_ms),
         "interruption_during_gesture_to_idle_ms_p50": statistics.median(gesture_idle_ms),
-        "interruption_during_gesture_to_idle_ms_all": [
-            round(x) if math.isfinite(x) else None for x in gesture_idle_ms],
+        "interruption_during_gesture_to_idle_ms_all": rounded(gesture_idle_ms),
         "interruption_to_silent_packet_ms_p50": statistics.median(silent_ms),
         "added_latency_ms_p50": pct(lat, 50),
         "added_latency_ms_p95": pct(lat, 95),

@@ -160,6 +160,13 @@ class _RunningAction:
     end_seq: int | None = None  # gestures: first seq after it; postures: None
 
 
+def _gesture_ended(gesture: _RunningAction, posture: _RunningAction | None,
+                   **extra: Any) -> PacketEvent:
+    """``action_ended`` of a gesture that stops: the posture it falls back to, and why."""
+    return PacketEvent("action_ended", {"action": gesture.name,
+                                        "fallback": posture.name if posture else None, **extra})
+
+
 @dataclass(frozen=True, eq=False)
 class _Request:
     """A request applied at the start of the next step."""
@@ -686,16 +693,13 @@ class MotionClient:
                 music = self._player.start(music, req.track, req.audio)
                 events.append(PacketEvent("music_started", {"title": req.track.title, "seq": seq}))
             elif req.kind == "end_gesture" and gesture is not None:
-                fallback = posture.name if posture else None
-                events.append(PacketEvent("action_ended", {"action": gesture.name, "fallback": fallback,
-                                                           "reason": "interrupted"}))
+                events.append(_gesture_ended(gesture, posture, reason="interrupted"))
                 gesture = None
             elif req.kind == "music_stop" and music.playing:
                 events.append(PacketEvent("music_stopped", {"title": music.title, "seq": seq}))
                 music = self._player.stop(music)
         if gesture is not None and gesture.end_seq is not None and seq >= gesture.end_seq:
-            fallback = posture.name if posture else None
-            events.append(PacketEvent("action_ended", {"action": gesture.name, "fallback": fallback}))
+            events.append(_gesture_ended(gesture, posture))
             gesture = None
         return _InputState(music, gesture, posture)
 

@@ -215,21 +215,13 @@ class StreamingEngine:
         s.exemplar = None
         s.shadow = None
 
-    def _fork_shadow(self, c: KVCache) -> KVCache:
-        """A copy of the context as it is now, without any exemplar: the guidance's
-        unconditioned branch. The ring is copied; the empty prefix is never read."""
-        return KVCache(k=c.k.clone(), v=c.v.clone(), kpos=c.kpos.clone(),
-                       length=c.length.clone(), pk=c.pk[:, :, :0], pv=c.pv[:, :, :0],
-                       pmask=torch.zeros_like(c.pmask[:, :0]),
-                       pcond=torch.zeros_like(c.pcond), window=c.window)
-
     def _set_exemplar(self, s: SessionState, ex: Exemplar | None,
                       fork_shadow: bool = True) -> None:
         if ex is None:
             s.shadow = None
         elif fork_shadow and s.shadow is None and s.config.exemplar_guidance != 1.0:
             # fork before this step's prefill: both branches then see the same new ids
-            s.shadow = self._fork_shadow(s.cache)
+            s.shadow = s.cache.unconditioned_copy()
         if ex is s.exemplar and (ex is not None or not bool(s.cache.pmask.any())):
             return
         if ex is None:

@@ -292,6 +292,14 @@ class KVCache:
     def ring(self) -> int:
         return int(self.k.shape[2])
 
+    def unconditioned_copy(self) -> KVCache:
+        """The context as it is now, without any exemplar (classifier-free guidance's
+        other branch): the ring is copied, the prefix left empty (never read)."""
+        return KVCache(k=self.k.clone(), v=self.v.clone(), kpos=self.kpos.clone(),
+                       length=self.length.clone(), pk=self.pk[:, :, :0], pv=self.pv[:, :, :0],
+                       pmask=torch.zeros_like(self.pmask[:, :0]),
+                       pcond=torch.zeros_like(self.pcond), window=self.window)
+
     def reset_rows(self, rows: torch.Tensor | slice) -> None:
         self.kpos[rows] = -1
         self.length[rows] = 0

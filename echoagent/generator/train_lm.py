@@ -263,11 +263,11 @@ class EpisodeSampler:
                  exemplars: dict[str, list[np.ndarray]] | None = None,
                  plain_exclude: tuple[str, ...] = (), self_exemplar: float = 0.0) -> None:
         self.clips = [c for c in clips if len(c.motion) >= 4]
-        self.self_exemplar = self_exemplar
         if not self.clips:
             raise ConfigurationError("no tokenized clip is long enough to train on")
         self.window = window
         self.max_exemplar = max_exemplar
+        self.self_exemplar = self_exemplar
         lengths = np.array([0 if c.kind in plain_exclude else len(c.motion)
                             for c in self.clips], dtype=np.float64)
         if lengths.sum() == 0:
