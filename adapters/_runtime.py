@@ -1,11 +1,12 @@
 """The part of an adapter that joins a sans-I/O translator to the websocket transport.
 
-An adapter object is pulled, not pushed: ``async for event in adapter`` reads a frame,
-lets the translator turn it into events, sends the translator's automatic replies (an
-ElevenLabs ``pong``, a deferred OpenAI ``response.create``) and yields the events. No
-background task is needed, so there is nothing to leak; websocket keepalive pings run
-inside the websockets library. Commands (`send_tool_result`, ...) may be called from any
-task while another task iterates.
+An adapter object is pulled, not pushed: ``async for event in adapter`` takes a frame,
+lets the translator turn it into events, sends the translator's automatic replies (a
+deferred OpenAI ``response.create``, held ElevenLabs mic audio) and yields the events.
+Keepalives never wait for the application: the transport's reader task answers them
+through the translator's ``keepalive_reply`` and buffers everything else (bounded) until
+the application pulls it; websocket-level pings run inside the websockets library.
+Commands (`send_tool_result`, ...) may be called from any task while another iterates.
 """
 
 from __future__ import annotations
@@ -61,6 +62,8 @@ class Translator(Protocol):
 
     def played(self, item_id: str | None, audio_end_ms: int) -> list[str]: ...
 
+    def keepalive_reply(self, frame: str | bytes) -> str | None: ...
+
 
 class AgentRuntime:
     """Translator + transport; implements `echoagent.agent.VoiceAgent`."""
@@ -68,6 +71,8 @@ class AgentRuntime:
     def __init__(self, translator: Translator, transport: WebSocketTransport) -> None:
         self._translator = translator
         self.transport = transport
+        if transport.keepalive is None:
+            transport.keepalive = translator.keepalive_reply
         self._pending: deque[Event] = deque()
         self._started = False
         self._finished = False

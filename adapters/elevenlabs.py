@@ -63,6 +63,7 @@ from echoagent.errors import (
     RemoteProtocolError,
 )
 from echoagent.events import (
+    AgentAlignment,
     AgentAudio,
     AgentError,
     AgentTranscript,
@@ -82,8 +83,7 @@ DEFAULT_BASE_URL = "https://api.elevenlabs.io"
 WS_PATH = "/v1/convai/conversation"
 SIGNED_URL_PATH = "/v1/convai/conversation/get-signed-url"
 DEFAULT_FORMAT = "pcm_16000"  # what JS assumes when the metadata omits a format
-SDK_SOURCE = "echoagent"
-SDK_VERSION = "0.1.0"
+MAX_HELD_AUDIO_S = 5.0  # mic audio kept while the input format is not known yet
 
 # Sent by the server, no typed equivalent, never acted upon (tool notifications included:
 # executing on agent_tool_request runs the tool twice, Android SDK #76).
@@ -114,8 +114,25 @@ _QUIET = frozenset(
         "agent_reasoning_response_part",
     }
 )
-# Close codes after which ElevenLabs will refuse again (contract/input errors).
-FATAL_CLOSE_CODES = frozenset({1002, 1008})
+# Close codes after which ElevenLabs will refuse again (contract/input errors). 1002 is
+# not among them: it mostly carries transient failures (timeouts, LLM/TTS/ASR errors), so
+# the type of the ``error`` event before it decides (`GIVE_UP_ERROR_TYPES`).
+FATAL_CLOSE_CODES = frozenset({1008})
+# Error types (``ConversationErrorType`` of the ElevenLabs API) that a new conversation
+# with the same settings would meet again: policy, configuration, quota, bad requests.
+GIVE_UP_ERROR_TYPES = frozenset(
+    {
+        "safety_violation",
+        "guardrail_triggered",
+        "invalid_client_request",
+        "agent_configuration_error",
+        "permission_error",
+        "entitlement_exceeded",
+        "max_duration_exceeded",
+        "blocked_by_user",
+        "call_rejected",
+    }
+)
 
 
 @dataclass(slots=True)
@@ -131,7 +148,10 @@ class ElevenLabsConfig:
     api_key: str | None = None
     base_url: str | None = None
     requires_auth: bool = False  # private agent: fetch a signed URL with the API key first
-    signed_url: str | None = None  # a signed URL your backend already fetched (single use)
+    # A signed URL your backend already fetched. It is reused on a reconnect unless it
+    # was requested with include_conversation_id (then it is single-use and a reconnect
+    # needs api_key to fetch a new one).
+    signed_url: str | None = None
     conversation_config_override: dict[str, Any] | None = None
     dynamic_variables: dict[str, str | int | float | bool] | None = None
     custom_llm_extra_body: dict[str, Any] | None = None
@@ -139,6 +159,7 @@ class ElevenLabsConfig:
     text_only: bool = False
     environment: str | None = None
     extra_initiation: dict[str, Any] = field(default_factory=dict)
+    max_held_audio_s: float = MAX_HELD_AUDIO_S  # mic audio held until the input format is known
     reconnect: ReconnectPolicy | None = None
     transport: TransportOptions | None = None
     http_timeout: float = 10.0
@@ -175,19 +196,18 @@ def resolve_config(config: ElevenLabsConfig) -> ResolvedElevenLabs:
 
 
 def public_agent_url(base_url: str, agent_id: str, environment: str | None = None) -> str:
-    query: dict[str, str] = {"agent_id": agent_id, "source": SDK_SOURCE, "version": SDK_VERSION}
+    """The websocket URL of a public agent: ``agent_id`` (and ``environment``) only; the
+    ``source`` / ``version`` the official SDKs add name their own SDK, not us."""
+    query: dict[str, str] = {"agent_id": agent_id}
     if environment:
         query["environment"] = environment
     return http_to_ws(base_url.rstrip("/")) + WS_PATH + "?" + urlencode(query)
 
 
-def _add_source(url: str, environment: str | None) -> str:
-    """Signed URLs are opaque; append the informational params the SDKs add."""
-    extra: dict[str, str] = {"source": SDK_SOURCE, "version": SDK_VERSION}
-    if environment and "environment=" not in url:
-        extra["environment"] = environment
-    sep = "&" if urlsplit(url).query else "?"
-    return url + sep + urlencode(extra)
+def signed_url_is_single_use(url: str) -> bool:
+    """A signed URL fetched with ``include_conversation_id`` carries a conversation id and
+    its signature cannot be used again; without it the URL may be reused until it expires."""
+    return "conversation_id" in parse_qs(urlsplit(url).query)
 
 
 async def get_signed_url(
@@ -198,6 +218,7 @@ async def get_signed_url(
     client: httpx.AsyncClient | None = None,
     timeout: float = 10.0,
     include_conversation_id: bool | None = None,
+    environment: str | None = None,
 ) -> str:
     """``GET /v1/convai/conversation/get-signed-url`` with ``xi-api-key``: a one-use
     ``wss://`` URL for a private agent. Raises AuthenticationError, ConnectionError_ or
@@ -211,6 +232,8 @@ async def get_signed_url(
     params: dict[str, str] = {"agent_id": agent_id}
     if include_conversation_id is not None:
         params["include_conversation_id"] = "true" if include_conversation_id else "false"
+    if environment:
+        params["environment"] = environment
     url = base + SIGNED_URL_PATH
     own = client is None
     http = client or httpx.AsyncClient(timeout=timeout)
@@ -255,7 +278,8 @@ def build_initiation(config: ElevenLabsConfig) -> dict[str, Any]:
         msg["user_id"] = config.user_id
     if config.environment:
         msg["environment"] = config.environment
-    msg["source_info"] = {"source": SDK_SOURCE, "version": SDK_VERSION}
+    # No source_info: its ``source`` is a closed enum of ElevenLabs' own integrations
+    # (ConversationInitiationSource) and the field is optional.
     msg.update(config.extra_initiation)
     return msg
 
@@ -307,10 +331,13 @@ class ElevenLabsTranslator:
         self.last_audio_event_id: int | None = None
         self.pending_calls: dict[str, ToolCall] = {}
         self.dropped_audio_events = 0
+        self.held_audio_dropped_s = 0.0  # mic audio lost because the hold was full
         self._decoder: PcmStreamDecoder | None = None
         self._decoder_event: int | None = None
         self._input_resampler: StreamingResampler | None = None
         self._input_key: tuple[int, int] | None = None
+        self._held_audio: list[tuple[npt.NDArray[np.float32], int]] = []
+        self.last_error_type: str | None = None  # of the latest ``error`` event
 
     def start(self) -> list[str]:
         """Frames to send right after the socket opens (also after a reconnect, which is
@@ -419,6 +446,7 @@ class ElevenLabsTranslator:
                 )
         self.metadata_received = True
         self._decoder = None
+        self._release_held_audio()
         events.insert(
             0,
             SessionStarted(
@@ -443,14 +471,16 @@ class ElevenLabsTranslator:
             self._decoder_event = event_id
         if event_id is not None:
             self.last_audio_event_id = event_id
+        alignment = ev.get("alignment")
+        timing = [_alignment(alignment, event_id)] if isinstance(alignment, dict) else []
         if not data:
-            return events  # WebRTC-style alignment-only message
+            return events + timing  # WebRTC-style alignment-only message
         if self._decoder is None:
             self._decoder = PcmStreamDecoder(self.agent_output_format)
         pcm = self._decoder.push(data)
         if pcm.size:
             events.append(AgentAudio(pcm, event_id=event_id))
-        return events
+        return events + timing
 
     def _flush_decoder(self) -> list[Event]:
         dec, self._decoder = self._decoder, None
@@ -468,6 +498,23 @@ class ElevenLabsTranslator:
         self._decoder_event = None
         reason = opt_str(ev, "reason") or "user_speech"
         return [Interruption(reason=reason, last_event_id=cut)]
+
+    def keepalive_reply(self, frame: str | bytes) -> str | None:
+        """The ``pong`` for a ``ping`` frame, else None (the transport's reader task
+        calls this for every frame, so a busy application never delays a pong)."""
+        if not isinstance(frame, str) or '"ping"' not in frame:
+            return None
+        msg = loads_object(frame)
+        if isinstance(msg, AgentError) or msg.get("type") != "ping":
+            return None
+        ev = msg.get("ping_event")
+        try:
+            event_id = _event_id(ev.get("event_id")) if isinstance(ev, dict) else None
+        except Malformed:
+            return None  # receive() reports it
+        if event_id is None:
+            return None
+        return dumps({"type": "pong", "event_id": event_id})
 
     def _on_ping(self, ev: dict[str, Any]) -> list[Event]:
         raw_id = ev.get("event_id")
@@ -504,7 +551,10 @@ class ElevenLabsTranslator:
         code = ev.get("code")
         etype = ev.get("error_type")
         message = ev.get("message") or ev.get("reason") or "ElevenLabs reported an error"
-        fatal = isinstance(code, int) and code in (1002, 1008, 1011)
+        self.last_error_type = str(etype) if etype else None
+        fatal = isinstance(code, int) and (
+            code == 1008 or (code == 1002 and self.last_error_type in GIVE_UP_ERROR_TYPES)
+        )
         return AgentError(
             str(message),
             code=str(etype) if etype else (str(code) if code is not None else None),
@@ -536,8 +586,37 @@ class ElevenLabsTranslator:
         return [dumps(msg)]
 
     def user_audio(self, pcm: npt.NDArray[np.float32], sample_rate: int = 24_000) -> list[str]:
-        """``{"user_audio_chunk": b64}`` in the negotiated input format (no ``type``)."""
+        """``{"user_audio_chunk": b64}`` in the negotiated input format (no ``type``).
+        Until ``conversation_initiation_metadata`` names that format the audio is held
+        (at most ``max_held_audio_s``; older audio beyond that is dropped and counted in
+        ``held_audio_dropped_s``) and sent right after the metadata."""
         x = np.asarray(pcm, dtype=np.float32).reshape(-1)
+        if not self.metadata_received:
+            self._hold_audio(x, sample_rate)
+            return []
+        return self._encode_audio(x, sample_rate)
+
+    def _hold_audio(self, x: npt.NDArray[np.float32], sample_rate: int) -> None:
+        self._held_audio.append((x.copy(), sample_rate))
+        budget = self.config.max_held_audio_s
+        held = sum(a.size / r for a, r in self._held_audio)
+        while held > budget and self._held_audio:
+            oldest, rate = self._held_audio[0]
+            excess = held - budget
+            cut = min(oldest.size, max(1, int(np.ceil(excess * rate))))
+            self.held_audio_dropped_s += cut / rate
+            held -= cut / rate
+            if cut >= oldest.size:
+                self._held_audio.pop(0)
+            else:
+                self._held_audio[0] = (oldest[cut:], rate)
+
+    def _release_held_audio(self) -> None:
+        held, self._held_audio = self._held_audio, []
+        for x, rate in held:
+            self._outbox.extend(self._encode_audio(x, rate))
+
+    def _encode_audio(self, x: npt.NDArray[np.float32], sample_rate: int) -> list[str]:
         fmt = self.user_input_format
         key = (sample_rate, fmt.sample_rate)
         if sample_rate != fmt.sample_rate:
@@ -574,6 +653,23 @@ class ElevenLabsTranslator:
         (maintainer advice on packages PR #18). The server keeps generating."""
         cut = self.last_audio_event_id or 0
         return self._on_interruption({"event_id": cut, "reason": "client"})
+
+
+def _alignment(raw: dict[str, Any], event_id: int | None) -> AgentAlignment:
+    chars = raw.get("chars", [])
+    starts = raw.get("char_start_times_ms", [])
+    durations = raw.get("char_durations_ms", [])
+    if not (isinstance(chars, list) and isinstance(starts, list) and isinstance(durations, list)):
+        raise Malformed("alignment fields must be arrays")
+    if not len(chars) == len(starts) == len(durations):
+        raise Malformed("alignment arrays differ in length")
+    if not all(isinstance(c, str) for c in chars) or not all(
+        isinstance(v, int | float) and not isinstance(v, bool) for v in (*starts, *durations)
+    ):
+        raise Malformed("alignment has a non-string char or a non-numeric time")
+    return AgentAlignment(
+        tuple(chars), tuple(float(v) for v in starts), tuple(float(v) for v in durations), event_id
+    )
 
 
 def _dumps_keep_null(obj: dict[str, Any]) -> str:
@@ -613,22 +709,36 @@ class ElevenLabsAgent(AgentRuntime):
         super().__init__(self.translator, WebSocketTransport(self._target, options))
 
     def _retry_close_code(self, code: int | None) -> bool:
+        if code == 1002:  # mostly transient; the preceding error event says which
+            return self.translator.last_error_type not in GIVE_UP_ERROR_TYPES
         return code not in FATAL_CLOSE_CODES and super()._retry_close_code(code)
 
     async def _target(self) -> ConnectTarget:
+        """The URL for this attempt. A private agent never falls back to the public URL:
+        it reuses a reusable signed URL, or fetches a new one with the API key."""
         cfg, res = self.config, self.resolved
-        if cfg.signed_url and not self._signed_url_used:
-            self._signed_url_used = True  # one use; a reconnect must fetch a new one
-            return ConnectTarget(_add_source(cfg.signed_url, cfg.environment))
-        if cfg.requires_auth or (cfg.signed_url and res.api_key):
+        given = cfg.signed_url
+        if given and not (self._signed_url_used and signed_url_is_single_use(given)):
+            self._signed_url_used = True
+            return ConnectTarget(given)
+        if cfg.requires_auth or given:
+            if res.api_key is None:
+                raise AuthenticationError(
+                    "the signed URL was single-use (include_conversation_id) and there is no "
+                    "API key to fetch a new one: pass api_key or set ELEVENLABS_API_KEY"
+                )
             if res.agent_id is None:
                 raise LocalProtocolError("reconnecting a signed-URL session needs agent_id")
             url = await get_signed_url(
-                res.agent_id, api_key=res.api_key, base_url=res.base_url, timeout=cfg.http_timeout
+                res.agent_id,
+                api_key=res.api_key,
+                base_url=res.base_url,
+                timeout=cfg.http_timeout,
+                environment=cfg.environment,
             )
-            return ConnectTarget(_add_source(url, cfg.environment))
+            return ConnectTarget(url)
         if res.agent_id is None:
-            raise LocalProtocolError("the signed URL was already used and there is no agent_id")
+            raise LocalProtocolError("there is no agent_id to connect to")
         return ConnectTarget(public_agent_url(res.base_url, res.agent_id, cfg.environment))
 
     @property
@@ -653,4 +763,5 @@ __all__ = [
     "get_signed_url",
     "public_agent_url",
     "resolve_config",
+    "signed_url_is_single_use",
 ]

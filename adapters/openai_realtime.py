@@ -365,6 +365,10 @@ class OpenAIRealtimeTranslator:
         out, self._outbox = self._outbox, []
         return out
 
+    def keepalive_reply(self, frame: str | bytes) -> str | None:
+        """Realtime has no application-level keepalive (websocket pings only)."""
+        return None
+
     # --- incoming ---------------------------------------------------------------------
 
     def receive(self, frame: str | bytes) -> list[Event]:

@@ -7,23 +7,32 @@ reconnects with exponential backoff and jitter when told to, and closes cleanly.
 websockets / OS exception is turned into an ``echoagent.errors`` exception at this
 boundary, with the original kept as ``__cause__``.
 
+Each socket has its own reader task. It drains the socket into a bounded buffer that
+`recv` takes from, and answers application-level keepalives (an ElevenLabs ``ping``)
+itself through the ``keepalive`` hook, so a slow consumer or a tool handler that runs for
+seconds never leaves a ping unanswered. When the buffer is full the reader waits (the
+socket's own flow control then applies); nothing is dropped.
+
 websockets' asyncio implementation runs fine under anyio's asyncio backend, which is what
 echoagent uses; the trio backend is not supported by this transport.
 """
 
 from __future__ import annotations
 
+import asyncio
+import contextlib
+import inspect
 import logging
 import random
 from collections.abc import Awaitable, Callable, Iterator, Mapping
 from dataclasses import dataclass, field
-from typing import Literal
+from typing import Any, Literal
 
 import anyio
 import websockets
 from websockets.asyncio.client import ClientConnection
+from websockets.asyncio.client import connect as ws_connect
 from websockets.exceptions import (
-    ConcurrencyError,
     ConnectionClosed,
     ConnectionClosedOK,
     InvalidHandshake,
@@ -43,6 +52,14 @@ log = logging.getLogger(__name__)
 
 MAX_MESSAGE_BYTES = 16 * 1024 * 1024
 """Both official SDKs raise websockets' 1 MiB default to 16 MiB (ElevenLabs PR #482)."""
+
+# ``proxy=`` exists from websockets 15 on; older releases hand unknown keywords to
+# ``loop.create_connection`` and fail with a TypeError, and never read proxy variables.
+SUPPORTS_PROXY = "proxy" in inspect.signature(ws_connect).parameters
+
+KeepaliveHook = Callable[[str | bytes], str | None]
+"""A frame in; the reply to send at once if it is an application keepalive, else None.
+A frame the hook answers is not passed on to `recv`."""
 
 
 @dataclass(frozen=True, slots=True)
@@ -92,7 +109,9 @@ class TransportOptions:
     max_size: int = MAX_MESSAGE_BYTES
     reconnect: ReconnectPolicy | None = None
     # None ignores HTTP(S)_PROXY variables; True honours them; a string names a proxy.
+    # Anything but None needs websockets >= 15.
     proxy: str | Literal[True] | None = None
+    receive_buffer: int = 4096  # frames held while the application is busy
 
 
 TargetFactory = Callable[[], Awaitable[ConnectTarget]]
@@ -101,12 +120,24 @@ TargetFactory = Callable[[], Awaitable[ConnectTarget]]
 class WebSocketTransport:
     """One logical connection to a voice agent, possibly over several sockets."""
 
-    def __init__(self, target: TargetFactory, options: TransportOptions | None = None) -> None:
+    def __init__(
+        self,
+        target: TargetFactory,
+        options: TransportOptions | None = None,
+        *,
+        keepalive: KeepaliveHook | None = None,
+    ) -> None:
         self._target = target
         self.options = options or TransportOptions()
+        self.keepalive = keepalive
         self._ws: ClientConnection | None = None
+        self._inbox: asyncio.Queue[str | bytes | Closed] | None = None
+        self._reader: asyncio.Task[None] | None = None
+        self._receiving = False
         self._closing = False
         self.connects = 0  # successful socket opens, for observability/tests
+        self.keepalives_answered = 0
+        self.buffer_high_water = 0  # most frames ever waiting for `recv`
 
     @property
     def connected(self) -> bool:
@@ -123,9 +154,16 @@ class WebSocketTransport:
             raise LocalProtocolError("transport is closed")
         target = await self._target()
         opts = self.options
+        extra: dict[str, Any] = {}
+        if SUPPORTS_PROXY:
+            extra["proxy"] = opts.proxy  # None must be explicit: websockets 15 defaults to True
+        elif opts.proxy is not None:
+            raise ConfigurationError(
+                f"TransportOptions.proxy needs websockets >= 15 (installed: {websockets.__version__})"
+            )
         try:
             with anyio.fail_after(opts.open_timeout + 1.0):
-                ws = await websockets.connect(
+                ws = await ws_connect(
                     target.url,
                     additional_headers=dict(target.headers),
                     compression=None,  # base64 PCM does not compress; SDKs turn it off too
@@ -134,8 +172,8 @@ class WebSocketTransport:
                     ping_interval=opts.ping_interval,
                     ping_timeout=opts.ping_timeout,
                     close_timeout=opts.close_timeout,
-                    proxy=opts.proxy,
                     user_agent_header="echoagent",
+                    **extra,
                 )
         except InvalidStatus as exc:
             status = exc.response.status_code
@@ -155,8 +193,40 @@ class WebSocketTransport:
         except (OSError, TimeoutError) as exc:
             raise ConnectionError_(f"could not connect to {_redact(target.url)}: {exc}") from exc
         self._ws = ws
+        inbox: asyncio.Queue[str | bytes | Closed] = asyncio.Queue(max(1, opts.receive_buffer))
+        self._inbox = inbox
+        self._reader = asyncio.create_task(self._read(ws, inbox), name="echoagent-ws-reader")
         self.connects += 1
         log.debug("connected to %s", _redact(target.url))
+
+    async def _read(self, ws: ClientConnection, inbox: asyncio.Queue[str | bytes | Closed]) -> None:
+        """The socket's reader task: frames into ``inbox``, keepalives answered here, and
+        a final `Closed` once the socket has ended."""
+        closed: Closed
+        try:
+            while True:
+                frame = await ws.recv()
+                reply = self.keepalive(frame) if self.keepalive is not None else None
+                if reply is None:
+                    await inbox.put(frame)
+                    self.buffer_high_water = max(self.buffer_high_water, inbox.qsize())
+                    continue
+                try:
+                    await ws.send(reply)
+                    self.keepalives_answered += 1
+                except ConnectionClosed:
+                    pass  # the next recv reports the close
+        except ConnectionClosed as exc:
+            rcvd = exc.rcvd
+            code = rcvd.code if rcvd is not None else None
+            reason = rcvd.reason if rcvd is not None else "connection lost without a close frame"
+            clean = isinstance(exc, ConnectionClosedOK) or self._closing
+            closed = Closed(code, reason, clean=clean, by_us=self._closing)
+        except (OSError, WebSocketException) as exc:
+            closed = Closed(None, f"receive failed: {exc}", clean=False, by_us=self._closing)
+        if self._ws is ws:
+            self._ws = None
+        await inbox.put(closed)
 
     async def reconnect(self) -> int:
         """Try to open a new socket following the reconnect policy. Returns the attempt
@@ -197,35 +267,31 @@ class WebSocketTransport:
 
     async def recv(self) -> str | bytes | Closed:
         """The next frame, or `Closed` once the socket has ended (never raises for a drop)."""
-        ws = self._ws
-        if ws is None:
+        inbox = self._inbox
+        if inbox is None:
             return Closed(None, "not connected", clean=self._closing, by_us=self._closing)
+        if self._receiving:
+            raise LocalProtocolError("two tasks are reading the same adapter; iterate it from one")
+        self._receiving = True
         try:
-            return await ws.recv()
-        except ConcurrencyError as exc:
-            raise LocalProtocolError("two tasks are reading the same adapter; iterate it from one") from exc
-        except ConnectionClosed as exc:
-            rcvd = exc.rcvd
-            code = rcvd.code if rcvd is not None else None
-            reason = rcvd.reason if rcvd is not None else "connection lost without a close frame"
-            clean = isinstance(exc, ConnectionClosedOK) or self._closing
-            self._ws = None
-            return Closed(code, reason, clean=clean, by_us=self._closing)
-        except (OSError, WebSocketException) as exc:
-            self._ws = None
-            return Closed(None, f"receive failed: {exc}", clean=False, by_us=self._closing)
+            item = await inbox.get()
+        finally:
+            self._receiving = False
+        if isinstance(item, Closed) and self._inbox is inbox:
+            self._inbox = None
+        return item
 
     async def close(self, code: int = 1000, reason: str = "") -> None:
         """Close with a close frame and wait for the peer (bounded by close_timeout)."""
         self._closing = True
         ws, self._ws = self._ws, None
-        if ws is None:
-            return
-        try:
-            with anyio.move_on_after(self.options.close_timeout + 1.0):
-                await ws.close(code, reason)
-        except (OSError, WebSocketException) as exc:  # closing a dead socket is not an error
-            log.debug("close failed: %s", exc)
+        if ws is not None:
+            try:
+                with anyio.move_on_after(self.options.close_timeout + 1.0):
+                    await ws.close(code, reason)
+            except (OSError, WebSocketException) as exc:  # closing a dead socket is not an error
+                log.debug("close failed: %s", exc)
+        await self._stop_reader()
 
     async def _drop_socket(self) -> None:
         ws, self._ws = self._ws, None
@@ -235,6 +301,23 @@ class WebSocketTransport:
                     await ws.close()
             except (OSError, WebSocketException):
                 pass
+        await self._stop_reader()
+        self._inbox = None
+
+    async def _stop_reader(self) -> None:
+        """Let the reader put its `Closed`, or cancel it when nobody drains the buffer."""
+        task, self._reader = self._reader, None
+        if task is None:
+            return
+        with anyio.move_on_after(1.0):
+            await asyncio.shield(task)
+        if not task.done():
+            task.cancel()
+            with contextlib.suppress(asyncio.CancelledError):
+                await task
+        inbox = self._inbox
+        if inbox is not None and not inbox.full() and task.cancelled():
+            inbox.put_nowait(Closed(None, "closed", clean=True, by_us=True))
 
 
 def _redact(url: str) -> str:
@@ -255,8 +338,10 @@ def http_to_ws(base_url: str) -> str:
 
 __all__ = [
     "MAX_MESSAGE_BYTES",
+    "SUPPORTS_PROXY",
     "Closed",
     "ConnectTarget",
+    "KeepaliveHook",
     "ReconnectPolicy",
     "TargetFactory",
     "TransportOptions",

@@ -54,6 +54,19 @@ class AgentAudio:
 
 
 @dataclass(frozen=True, slots=True)
+class AgentAlignment:
+    """Character timings of an agent audio chunk (ElevenLabs ``audio_event.alignment``):
+    ``chars[i]`` starts ``start_ms[i]`` ms into that chunk and lasts ``duration_ms[i]``.
+    Useful for visemes. ``event_id`` is the audio chunk's."""
+
+    chars: tuple[str, ...]
+    start_ms: tuple[float, ...]
+    duration_ms: tuple[float, ...]
+    event_id: int | str | None = None
+    type: Literal["agent_alignment"] = "agent_alignment"
+
+
+@dataclass(frozen=True, slots=True)
 class ToolCall:
     """The agent's LLM wants a tool run. ``arguments`` is the parsed JSON object, or the
     raw string when the provider sent something that is not a JSON object (dispatch then
@@ -146,6 +159,7 @@ class RawEvent:
 Event = (
     SessionStarted
     | AgentAudio
+    | AgentAlignment
     | ToolCall
     | Interruption
     | AgentTranscript
@@ -158,6 +172,7 @@ Event = (
 )
 
 __all__ = [
+    "AgentAlignment",
     "AgentAudio",
     "AgentError",
     "AgentTranscript",

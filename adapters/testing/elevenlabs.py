@@ -13,6 +13,7 @@ import base64
 import binascii
 import json
 import secrets
+import time
 from typing import Any
 
 import anyio
@@ -26,6 +27,18 @@ from adapters.testing._loopback import HttpRequest, HttpResponse
 from adapters.testing._script import FloatArray, Script, ScriptedToolCall, Turn
 from echoagent.audio.pcm import float32_to_pcm16_bytes, parse_format_name, ulaw_encode
 from echoagent.audio.resample import StreamingResampler
+
+# ConversationInitiationSource in the ElevenLabs API: a closed enum on the server.
+INITIATION_SOURCES = frozenset(
+    {
+        "unknown", "android_sdk", "node_js_sdk", "react_native_sdk", "react_sdk", "js_sdk",
+        "python_sdk", "widget", "sip_trunk", "twilio", "exotel", "genesys", "avaya",
+        "audiocodes", "swift_sdk", "whatsapp", "twilio_sms", "flutter_sdk",
+        "zendesk_integration", "slack_integration", "telegram_integration",
+        "intercom_integration", "freshdesk_integration", "salesforce_integration",
+        "template_preview", "genesys_bot_connector", "subagent_tool",
+    }
+)  # fmt: skip
 
 _CLIENT_TYPES = frozenset(
     {
@@ -58,7 +71,7 @@ class FakeElevenLabsServer(FakeServerBase):
 
     Records: ``received`` (every client message), ``initiations``, ``tool_results``
     (call id -> message), ``user_messages``, ``contextual_updates``, ``pings_sent`` /
-    ``pongs``, ``user_audio_bytes``, ``sent_audio`` (with ``stale`` for the chunk sent
+    ``pongs`` / ``pong_delays`` (seconds from ping to pong), ``user_audio_bytes``, ``sent_audio`` (with ``stale`` for the chunk sent
     after an interruption, which a correct client drops).
     """
 
@@ -79,6 +92,7 @@ class FakeElevenLabsServer(FakeServerBase):
         tool_result_timeout: float = 5.0,
         send_response_complete: bool = True,
         send_stale_audio: bool = True,
+        send_alignment: bool = False,
     ) -> None:
         super().__init__(script, chunk_ms=chunk_ms, speed=speed)
         self.agent_id = agent_id
@@ -90,6 +104,8 @@ class FakeElevenLabsServer(FakeServerBase):
         self.tool_result_timeout = tool_result_timeout
         self.send_response_complete = send_response_complete
         self.send_stale_audio = send_stale_audio
+        self.send_alignment = send_alignment
+        self.user_audio_chunks: list[bytes] = []
         self.initiations: list[dict[str, Any]] = []
         self.tool_results: dict[str, dict[str, Any]] = {}
         self.tool_calls_sent: list[dict[str, Any]] = []
@@ -97,10 +113,12 @@ class FakeElevenLabsServer(FakeServerBase):
         self.contextual_updates: list[dict[str, Any]] = []
         self.pings_sent: list[int] = []
         self.pongs: list[int] = []
+        self.ping_sent_at: dict[int, float] = {}  # ping id -> time.monotonic() when sent
+        self.pong_delays: dict[int, float] = {}  # ping id -> seconds until its pong came
         self.user_audio_bytes = 0
         self.interruptions_sent: list[int] = []
         self.turns_completed = 0
-        self._signatures: set[str] = set()
+        self._signatures: dict[str, bool] = {}  # signature -> single use
         self._event_id = 0
         self._ping_id = 0
 
@@ -116,8 +134,12 @@ class FakeElevenLabsServer(FakeServerBase):
         if req.query.get("agent_id") != self.agent_id:
             return HttpResponse(404, {"detail": "agent not found"})
         sig = secrets.token_hex(8)
-        self._signatures.add(sig)
+        # "If included, the conversation_signature cannot be used again" (API reference).
+        single = req.query.get("include_conversation_id") == "true"
+        self._signatures[sig] = single
         url = f"ws://127.0.0.1:{self.port}/v1/convai/conversation?agent_id={self.agent_id}&conversation_signature={sig}"
+        if single:
+            url += f"&conversation_id=conv_signed_{sig[:6]}"
         return HttpResponse(200, {"signed_url": url})
 
     # --- the conversation -------------------------------------------------------------
@@ -135,7 +157,8 @@ class FakeElevenLabsServer(FakeServerBase):
             sig = params.get("conversation_signature")
             if sig not in self._signatures:
                 return "missing or reused conversation_signature (private agent needs a signed URL)"
-            self._signatures.discard(sig)
+            if self._signatures[sig]:
+                del self._signatures[sig]
         return None
 
     async def _conversation(self, conn: ConnState) -> None:
@@ -158,7 +181,10 @@ class FakeElevenLabsServer(FakeServerBase):
             )
             await conn.ws.close(1008, "Invalid message received")
             return
-        self._check_initiation(msg)
+        problem = self._check_initiation(msg)
+        if problem is not None:  # the real server ends a failed initiation with 1008
+            await conn.ws.close(1008, problem[:120])
+            return
         self.initiations.append(msg)
         conn.extra["conversation_id"] = f"conv_fake_{conn.number}"
         await self.send_json(
@@ -182,7 +208,24 @@ class FakeElevenLabsServer(FakeServerBase):
             # Script exhausted: keep answering until the client leaves.
             await anyio.sleep_forever()
 
-    def _check_initiation(self, msg: dict[str, Any]) -> None:
+    def unanswered_pings(self, older_than: float) -> list[int]:
+        """Ids of pings sent more than ``older_than`` seconds ago that have no pong yet."""
+        now = time.monotonic()
+        return [
+            i
+            for i, at in self.ping_sent_at.items()
+            if i not in self.pong_delays and now - at > older_than
+        ]
+
+    def _check_initiation(self, msg: dict[str, Any]) -> str | None:
+        """Record violations; return why the server refuses the initiation, if it does."""
+        info = msg.get("source_info")
+        if info is not None:
+            source = info.get("source") if isinstance(info, dict) else None
+            if source is not None and source not in INITIATION_SOURCES:
+                problem = f"source_info.source {source!r} is not a ConversationInitiationSource"
+                self.violation(problem)
+                return problem
         if _has_null(msg):
             self.violation("initiation message contains null (omit fields you do not override)")
         dv = msg.get("dynamic_variables")
@@ -198,6 +241,7 @@ class FakeElevenLabsServer(FakeServerBase):
             self.violation("conversation_config_override must be an object")
         if isinstance(override, dict) and "text_only" in override:
             self.violation("text_only belongs under conversation_config_override.conversation")
+        return None
 
     def _parse(self, conn: ConnState, raw: str | bytes) -> dict[str, Any] | None:
         if isinstance(raw, bytes):
@@ -240,6 +284,7 @@ class FakeElevenLabsServer(FakeServerBase):
                 self.violation(f"second pong for ping {eid}")
             else:
                 self.pongs.append(eid)
+                self.pong_delays[eid] = time.monotonic() - self.ping_sent_at[eid]
         elif mtype == "client_tool_result":
             await self._on_tool_result(conn, msg)
         elif mtype == "user_message":
@@ -270,6 +315,7 @@ class FakeElevenLabsServer(FakeServerBase):
         if self.input_format.encoding == "pcm16" and len(raw) % 2:
             self.violation(f"odd-length 16-bit audio chunk ({len(raw)} bytes)")
         self.user_audio_bytes += len(raw)
+        self.user_audio_chunks.append(raw)
 
     async def _on_tool_result(self, conn: ConnState, msg: dict[str, Any]) -> None:
         call_id = msg.get("tool_call_id")
@@ -305,12 +351,28 @@ class FakeElevenLabsServer(FakeServerBase):
             self.violation(f"tool {spec.name} ({call_id}): result {result!r} failed the check")
         done.set()
 
+    async def close_with_error(
+        self, error_type: str, *, code: int = 1002, message: str = "conversation failed"
+    ) -> None:
+        """An ``error`` event of ``error_type`` (``ConversationErrorType``), then a close
+        with ``code``, as the server ends a conversation that failed."""
+        conn = await self._wait_conn()
+        await self.send_json(
+            conn,
+            {
+                "type": "error",
+                "error_event": {"code": code, "error_type": error_type, "message": message},
+            },
+        )
+        await conn.ws.close(code, message)
+
     async def _pinger(self, conn: ConnState) -> None:
         assert self.ping_interval_s
         while True:
             await anyio.sleep(self.ping_interval_s)
             self._ping_id += 1
             self.pings_sent.append(self._ping_id)
+            self.ping_sent_at[self._ping_id] = time.monotonic()
             ping_ms = None if len(self.pings_sent) == 1 else 3
             await self.send_json(
                 conn,
@@ -384,7 +446,8 @@ class FakeElevenLabsServer(FakeServerBase):
                     conn.ws.transport.abort()
                     await anyio.sleep_forever()
                 last = i == len(pieces) - 1
-                await self._send_audio(conn, piece, eid, resampler, flush=last)
+                text = turn.text if i == 0 and self.send_alignment else None
+                await self._send_audio(conn, piece, eid, resampler, flush=last, align=text)
                 played_ms += piece.size / 24.0
                 await self.pace(piece.size / 24.0)
             for ev in mine:
@@ -460,6 +523,7 @@ class FakeElevenLabsServer(FakeServerBase):
         *,
         flush: bool = False,
         stale: bool = False,
+        align: str | None = None,
     ) -> None:
         wire = resampler.push(piece)
         if flush:
@@ -469,13 +533,15 @@ class FakeElevenLabsServer(FakeServerBase):
             if self.output_format.encoding == "ulaw"
             else float32_to_pcm16_bytes(wire)
         )
-        await self.send_json(
-            conn,
-            {
-                "type": "audio",
-                "audio_event": {"audio_base_64": base64.b64encode(data).decode(), "event_id": eid},
-            },
-        )
+        event: dict[str, Any] = {"audio_base_64": base64.b64encode(data).decode(), "event_id": eid}
+        if align:
+            step = piece.size / 24.0 / len(align)
+            event["alignment"] = {
+                "chars": list(align),
+                "char_start_times_ms": [round(i * step) for i in range(len(align))],
+                "char_durations_ms": [round(step)] * len(align),
+            }
+        await self.send_json(conn, {"type": "audio", "audio_event": event})
         self.sent_audio.append(SentAudio(conn.number, piece.copy(), event_id=eid, stale=stale))
         self._notify()
 

@@ -7,7 +7,9 @@
     handler error ┤
     timeout ──────┘
 
-The handler only ever sees arguments that passed the tool's JSON Schema. Sync handlers
+The handler only ever sees arguments that passed the tool's JSON Schema. A string enum
+value that differs from an allowed one only in case, spaces, hyphens or underscores
+("Raise up both hands") is taken as that value, and the result says so. Sync handlers
 run in a worker thread so a slow one cannot stall the event loop, and so the timeout
 holds for them too (a timed-out thread is abandoned, not killed).
 """
@@ -17,7 +19,7 @@ from __future__ import annotations
 import inspect
 import json
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from functools import partial
 from typing import Any, Literal
 
@@ -58,6 +60,9 @@ class ToolResult:
     content: str
     data: dict[str, Any] | None = None
     error: ErrorKind | None = None
+    normalized: dict[str, str] | None = None  # argument path -> the enum value used
+
+
 
 
 def _fail(call_id: str, kind: ErrorKind, message: str) -> ToolResult:
@@ -162,6 +167,55 @@ def _drop_optional_nulls(spec: ToolSpec, arguments: dict[str, Any]) -> dict[str,
     return out
 
 
+def _fold(text: str) -> str:
+    """The spelling-insensitive key of an enum value: case, spaces, hyphens and
+    underscores do not count ("Raise-Up both_hands" -> "raiseupbothhands")."""
+    return "".join(ch for ch in text.casefold() if ch not in " -_\t")
+
+
+def _fold_enums(
+    schema: Any, value: Any, path: str, used: dict[str, tuple[str, str]]
+) -> Any:
+    """``value`` with every near-miss of a string enum replaced by the one canonical
+    value it folds to. A value that folds to none, or to several, is left as it is, so
+    validation reports it with the full list of allowed values."""
+    if not isinstance(schema, dict):
+        return value
+    enum = schema.get("enum")
+    if isinstance(value, str) and isinstance(enum, list) and value not in enum:
+        key = _fold(value)
+        matches = [v for v in enum if isinstance(v, str) and _fold(v) == key]
+        if len(matches) == 1:
+            used[path] = (value, matches[0])
+            return matches[0]
+        return value
+    if isinstance(value, dict):
+        props = schema.get("properties")
+        if not isinstance(props, dict):
+            return value
+        return {
+            k: _fold_enums(props.get(k), v, f"{path}.{k}" if path else k, used)
+            for k, v in value.items()
+        }
+    if isinstance(value, list) and isinstance(schema.get("items"), dict):
+        items = schema["items"]
+        return [_fold_enums(items, v, f"{path}[{i}]", used) for i, v in enumerate(value)]
+    return value
+
+
+def _note_normalized(result: ToolResult, used: dict[str, tuple[str, str]]) -> ToolResult:
+    """Tell the LLM which canonical value ran, so it can use that spelling next time."""
+    if not used:
+        return result
+    mapping = {path: canonical for path, (_, canonical) in used.items()}
+    words = "; ".join(f"{path}: {sent!r} was taken as {canon!r}" for path, (sent, canon) in used.items())
+    if result.data is not None and "normalized_arguments" not in result.data:
+        data = {**result.data, "normalized_arguments": mapping}
+        content = json.dumps(data, ensure_ascii=False, allow_nan=False, default=str)
+        return replace(result, content=content, data=data, normalized=mapping)
+    return replace(result, content=f"{result.content} (note: {words})", normalized=mapping)
+
+
 def _describe_violation(spec: ToolSpec, arguments: dict[str, Any]) -> str | None:
     """None when valid, else which field broke which rule, worded for the LLM."""
     errors = sorted(spec.validator.iter_errors(arguments), key=lambda e: (len(e.path), str(e.path)))
@@ -247,7 +301,8 @@ async def dispatch(
     parsed = _parse_arguments(spec, call_id, call.arguments)
     if isinstance(parsed, ToolResult):
         return parsed
-    arguments = _drop_optional_nulls(spec, parsed)
+    used: dict[str, tuple[str, str]] = {}
+    arguments = _fold_enums(spec.parameters, _drop_optional_nulls(spec, parsed), "", used)
     try:
         violation = _describe_violation(spec, arguments)
     except Exception as err:  # a schema the validator cannot apply to this instance
@@ -295,7 +350,8 @@ async def dispatch(
             f"Tool {spec.name} did not finish within {timeout:g} s and was abandoned; "
             "its effect is unknown. Tell the user and go on.",
         )
-    return _to_content(spec, call_id, value)
+    result = _to_content(spec, call_id, value)
+    return _note_normalized(result, used) if result.ok else result
 
 
 def dispatch_sync(

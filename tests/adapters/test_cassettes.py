@@ -58,6 +58,9 @@ def test_elevenlabs_cassette() -> None:
     assert transcripts[0].text == "Hello! How can I help?"  # stripped like the SDKs do
     assert transcripts[1].corrected and transcripts[1].text == "Hello!"
     assert tr.dropped_audio_events == 1  # the stale chunk with the interrupted event id
+    (timing,) = [e for e in events if e.type == "agent_alignment"]
+    assert timing.chars == ("H", "i") and timing.start_ms == (0.0, 90.0)
+    assert timing.duration_ms == (90.0, 120.0)
     (call,) = [e for e in events if e.type == "tool_call"]
     assert call.arguments == {"action": "raise_up_left_hand"}
     err = events[-1]

@@ -431,3 +431,55 @@ def test_a_raising_tool_error_is_reported_verbatim():
     registry = ToolRegistry()
     registry.add(refuse)
     assert call(registry, "refuse", {}).content == "refuse failed: the stage is closed; try again after the show"
+
+
+# --- near-miss enum values -------------------------------------------------------------
+
+@pytest.mark.parametrize(
+    "sent", ["raise up both hands", "Raise-Up-Both-Hands", "RAISE_UP_BOTH_HANDS", "raiseUpBothHands"]
+)
+def test_a_near_miss_enum_value_runs_with_the_canonical_value(registry, ctx, avatar, sent):
+    result = call(registry, "send_action", {"action": sent}, ctx)
+    assert result.ok, result.content
+    assert avatar.calls[-1].arguments == {"action": "raise_up_both_hands"}
+    assert result.normalized == {"action": "raise_up_both_hands"}
+    assert result.data is not None
+    assert result.data["normalized_arguments"] == {"action": "raise_up_both_hands"}
+    assert json.loads(result.content)["normalized_arguments"] == {"action": "raise_up_both_hands"}
+
+
+def test_an_exact_enum_value_reports_no_normalisation(registry, ctx):
+    result = call(registry, "send_action", {"action": "raise_up_both_hands"}, ctx)
+    assert result.ok and result.normalized is None
+    assert "normalized_arguments" not in json.loads(result.content)
+
+
+def test_an_ambiguous_or_unrelated_value_stays_an_error_listing_every_value():
+    @tool
+    def pose(p: Literal["wave_hand", "wave-hand", "bow"]) -> str:
+        """Two values fold to the same key."""
+        raise AssertionError("must not run")
+
+    registry = ToolRegistry()
+    registry.add(pose)
+    for sent in ("Wave Hand", "raise up"):
+        result = call(registry, "pose", {"p": sent})
+        assert result.error == "invalid_arguments"
+        assert "'wave_hand', 'wave-hand', 'bow'" in result.content
+
+
+def test_near_misses_fold_inside_lists_and_a_string_result_names_the_value():
+    seen: list[list[str]] = []
+
+    @tool
+    def moods(names: list[Literal["very_happy", "sad"]]) -> str:
+        """A list of moods."""
+        seen.append(list(names))
+        return "done"
+
+    registry = ToolRegistry()
+    registry.add(moods)
+    result = call(registry, "moods", {"names": ["Very Happy", "sad"]})
+    assert result.ok and seen == [["very_happy", "sad"]]
+    assert result.normalized == {"names[0]": "very_happy"}
+    assert result.content == "done (note: names[0]: 'Very Happy' was taken as 'very_happy')"
