@@ -66,6 +66,8 @@ class FakeServerBase:
         self.sent_audio: list[SentAudio] = []
         self.connections = 0
         self.http_requests: list[HttpRequest] = []
+        self.ws_requests: list[str] = []  # path and query of every websocket handshake
+        self.ws_headers: list[dict[str, str]] = []  # its headers (lower-case names)
         self._server: LoopbackServer | None = None
         self._conns: dict[int, ConnState] = {}
         self._changed = anyio.Event()
@@ -183,6 +185,9 @@ class FakeServerBase:
 
     async def _ws_entry(self, ws: ServerConnection) -> None:
         self.connections += 1
+        if ws.request is not None:
+            self.ws_requests.append(ws.request.path)
+            self.ws_headers.append({k.lower(): v for k, v in ws.request.headers.raw_items()})
         conn = ConnState(self.connections, ws)
         self._conns[conn.number] = conn
         self._notify()

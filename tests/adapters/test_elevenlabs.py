@@ -2,14 +2,23 @@
 
 from __future__ import annotations
 
+import base64
 import json
+import time
 from typing import Any
 
 import anyio
 import numpy as np
 import pytest
 
-from adapters.elevenlabs import ElevenLabsAgent, ElevenLabsConfig, get_signed_url, resolve_config
+from adapters.elevenlabs import (
+    ElevenLabsAgent,
+    ElevenLabsConfig,
+    ElevenLabsTranslator,
+    get_signed_url,
+    resolve_config,
+    signed_url_is_single_use,
+)
 from adapters.testing import (
     FakeElevenLabsServer,
     ProtocolViolation,
@@ -18,9 +27,11 @@ from adapters.testing import (
     Turn,
     synth_speech,
 )
+from adapters.testing.elevenlabs import INITIATION_SOURCES
 from adapters.transport import ReconnectPolicy
 from echoagent.errors import AuthenticationError, ConfigurationError
 from echoagent.events import (
+    AgentAlignment,
     AgentAudio,
     Disconnected,
     Event,
@@ -30,7 +41,14 @@ from echoagent.events import (
     ToolCall,
     TurnEnded,
 )
-from echoagent.tools import HeadlessAvatar, ToolContext, builtin_registry, dispatch
+from echoagent.tools import (
+    HeadlessAvatar,
+    ToolContext,
+    ToolRegistry,
+    builtin_registry,
+    dispatch,
+    tool,
+)
 
 pytestmark = pytest.mark.anyio
 
@@ -314,3 +332,156 @@ async def test_private_agent_reconnect_fetches_a_new_signed_url() -> None:
     assert [e.type for e in events].count("reconnected") == 1
     assert len(fake.http_requests) == 2  # signatures are single use
     assert not fake.violations
+
+
+# --- against the real service's rules (issue 12) ---------------------------------------
+
+
+async def test_initiation_sends_no_source_outside_the_servers_enum() -> None:
+    async with (
+        FakeElevenLabsServer(Script(greeting=Turn(synth_speech(0.2)))) as fake,
+        _agent(fake) as agent,
+    ):
+        events = await _run(agent, turns=1)
+    assert events[0].type == "session_started"
+    info = fake.initiations[0].get("source_info")
+    assert info is None or info.get("source") in INITIATION_SOURCES
+    request = fake.ws_requests[0]
+    assert "source=" not in request and "version=" not in request
+
+
+async def test_mic_audio_before_the_metadata_is_held_and_sent_in_the_negotiated_format() -> None:
+    async with FakeElevenLabsServer(Script(), user_input_format="ulaw_8000") as fake:
+        agent = _agent(fake)
+        await agent.connect()
+        # The app streams the mic at once; the metadata has not been read yet.
+        await agent.send_user_audio(np.zeros(12_000, np.float32), sample_rate=24_000)
+        async for ev in agent:
+            if isinstance(ev, SessionStarted):
+                break
+        await fake.wait_until(lambda: fake.user_audio_bytes >= 3_900)
+        await anyio.sleep(0.05)
+        await agent.close()
+    # 0.5 s of mu-law at 8 kHz is 4000 bytes (less the resampler's look-ahead), all 0xFF
+    # silence; sent as 16 kHz PCM it would have been 16000 bytes of zeros.
+    raw = b"".join(fake.user_audio_chunks)
+    assert 3_900 <= len(raw) <= 4_000 and set(raw) == {0xFF}
+    assert agent.translator.held_audio_dropped_s == 0.0
+
+
+def test_held_mic_audio_is_bounded_and_counted() -> None:
+    tr = ElevenLabsTranslator(ElevenLabsConfig(agent_id="a", max_held_audio_s=1.0))
+    tr.start()
+    for _ in range(3):
+        assert tr.user_audio(np.full(24_000, 0.25, np.float32)) == []
+    assert tr.held_audio_dropped_s == pytest.approx(2.0)
+    meta = {
+        "type": "conversation_initiation_metadata",
+        "conversation_initiation_metadata_event": {
+            "conversation_id": "c",
+            "agent_output_audio_format": "pcm_16000",
+            "user_input_audio_format": "pcm_16000",
+        },
+    }
+    tr.receive(json.dumps(meta))
+    sent = [base64.b64decode(json.loads(f)["user_audio_chunk"]) for f in tr.data_to_send()]
+    assert 15_800 * 2 <= sum(map(len, sent)) <= 16_000 * 2  # the newest 1 s at 16 kHz
+
+
+@pytest.mark.parametrize(
+    ("error_type", "retried"),
+    [("llm_error", True), ("speech_error", True), ("safety_violation", False)],
+)
+async def test_close_1002_is_retried_unless_the_error_says_give_up(
+    error_type: str, retried: bool
+) -> None:
+    policy = ReconnectPolicy(max_attempts=2, initial_delay=0.01, max_delay=0.02, min_delay=0.0)
+    async with (
+        FakeElevenLabsServer(Script(greeting=Turn(synth_speech(0.2)))) as fake,
+        _agent(fake, reconnect=policy) as agent,
+    ):
+        events: list[Event] = []
+        async for ev in agent:
+            events.append(ev)
+            if isinstance(ev, TurnEnded) and fake.connections == 1:
+                await fake.close_with_error(error_type)
+            if isinstance(ev, Disconnected) and not ev.will_reconnect:
+                break
+            if isinstance(ev, TurnEnded) and fake.connections == 2:
+                break
+    (error,) = [e for e in events if e.type == "agent_error"]
+    assert error.code == error_type and error.fatal is not retried
+    first = next(e for e in events if isinstance(e, Disconnected))
+    assert first.will_reconnect is retried
+    assert fake.connections == (2 if retried else 1)
+
+
+async def test_a_reusable_signed_url_is_reused_on_reconnect_without_an_api_key() -> None:
+    policy = ReconnectPolicy(max_attempts=3, initial_delay=0.01, max_delay=0.05, min_delay=0.0)
+    script = Script(greeting=Turn(synth_speech(0.6), drop_connection_at_ms=200))
+    async with FakeElevenLabsServer(script, require_signed_url=True) as fake:
+        url = await get_signed_url(fake.agent_id, api_key=fake.api_key, base_url=fake.base_url)
+        cfg = ElevenLabsConfig(signed_url=url, base_url=fake.base_url, reconnect=policy)
+        async with ElevenLabsAgent(cfg) as agent:
+            events = await _run(agent, turns=1)
+    assert [e.type for e in events].count("reconnected") == 1
+    assert fake.connections == 2 and len(fake.http_requests) == 1  # no public-URL fallback
+
+
+async def test_a_single_use_signed_url_without_an_api_key_gives_up_clearly() -> None:
+    policy = ReconnectPolicy(max_attempts=3, initial_delay=0.01, max_delay=0.05, min_delay=0.0)
+    script = Script(greeting=Turn(synth_speech(0.6), drop_connection_at_ms=200))
+    async with FakeElevenLabsServer(script, require_signed_url=True) as fake:
+        url = await get_signed_url(
+            fake.agent_id,
+            api_key=fake.api_key,
+            base_url=fake.base_url,
+            include_conversation_id=True,
+        )
+        assert signed_url_is_single_use(url)
+        cfg = ElevenLabsConfig(signed_url=url, base_url=fake.base_url, reconnect=policy)
+        async with ElevenLabsAgent(cfg) as agent:
+            events = await _run(agent, turns=1)
+    (error,) = [e for e in events if e.type == "agent_error"]
+    assert error.code == "reconnect_failed" and "single-use" in error.message
+    assert fake.connections == 1 and not fake.violations  # never tried the public URL
+
+
+async def test_pings_are_answered_within_1_s_while_a_tool_handler_takes_8_s() -> None:
+    @tool
+    def slow_lookup() -> str:
+        """Takes 8 seconds."""
+        time.sleep(8.0)
+        return "found it"
+
+    registry = ToolRegistry()
+    registry.add(slow_lookup)
+    call = ScriptedToolCall("slow_lookup", at_ms=0, expect_ok=True, expect_result="found it")
+    script = Script(greeting=Turn(synth_speech(0.2), tool_calls=[call]))
+    async with (
+        FakeElevenLabsServer(script, ping_interval_s=0.25, tool_result_timeout=15.0) as fake,
+        _agent(fake) as agent,
+    ):
+        async for ev in agent:
+            if isinstance(ev, ToolCall):  # the consumer is busy for 8 s
+                res = await dispatch(registry, ev, timeout=20.0)
+                await agent.send_tool_result(ev.call_id, res.ok, res.content)
+            if isinstance(ev, TurnEnded):
+                break
+        assert len(fake.pings_sent) >= 30
+        assert fake.unanswered_pings(older_than=1.0) == []
+    assert max(fake.pong_delays.values()) < 1.0, sorted(fake.pong_delays.values())[-3:]
+
+
+async def test_alignment_arrives_as_a_typed_event_after_its_audio() -> None:
+    async with (
+        FakeElevenLabsServer(
+            Script(greeting=Turn(synth_speech(0.3), "Hey")), send_alignment=True
+        ) as fake,
+        _agent(fake) as agent,
+    ):
+        events = await _run(agent, turns=1)
+    (timing,) = [e for e in events if isinstance(e, AgentAlignment)]
+    assert timing.chars == ("H", "e", "y") and len(timing.start_ms) == 3
+    assert timing.event_id == 1 and timing.start_ms[0] == 0.0
+    assert isinstance(events[events.index(timing) - 1], AgentAudio)
