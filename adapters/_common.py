@@ -32,17 +32,50 @@ def loads_object(frame: str | bytes) -> dict[str, Any] | AgentError:
     return data
 
 
+class _ExplicitNull:
+    """The type of `NULL`."""
+
+    _instance: _ExplicitNull | None = None
+
+    def __new__(cls) -> _ExplicitNull:
+        if cls._instance is None:
+            cls._instance = super().__new__(cls)
+        return cls._instance
+
+    def __repr__(self) -> str:
+        return "NULL"
+
+
+NULL = _ExplicitNull()
+"""A JSON ``null`` that `dumps` keeps (a plain None is left out): on OpenAI's
+``session.update`` a null turns server VAD off or clears ``noise_reduction``,
+``transcription`` and ``tracing``."""
+
+
 def dumps(obj: dict[str, Any]) -> str:
-    """Compact JSON without nulls: on OpenAI's ``session.update`` a null clears a field,
-    and ElevenLabs asks for omitted fields rather than nulls."""
+    """Compact JSON without None values (ElevenLabs asks for omitted fields rather than
+    nulls, and on OpenAI a null clears a field); `NULL` is sent as ``null``."""
     return json.dumps(drop_none(obj), separators=(",", ":"), ensure_ascii=False)
 
 
 def drop_none(value: Any) -> Any:
+    if value is NULL:
+        return None
     if isinstance(value, dict):
         return {k: drop_none(v) for k, v in value.items() if v is not None}
     if isinstance(value, list):
         return [drop_none(v) for v in value]
+    return value
+
+
+def explicit_nulls(value: Any) -> Any:
+    """Every None in ``value`` as `NULL`: for fields the caller set to None on purpose."""
+    if value is None:
+        return NULL
+    if isinstance(value, dict):
+        return {k: explicit_nulls(v) for k, v in value.items()}
+    if isinstance(value, list):
+        return [explicit_nulls(v) for v in value]
     return value
 
 

@@ -5,16 +5,19 @@ the shared transport. Rules followed (see ``/docs/adapters.md``):
 
 * ``session.update`` in the GA shape (``session.type = "realtime"``), audio in/out
   ``audio/pcm`` at 24 kHz, server VAD with ``create_response`` and ``interrupt_response``
-  set explicitly (their defaults are unverified), and no nulls (a null clears a field);
+  spelled out (both default to true), and no nulls except where the API gives them a
+  meaning (``turn_detection: null`` turns VAD off; it also clears ``noise_reduction``,
+  ``transcription`` and ``tracing``);
 * agent audio from ``response.output_audio.delta`` (beta ``response.audio.delta`` too);
 * tools run only from ``function_call`` items whose ``response.output_item.done`` says
   ``completed`` (the ``arguments.done`` event also fires for cancelled responses); each
   answer is a ``function_call_output`` item, and one ``response.create`` follows once the
-  response that held the calls is done and every call of it is answered;
+  response that held the calls is done and every call of it is answered, deferred while
+  another response (one server VAD started) is active;
 * barge-in: ``input_audio_buffer.speech_started`` -> `Interruption`; late deltas of the
   interrupted response are dropped; ``report_played`` sends ``conversation.item.truncate``
-  with the played milliseconds, clamped to the audio received for that item, and nothing
-  when nothing was played;
+  with the played milliseconds, clamped to the audio received for that item, or
+  ``conversation.item.delete`` when none of it was played;
 * ``error`` -> `AgentError` (code and message), except the benign races
   ``response_cancel_not_active`` and ``conversation_already_has_active_response``.
 """
@@ -33,11 +36,13 @@ import numpy as np
 import numpy.typing as npt
 
 from adapters._common import (
+    NULL,
     Malformed,
     b64decode,
     b64encode,
     dumps,
     env_or,
+    explicit_nulls,
     get_obj,
     get_str,
     loads_object,
@@ -82,13 +87,16 @@ log = logging.getLogger(__name__)
 
 PROVIDER = "openai"
 DEFAULT_BASE_URL = "https://api.openai.com/v1"
-DEFAULT_MODEL = "gpt-realtime"
+# gpt-realtime and gpt-realtime-2 have announced shutdown dates (openai 3.72 types,
+# developers.openai.com/api/docs/deprecations); gpt-realtime-2.1 has none.
+DEFAULT_MODEL = "gpt-realtime-2.1"
 RATE = 24_000
 PCM24 = AudioFormat("pcm16", RATE)
 BENIGN_ERROR_CODES = frozenset(
     {"response_cancel_not_active", "conversation_already_has_active_response"}
 )
 
+_AUDIO_INPUT_SHORTCUTS = ("turn_detection", "transcription", "noise_reduction")
 _AUDIO_DELTA = frozenset({"response.output_audio.delta", "response.audio.delta"})
 _AUDIO_DONE = frozenset({"response.output_audio.done", "response.audio.done"})
 _TRANSCRIPT_DELTA = frozenset(
@@ -145,9 +153,14 @@ class OpenAIRealtimeConfig:
     """How to reach OpenAI Realtime and how to configure the session.
 
     Unset values come from ``OPENAI_API_KEY``, ``OPENAI_BASE_URL`` (default
-    ``https://api.openai.com/v1``; it includes ``/v1``) and ``OPENAI_REALTIME_MODEL``
-    (default ``gpt-realtime``). ``tools`` are Realtime function tools, already exported
-    (see `tools_from_registry`).
+    ``https://api.openai.com/v1``; it includes ``/v1``), ``OPENAI_REALTIME_MODEL``
+    (default `DEFAULT_MODEL`), ``OPENAI_ORG_ID`` and ``OPENAI_PROJECT_ID`` (sent as the
+    ``OpenAI-Organization`` / ``OpenAI-Project`` headers). ``tools`` are Realtime
+    function tools, already exported (see `tools_from_registry`).
+
+    ``turn_detection=None`` turns server VAD off (push to talk: `commit_user_audio`).
+    ``input_transcription`` (e.g. ``{"model": "gpt-4o-mini-transcribe"}``) is what makes
+    the server send the user's words; without it no `UserTranscript` arrives.
     """
 
     api_key: str | None = None
@@ -157,9 +170,11 @@ class OpenAIRealtimeConfig:
     voice: str | None = None
     tools: list[dict[str, Any]] = field(default_factory=list)
     tool_choice: str | dict[str, Any] | None = None
-    turn_detection: dict[str, Any] = field(default_factory=default_turn_detection)
-    input_transcription: dict[str, Any] | None = None  # e.g. {"model": "gpt-transcribe"}
+    turn_detection: dict[str, Any] | None = field(default_factory=default_turn_detection)
+    input_transcription: dict[str, Any] | None = None  # e.g. {"model": "gpt-4o-mini-transcribe"}
     noise_reduction: dict[str, Any] | None = None
+    organization: str | None = None
+    project: str | None = None
     session_extra: dict[str, Any] = field(default_factory=dict)
     use_ephemeral_secret: bool = False  # mint a client secret and connect with it
     safety_identifier: str | None = None
@@ -173,6 +188,17 @@ class ResolvedOpenAI:
     base_url: str
     api_key: str
     model: str
+    organization: str | None = None
+    project: str | None = None
+
+    def headers(self, token: str | None = None) -> dict[str, str]:
+        """Authorization plus the organization / project headers when they are set."""
+        out = {"Authorization": f"Bearer {token or self.api_key}"}
+        if self.organization:
+            out["OpenAI-Organization"] = self.organization
+        if self.project:
+            out["OpenAI-Project"] = self.project
+        return out
 
 
 def resolve_config(config: OpenAIRealtimeConfig) -> ResolvedOpenAI:
@@ -182,7 +208,9 @@ def resolve_config(config: OpenAIRealtimeConfig) -> ResolvedOpenAI:
     http_to_ws(base)
     key = require(env_or(config.api_key, "OPENAI_API_KEY"), "OPENAI_API_KEY", "the OpenAI API key")
     model = env_or(config.model, "OPENAI_REALTIME_MODEL", DEFAULT_MODEL) or DEFAULT_MODEL
-    return ResolvedOpenAI(base, key, model)
+    org = env_or(config.organization, "OPENAI_ORG_ID")
+    project = env_or(config.project, "OPENAI_PROJECT_ID")
+    return ResolvedOpenAI(base, key, model, org, project)
 
 
 def realtime_url(base_url: str, model: str) -> str:
@@ -192,7 +220,8 @@ def realtime_url(base_url: str, model: str) -> str:
 
 
 def build_session(config: OpenAIRealtimeConfig, model: str | None = None) -> dict[str, Any]:
-    """The GA ``session`` object of ``session.update`` (nulls are dropped when sent)."""
+    """The GA ``session`` object of ``session.update``. Unset fields are left out; a
+    ``turn_detection`` of None is sent as ``null`` (server VAD off)."""
     session: dict[str, Any] = {
         "type": "realtime",
         "model": model,
@@ -201,7 +230,7 @@ def build_session(config: OpenAIRealtimeConfig, model: str | None = None) -> dic
         "audio": {
             "input": {
                 "format": {"type": "audio/pcm", "rate": RATE},
-                "turn_detection": config.turn_detection,
+                "turn_detection": NULL if config.turn_detection is None else config.turn_detection,
                 "transcription": config.input_transcription,
                 "noise_reduction": config.noise_reduction,
             },
@@ -230,6 +259,8 @@ async def create_client_secret(
     expires_after_seconds: int | None = None,
     client: httpx.AsyncClient | None = None,
     timeout: float = 10.0,
+    organization: str | None = None,
+    project: str | None = None,
 ) -> tuple[str, int | None]:
     """``POST /realtime/client_secrets``: an ephemeral ``ek_...`` secret for a browser or
     another process. Returns ``(value, expires_at)``."""
@@ -242,10 +273,9 @@ async def create_client_secret(
     own = client is None
     http = client or httpx.AsyncClient(timeout=timeout)
     try:
+        headers = ResolvedOpenAI(base, key, "", organization, project).headers()
         resp = await http.post(
-            url,
-            content=dumps(body),
-            headers={"Authorization": f"Bearer {key}", "Content-Type": "application/json"},
+            url, content=dumps(body), headers={**headers, "Content-Type": "application/json"}
         )
     except httpx.HTTPError as exc:
         raise ConnectionError_(f"client-secret request to {url} failed: {exc}") from exc
@@ -295,6 +325,7 @@ class _Item:
     rate: int = RATE
     done: bool = False
     truncated: bool = False
+    deleted: bool = False
 
     @property
     def received_ms(self) -> int:
@@ -330,7 +361,8 @@ class OpenAIRealtimeTranslator:
         self.session_id: str | None = None
         self.output_format = PCM24
         self.input_format = PCM24
-        self.server_interrupts = bool(self.config.turn_detection.get("interrupt_response", True))
+        td = self.config.turn_detection
+        self.server_interrupts = td is not None and bool(td.get("interrupt_response", True))
         self.active_response: str | None = None
         self.create_in_flight = False
         self.want_response = False  # a send_text is waiting for the active response to end
@@ -652,7 +684,10 @@ class OpenAIRealtimeTranslator:
         message = str(err.get("message") or "OpenAI Realtime reported an error")
         if code in BENIGN_ERROR_CODES:
             if code == "conversation_already_has_active_response":
+                # Our create lost a race with a server-VAD response: ask again once that
+                # response is done, or the model never speaks about the tool result.
                 self.create_in_flight = False
+                self.want_response = True
             log.info("benign Realtime error %s: %s", code, message)
             return []
         return [
@@ -671,7 +706,8 @@ class OpenAIRealtimeTranslator:
         if any(c in self.pending_calls for c in resp.calls):
             return
         resp.followup_sent = True
-        self._create_response()
+        self.want_response = True  # deferred while another response is active
+        self._maybe_send_wanted()
 
     def _maybe_send_wanted(self) -> None:
         if self.want_response and self.active_response is None and not self.create_in_flight:
@@ -689,6 +725,42 @@ class OpenAIRealtimeTranslator:
         body = dict(session)
         body["type"] = body.get("type") or "realtime"
         return [self._frame({"type": "session.update", "session": body})]
+
+    def partial_session_update(self, fields: dict[str, Any]) -> list[str]:
+        """A ``session.update`` that changes only ``fields``; a None there is sent as
+        ``null`` (it clears the field). ``turn_detection``, ``transcription`` and
+        ``noise_reduction`` given at the top level go to ``audio.input``."""
+        body = dict(fields)
+        audio = dict(body.pop("audio", None) or {})
+        audio_in = dict(audio.get("input") or {})
+        for key in _AUDIO_INPUT_SHORTCUTS:
+            if key in body:
+                audio_in[key] = body.pop(key)
+        if audio_in:
+            audio["input"] = audio_in
+        if audio:
+            body["audio"] = audio
+        if "turn_detection" in audio_in:
+            td = audio_in["turn_detection"]
+            self.server_interrupts = isinstance(td, dict) and bool(
+                td.get("interrupt_response", True)
+            )
+        return self.session_update(explicit_nulls(body))
+
+    def commit_audio(self, respond: bool = True) -> list[str]:
+        """Push to talk: ``input_audio_buffer.commit`` (the buffered audio becomes a user
+        item), then a ``response.create`` if ``respond`` (deferred while a response is
+        active)."""
+        frames = [self._frame({"type": "input_audio_buffer.commit"})]
+        if respond:
+            self.want_response = True
+            self._maybe_send_wanted()
+            frames.extend(self.data_to_send())
+        return frames
+
+    def clear_audio(self) -> list[str]:
+        """``input_audio_buffer.clear``: drop the audio appended since the last commit."""
+        return [self._frame({"type": "input_audio_buffer.clear"})]
 
     def tool_result(self, call_id: str, ok: bool, payload: str | Mapping[str, Any]) -> list[str]:
         if call_id in self._answered:
@@ -769,15 +841,21 @@ class OpenAIRealtimeTranslator:
         ]
 
     def played(self, item_id: str | None, audio_end_ms: int) -> list[str]:
-        """The truncate for a barge-in, or nothing: when nothing was played (rejected by
-        the server), when the item is unknown, already truncated, or played to its end."""
+        """After a barge-in: ``conversation.item.truncate`` to what was heard (clamped to
+        the audio received for the item), or ``conversation.item.delete`` when none of it
+        was heard (a 0 ms truncate is refused, and the unheard reply must not stay in the
+        model's context). Nothing when the item is unknown, already cut, or played to
+        its end."""
         item_id = item_id or self.last_audio_item
         if item_id is None or item_id not in self.items:
             return []
         item = self.items[item_id]
         played = min(int(audio_end_ms), item.received_ms)
-        if played <= 0 or item.truncated:
+        if item.truncated or item.deleted:
             return []
+        if played <= 0:
+            item.deleted = True
+            return [self._frame({"type": "conversation.item.delete", "item_id": item_id})]
         if item.done and played >= item.received_ms:
             return []
         item.truncated = True
@@ -825,15 +903,29 @@ class OpenAIRealtimeAgent(AgentRuntime):
                 base_url=res.base_url,
                 session={"type": "realtime", "model": res.model},
                 timeout=self.config.http_timeout,
+                organization=res.organization,
+                project=res.project,
             )
-        headers = {"Authorization": f"Bearer {token}"}
+        headers = res.headers(token)
         if self.config.safety_identifier:
             headers["OpenAI-Safety-Identifier"] = self.config.safety_identifier
         return ConnectTarget(realtime_url(res.base_url, res.model), headers)
 
     async def update_session(self, **session: Any) -> None:
-        """Send a partial ``session.update`` (only the given fields change)."""
-        await self._send_frames(self.translator.session_update(session))
+        """Send a partial ``session.update``: only the given fields change, and a None is
+        sent as ``null``, which clears the field (``turn_detection=None`` turns server
+        VAD off; ``transcription`` / ``noise_reduction`` / ``turn_detection`` may be
+        given at the top level and go to ``audio.input``)."""
+        await self._send_frames(self.translator.partial_session_update(session))
+
+    async def commit_user_audio(self, respond: bool = True) -> None:
+        """Push to talk: end the user's turn (``input_audio_buffer.commit``) and, if
+        ``respond``, ask for a reply. Use with ``turn_detection=None``."""
+        await self._send_frames(self.translator.commit_audio(respond))
+
+    async def clear_user_audio(self) -> None:
+        """Drop the audio sent since the last commit (``input_audio_buffer.clear``)."""
+        await self._send_frames(self.translator.clear_audio())
 
     async def send_contextual_update(self, text: str) -> None:
         await self._send_frames(self.translator.contextual_update(text))
@@ -845,6 +937,7 @@ class OpenAIRealtimeAgent(AgentRuntime):
 __all__ = [
     "DEFAULT_BASE_URL",
     "DEFAULT_MODEL",
+    "NULL",
     "OpenAIRealtimeAgent",
     "OpenAIRealtimeConfig",
     "OpenAIRealtimeTranslator",

@@ -1,11 +1,14 @@
 """A scripted OpenAI Realtime model on a loopback websocket (plus the client-secret POST).
 
 It checks the client against the GA protocol: ``session.update`` with ``session.type``,
-no nulls, PCM 24 kHz, explicit ``create_response`` / ``interrupt_response``; function
-outputs that are strings for known calls; ``response.create`` only when no response is
-active; truncates that stay within the audio sent for that assistant item; no
-``OpenAI-Beta`` header. Violations are recorded, and answered with an ``error`` event like
-the real server.
+nulls only where the API gives them a meaning (``audio.input.turn_detection``,
+``noise_reduction``, ``transcription``, ``tracing``), PCM 24 kHz; function outputs that
+are strings for known calls; ``response.create`` only when no response is active;
+truncates that stay within the audio sent for that assistant item; no ``OpenAI-Beta``
+header. Violations are recorded, and answered with an ``error`` event like the real
+server. Like the real service it sends input transcription events only when the session
+configured ``audio.input.transcription``, and without server VAD (``turn_detection:
+null``) a user turn ends only with ``input_audio_buffer.commit``.
 """
 
 from __future__ import annotations
@@ -38,6 +41,18 @@ _CLIENT_TYPES = frozenset(
         "conversation.item.retrieve",
         "response.create",
         "response.cancel",
+    }
+)
+
+
+# Where a null means something (turn VAD off, clear the setting): the GA session types.
+NULLABLE_PATHS = frozenset(
+    {
+        "session.audio.input.turn_detection",
+        "session.audio.input.noise_reduction",
+        "session.audio.input.transcription",
+        "session.tracing",
+        "session.prompt",
     }
 )
 
@@ -85,6 +100,8 @@ class FakeOpenAIRealtimeServer(FakeServerBase):
         self.session_updates: list[dict[str, Any]] = []
         self.tool_outputs: dict[str, dict[str, Any]] = {}
         self.truncates: list[dict[str, Any]] = []
+        self.deletes: list[str] = []  # item ids deleted by conversation.item.delete
+        self.commits = 0
         self.response_creates = 0
         self.item_audio_ms: dict[str, float] = {}
         self.user_audio_bytes = 0
@@ -161,6 +178,10 @@ class FakeOpenAIRealtimeServer(FakeServerBase):
             items={},  # assistant item id -> ms of audio sent
             session_ok=anyio.Event(),
             followups=[],
+            vad=True,  # server VAD on, as a new session has it
+            transcription=False,  # no input transcription until the session sets one
+            appended=0,  # bytes appended since the last commit
+            pending_speech=[],  # user text "spoken" while VAD is off, until a commit
         )
         conn.send_inbox, conn.recv_inbox = anyio.create_memory_object_stream[tuple[str, Any]](100)
         await self.send_json(
@@ -192,6 +213,7 @@ class FakeOpenAIRealtimeServer(FakeServerBase):
             },
         )
         async with anyio.create_task_group() as tg:
+            conn.extra["tg"] = tg
             tg.start_soon(self._receiver, conn, tg.cancel_scope)
             await conn.extra["session_ok"].wait()
             if self.greet_on_session_update and self.script.greeting is not None:
@@ -296,6 +318,17 @@ class FakeOpenAIRealtimeServer(FakeServerBase):
                 )
                 return
             self.user_audio_bytes += len(raw)
+            conn.extra["appended"] += len(raw)
+        elif mtype == "input_audio_buffer.commit":
+            await self._on_commit(conn, ceid)
+        elif mtype == "input_audio_buffer.clear":
+            conn.extra["appended"] = 0
+            conn.extra["pending_speech"].clear()
+            await self.send_json(
+                conn, {"type": "input_audio_buffer.cleared", "event_id": self._id("event")}
+            )
+        elif mtype == "conversation.item.delete":
+            await self._on_delete(conn, msg)
         elif mtype == "conversation.item.create":
             await self._on_item_create(conn, msg)
         elif mtype == "conversation.item.truncate":
@@ -352,7 +385,8 @@ class FakeOpenAIRealtimeServer(FakeServerBase):
             )
             return
         for p in _null_paths(session):
-            self.violation(f"session.update sets {p} to null (that clears it)")
+            if p not in NULLABLE_PATHS:
+                self.violation(f"session.update sets {p} to null (it is not nullable)")
         for beta in (
             "voice",
             "modalities",
@@ -376,13 +410,11 @@ class FakeOpenAIRealtimeServer(FakeServerBase):
                 fmt = (audio.get(side) or {}).get("format")
                 if fmt is not None and fmt != {"type": "audio/pcm", "rate": 24000}:
                     self.violation(f"audio.{side}.format is {fmt!r}, expected audio/pcm at 24000")
-            td = (audio.get("input") or {}).get("turn_detection")
-            if isinstance(td, dict) and (
-                "create_response" not in td or "interrupt_response" not in td
-            ):
-                self.violation(
-                    "turn_detection should set create_response and interrupt_response explicitly"
-                )
+            audio_in = audio.get("input") or {}
+            if "turn_detection" in audio_in:  # create_response / interrupt_response default true
+                conn.extra["vad"] = audio_in["turn_detection"] is not None
+            if "transcription" in audio_in:
+                conn.extra["transcription"] = audio_in["transcription"] is not None
         tools = session.get("tools", [])
         if not isinstance(tools, list):
             self.violation("session.tools must be a list")
@@ -554,34 +586,39 @@ class FakeOpenAIRealtimeServer(FakeServerBase):
     async def _on_user_turn(
         self, conn: ConnState, text: str, *, spoken: bool, interrupted: bool
     ) -> None:
+        if not spoken:
+            return
+        if not conn.extra["vad"]:
+            conn.extra["pending_speech"].append(text)  # the client's commit ends the turn
+            return
         user_item = self._id("item_user")
-        if spoken:
-            await self.send_json(
-                conn,
-                {
-                    "type": "input_audio_buffer.speech_started",
-                    "event_id": self._id("event"),
-                    "audio_start_ms": 1000,
-                    "item_id": user_item,
-                },
-            )
-            await self.send_json(
-                conn,
-                {
-                    "type": "input_audio_buffer.speech_stopped",
-                    "event_id": self._id("event"),
-                    "audio_end_ms": 1800,
-                    "item_id": user_item,
-                },
-            )
-            await self.send_json(
-                conn,
-                {
-                    "type": "input_audio_buffer.committed",
-                    "event_id": self._id("event"),
-                    "item_id": user_item,
-                },
-            )
+        await self.send_json(
+            conn,
+            {
+                "type": "input_audio_buffer.speech_started",
+                "event_id": self._id("event"),
+                "audio_start_ms": 1000,
+                "item_id": user_item,
+            },
+        )
+        await self.send_json(
+            conn,
+            {
+                "type": "input_audio_buffer.speech_stopped",
+                "event_id": self._id("event"),
+                "audio_end_ms": 1800,
+                "item_id": user_item,
+            },
+        )
+        await self._committed(conn, user_item, text)
+        await conn.send_inbox.send(("user", text))  # create_response: true
+
+    async def _committed(self, conn: ConnState, user_item: str, text: str) -> None:
+        await self.send_json(
+            conn,
+            {"type": "input_audio_buffer.committed", "event_id": self._id("event"), "item_id": user_item},
+        )
+        if conn.extra["transcription"]:
             await self.send_json(
                 conn,
                 {
@@ -593,7 +630,49 @@ class FakeOpenAIRealtimeServer(FakeServerBase):
                     "usage": {"type": "duration", "seconds": 0.8},
                 },
             )
-            await conn.send_inbox.send(("user", text))  # create_response: true
+
+    async def _on_commit(self, conn: ConnState, ceid: Any) -> None:
+        if conn.extra["appended"] < 4800:  # the real server wants at least 100 ms
+            await self._error(
+                conn,
+                "invalid_request_error",
+                "input_audio_buffer_commit_empty",
+                "Error committing input audio buffer: buffer too small. Expected at least "
+                f"100ms of audio, but buffer only has {conn.extra['appended'] / 48:.2f}ms of audio.",
+                violation=False,
+                client_event=ceid,
+            )
+            return
+        self.commits += 1
+        conn.extra["appended"] = 0
+        text = " ".join(conn.extra["pending_speech"])
+        conn.extra["pending_speech"].clear()
+        await self._committed(conn, self._id("item_user"), text)
+        # Without VAD the reply comes only with the client's response.create.
+        conn.extra["followups"].append(await self.script.next_turn(text, conn.turn_index) or Turn())
+        conn.turn_index += 1
+        self._notify()
+
+    async def _on_delete(self, conn: ConnState, msg: dict[str, Any]) -> None:
+        item_id = msg.get("item_id")
+        items: dict[str, float] = conn.extra["items"]
+        if not isinstance(item_id, str) or item_id not in items:
+            await self._error(
+                conn,
+                "invalid_request_error",
+                "item_not_found",
+                f"Item with item_id not found: {item_id!r}",
+                violation=True,
+                client_event=msg.get("event_id"),
+            )
+            return
+        del items[item_id]
+        self.deletes.append(item_id)
+        await self.send_json(
+            conn,
+            {"type": "conversation.item.deleted", "event_id": self._id("event"), "item_id": item_id},
+        )
+        self._notify()
 
     async def _respond(self, conn: ConnState, turn: Turn) -> None:
         rid = self._id("resp")
@@ -681,22 +760,17 @@ class FakeOpenAIRealtimeServer(FakeServerBase):
         self._notify()
         if interrupted and text:
             conn.extra["interrupt_spoken"] = False
-            user_item = self._id("item_user")
-            await self.send_json(
-                conn,
-                {
-                    "type": "conversation.item.input_audio_transcription.completed",
-                    "event_id": self._id("event"),
-                    "item_id": user_item,
-                    "content_index": 0,
-                    "transcript": text,
-                    "usage": {"type": "duration", "seconds": 0.8},
-                },
-            )
+            await self._committed(conn, self._id("item_user"), text)
             await conn.send_inbox.send(("user", text))
             return
-        # Calls that expect an answer: wait (the client then sends response.create).
+        # Calls that expect an answer must get one (the client then sends
+        # response.create); meanwhile the session goes on: the user may speak and server
+        # VAD start another response before the answer comes.
         waits = [ev for spec, ev in conn.extra["calls"].values() if spec.wait_for_result]
+        if waits:
+            conn.extra["tg"].start_soon(self._expect_outputs, waits)
+
+    async def _expect_outputs(self, waits: list[anyio.Event]) -> None:
         for ev in waits:
             with anyio.move_on_after(self.tool_result_timeout) as wait:
                 await ev.wait()

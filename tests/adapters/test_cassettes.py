@@ -149,7 +149,7 @@ def test_openai_arguments_from_deltas_when_done_is_empty() -> None:
     assert call.arguments == {"action": "sad"}
 
 
-def test_openai_truncate_skipped_when_nothing_played_or_unknown() -> None:
+def test_openai_unheard_item_is_deleted_and_unknown_items_are_skipped() -> None:
     tr = OpenAIRealtimeTranslator(OpenAIRealtimeConfig())
     assert tr.played(None, 500) == []
     tr.receive(
@@ -162,7 +162,13 @@ def test_openai_truncate_skipped_when_nothing_played_or_unknown() -> None:
             }
         )
     )
-    assert tr.played("i", 0) == []
+    (frame,) = tr.played("i", 0)  # nothing heard: a 0 ms truncate is refused
+    assert json.loads(frame) | {"event_id": None} == {
+        "type": "conversation.item.delete",
+        "item_id": "i",
+        "event_id": None,
+    }
+    assert tr.played("i", 0) == []  # once
     assert tr.played("other", 100) == []
 
 

@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 
 from adapters.openai_realtime import (
+    DEFAULT_MODEL,
     OpenAIRealtimeAgent,
     OpenAIRealtimeConfig,
     build_session,
@@ -88,7 +89,7 @@ async def test_session_update_and_greeting() -> None:
     ):
         events = await _run(agent, turns=1)
     (session,) = fake.session_updates
-    assert session["type"] == "realtime" and session["model"] == "gpt-realtime"
+    assert session["type"] == "realtime" and session["model"] == DEFAULT_MODEL
     assert session["audio"]["input"]["turn_detection"]["interrupt_response"] is True
     assert {t["name"] for t in session["tools"]} == {"play_music", "stop_music", "send_action"}
     got = _audio(events)
@@ -152,7 +153,11 @@ async def test_interruption_drops_stale_audio_and_truncates_to_played() -> None:
         greeting=Turn(synth_speech(2.0), "A long story", interrupt_at_ms=500),
         turns=[Turn(synth_speech(0.3, seed=6), "OK.")],
     )
-    async with FakeOpenAIRealtimeServer(script) as fake, _agent(fake) as agent:
+    transcription = {"model": "gpt-4o-mini-transcribe"}  # else no user transcripts come
+    async with (
+        FakeOpenAIRealtimeServer(script) as fake,
+        _agent(fake, input_transcription=transcription) as agent,
+    ):
         played: dict[str, int] = {}
 
         async def on(ev: Event) -> None:
