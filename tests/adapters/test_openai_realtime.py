@@ -10,6 +10,7 @@ import pytest
 
 from adapters.openai_realtime import (
     DEFAULT_MODEL,
+    OpenAIRealtimeTranslator,
     OpenAIRealtimeAgent,
     OpenAIRealtimeConfig,
     build_session,
@@ -28,6 +29,7 @@ from adapters.transport import ReconnectPolicy
 from echoagent.errors import AuthenticationError, ConfigurationError
 from echoagent.events import (
     AgentAudio,
+    AgentTranscript,
     Disconnected,
     Event,
     Interruption,
@@ -311,3 +313,162 @@ def test_send_text_waits_for_the_active_response() -> None:
         json.dumps({"type": "response.done", "response": {"id": "r1", "status": "completed"}})
     )
     assert [json.loads(f)["type"] for f in tr.data_to_send()] == ["response.create"]
+
+
+# --- against the real service's rules (issue 12) ---------------------------------------
+
+
+async def test_push_to_talk_with_server_vad_off() -> None:
+    script = Script(turns=[Turn(synth_speech(0.3, seed=8), "You pressed talk.")])
+    transcription = {"model": "gpt-4o-mini-transcribe"}
+    async with (
+        FakeOpenAIRealtimeServer(script) as fake,
+        _agent(fake, turn_detection=None, input_transcription=transcription) as agent,
+    ):
+        events: list[Event] = []
+        async for ev in agent:
+            events.append(ev)
+            if ev.type == "session_started":
+                await fake.wait_until(lambda: bool(fake.session_updates))
+                await agent.send_user_audio(np.zeros(4800, np.float32))
+                await agent.clear_user_audio()
+                await fake.wait_until(lambda: bool(fake.received_of("input_audio_buffer.clear")))
+                await fake.inject_user_speech("hello there")  # no VAD: nothing happens yet
+                await agent.send_user_audio(np.zeros(7200, np.float32))
+                await agent.commit_user_audio()
+            if isinstance(ev, TurnEnded):
+                break
+    sent = fake.session_updates[0]["audio"]["input"]
+    assert sent["turn_detection"] is None and "turn_detection" in sent  # an explicit null
+    assert fake.commits == 1 and fake.response_creates == 1
+    assert [e.text for e in events if e.type == "user_transcript"] == ["hello there"]
+    assert [e.text for e in events if e.type == "agent_transcript" and e.final] == [
+        "You pressed talk."
+    ]
+
+
+async def test_update_session_sends_explicit_nulls_to_clear_fields() -> None:
+    async with (
+        FakeOpenAIRealtimeServer(Script()) as fake,
+        _agent(fake, noise_reduction={"type": "near_field"}) as agent,
+    ):
+        await agent.update_session(turn_detection=None, noise_reduction=None, tracing=None)
+        await fake.wait_until(lambda: len(fake.session_updates) == 2)
+    update = fake.session_updates[1]
+    assert update["audio"]["input"] == {"turn_detection": None, "noise_reduction": None}
+    assert update["tracing"] is None
+    assert agent.translator.server_interrupts is False
+
+
+async def test_a_tool_result_during_a_vad_response_defers_the_follow_up() -> None:
+    call = ScriptedToolCall(
+        "send_action",
+        {"action": "thinking"},
+        at_ms=0,
+        expect_ok=True,
+        followup=Turn(synth_speech(0.2, seed=9), "About that result."),
+    )
+    script = Script(
+        greeting=Turn(synth_speech(0.2), "Let me check.", tool_calls=[call]),
+        turns=[Turn(synth_speech(4.0, seed=10), "You interrupted me with a question.")],
+    )
+    ctx = ToolContext(avatar=HeadlessAvatar(REGISTRY.actions))
+    async with FakeOpenAIRealtimeServer(script) as fake, _agent(fake) as agent:
+        texts: list[str] = []
+        held: ToolCall | None = None
+        async for ev in agent:
+            if isinstance(ev, ToolCall):
+                held = ev  # answer later, once server VAD started another response
+            if isinstance(ev, TurnEnded) and held is not None and len(fake.responses_done) == 1:
+                await fake.inject_user_speech("what are you doing?")
+            if isinstance(ev, AgentAudio) and held is not None and len(fake.responses_done) == 1:
+                # The VAD response is speaking: now the tool result arrives.
+                res = await dispatch(REGISTRY, held, context=ctx)
+                await agent.send_tool_result(held.call_id, res.ok, res.content)
+                held = None
+            if isinstance(ev, AgentTranscript) and ev.final:
+                texts.append(ev.text)
+            if isinstance(ev, TurnEnded) and len(fake.responses_done) == 3:
+                break
+    assert texts == [
+        "Let me check.",
+        "You interrupted me with a question.",
+        "About that result.",
+    ]
+    assert fake.response_creates == 1  # sent once, after the VAD response was done
+
+
+async def test_barge_in_before_any_audio_was_heard_deletes_the_item() -> None:
+    script = Script(
+        greeting=Turn(synth_speech(2.0), "A long story", interrupt_at_ms=300),
+        turns=[Turn(synth_speech(0.3, seed=6), "OK.")],
+    )
+    async with FakeOpenAIRealtimeServer(script) as fake, _agent(fake) as agent:
+        item: str | None = None
+
+        async def on(ev: Event) -> None:
+            nonlocal item
+            if isinstance(ev, AgentAudio) and item is None:
+                item = ev.item_id
+            if isinstance(ev, Interruption):
+                await agent.report_played(item, 0)  # the avatar had not started speaking
+
+        await _run(agent, turns=2, on_event=on)
+        await fake.wait_until(lambda: bool(fake.deletes))
+    assert fake.deletes == [item] and fake.truncates == []
+
+
+async def test_no_user_transcripts_unless_input_transcription_is_configured() -> None:
+    for transcription, expected in ((None, []), ({"model": "gpt-4o-mini-transcribe"}, ["hi"])):
+        script = Script(turns=[Turn(synth_speech(0.2), "Hello.")])
+        async with (
+            FakeOpenAIRealtimeServer(script) as fake,
+            _agent(fake, input_transcription=transcription) as agent,
+        ):
+
+            async def on(ev: Event, fake: FakeOpenAIRealtimeServer = fake) -> None:
+                if ev.type == "session_started":
+                    await fake.wait_until(lambda: bool(fake.session_updates))
+                    await fake.inject_user_speech("hi")
+
+            events = await _run(agent, turns=1, on_event=on)
+        assert [e.text for e in events if e.type == "user_transcript"] == expected
+
+
+async def test_organization_and_project_headers(monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setenv("OPENAI_PROJECT_ID", "proj_env")
+    async with FakeOpenAIRealtimeServer(Script()) as fake:
+        agent = _agent(fake, organization="org_1", use_ephemeral_secret=True)
+        async with agent:
+            await fake.wait_until(lambda: bool(fake.session_updates))
+    headers = fake.ws_headers[0]
+    assert headers["openai-organization"] == "org_1" and headers["openai-project"] == "proj_env"
+    rest = fake.http_requests[0].headers
+    assert rest["openai-organization"] == "org_1" and rest["openai-project"] == "proj_env"
+
+
+def test_a_create_refused_in_a_race_is_sent_again_after_the_active_response() -> None:
+    tr = OpenAIRealtimeTranslator(OpenAIRealtimeConfig())
+    tr.start()
+    tr.create_in_flight = True  # our response.create went out ...
+    refused = {"code": "conversation_already_has_active_response", "message": "busy"}
+    assert tr.receive(json.dumps({"type": "error", "error": refused})) == []
+    tr.receive(json.dumps({"type": "response.created", "response": {"id": "r_vad"}}))
+    assert tr.data_to_send() == []  # ... lost to a VAD response: wait for it
+    tr.receive(json.dumps({"type": "response.done", "response": {"id": "r_vad"}}))
+    (frame,) = tr.data_to_send()
+    assert json.loads(frame)["type"] == "response.create"
+
+
+def test_default_model_is_current_in_the_openai_sdk() -> None:
+    import inspect
+    import typing
+
+    from openai.types.realtime import realtime_session_create_request_param as param
+
+    hints = typing.get_type_hints(param.RealtimeSessionCreateRequestParam)
+    literal = next(a for a in typing.get_args(hints["model"]) if typing.get_args(a))
+    assert DEFAULT_MODEL in typing.get_args(literal)
+    source = inspect.getsource(param)
+    deprecated = source[source.index("Deprecated values:") :].split('"""', 1)[0]
+    assert f'"{DEFAULT_MODEL}"' not in deprecated
