@@ -106,6 +106,7 @@ class FakeElevenLabsServer(FakeServerBase):
         self.send_stale_audio = send_stale_audio
         self.send_alignment = send_alignment
         self.user_audio_chunks: list[bytes] = []
+        self.sent_audio_b64: list[str] = []  # audio_base_64 of every audio message, in order
         self.initiations: list[dict[str, Any]] = []
         self.tool_results: dict[str, dict[str, Any]] = {}
         self.tool_calls_sent: list[dict[str, Any]] = []
@@ -533,7 +534,10 @@ class FakeElevenLabsServer(FakeServerBase):
             if self.output_format.encoding == "ulaw"
             else float32_to_pcm16_bytes(wire)
         )
-        event: dict[str, Any] = {"audio_base_64": base64.b64encode(data).decode(), "event_id": eid}
+        b64 = base64.b64encode(data).decode()
+        if not stale:
+            self.sent_audio_b64.append(b64)
+        event: dict[str, Any] = {"audio_base_64": b64, "event_id": eid}
         if align:
             step = piece.size / 24.0 / len(align)
             event["alignment"] = {
