@@ -34,6 +34,7 @@ from echoagent.events import AgentAudio, Interruption, ToolCall
 from echoagent.generator.base import MotionGenerator
 from echoagent.generator.remote import RemoteGenerator
 from echoagent.motion.clip import MotionClip
+from echoagent.packets import ActionStarted
 from echoagent.server import MotionServer, ServerLimits
 from echoagent.session import AvatarSession
 from echoagent.testing import FakeGenerator, FakeVoiceAgent, tone
@@ -171,7 +172,7 @@ async def bench_session(gen: MotionGenerator, trials: int) -> dict[str, Any]:
             agent.push(ToolCall(call_id, "send_action", {"action": "raise_up_both_hands"}))
             while True:
                 p = await next_packet()
-                if any(e.kind == "action_started" for e in p.events):
+                if any(isinstance(e, ActionStarted) for e in p.events):
                     tool_ms.append((time.monotonic() - t) * 1000)
                     tool_steps.append(p.seq - marks["next_seq"])
                     break

@@ -8,7 +8,7 @@ happen inside the commands that need them, so `echoagent --help` stays fast.
 from __future__ import annotations
 
 import sys
-from typing import Annotated
+from typing import Annotated, Any
 
 import typer
 
@@ -598,7 +598,7 @@ def simulate(
             result = anyio.run(lambda: run_simulation(
                 options, on_line=on_line, on_progress=on_progress,
                 input_lines=stdin_lines() if interactive or options.linger else None,
-                on_live_url=on_live,
+                on_live_url=on_live, agent_factory=_real_agent(agent),
             ))
     except ConfigurationError as err:
         raise _fail(str(err)) from None
@@ -619,6 +619,18 @@ def simulate(
         typer.secho("warning: motion from FakeGenerator (reference weights missing)", err=True,
                     fg=typer.colors.YELLOW)
 
+
+
+def _real_agent(agent: str) -> Any:
+    """The adapter factory for ``--agent elevenlabs|openai`` (None for the simulated one):
+    the CLI is the one place that wires the core to `adapters`."""
+    if agent == "sim":
+        return None
+    import functools
+
+    from adapters.environment import agent_from_environment
+
+    return functools.partial(agent_from_environment, agent)
 
 
 def main() -> None:

@@ -29,7 +29,7 @@ async def main(seconds: float | None = None, out: str = "avatar-out") -> None:
         with anyio.move_on_after(seconds):  # None: until the agent hangs up
             async for packet in session:  # a renderer plays .audio with .motion and .face
                 if packet.events:
-                    print(f"{packet.pts:7.2f}s", ", ".join(e.kind for e in packet.events))
+                    print(f"{packet.pts:7.2f}s", ", ".join(e.type for e in packet.events))
     print(f"wrote {out}/replay.html")
 
 

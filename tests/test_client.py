@@ -14,7 +14,16 @@ from echoagent.generator.base import GeneratorConfig
 from echoagent.motion.clip import MotionClip
 from echoagent.motion.skeleton import JOINT_INDEX
 from echoagent.motion.testing import still_clip
-from echoagent.packets import Packet
+from echoagent.packets import (
+    ActionEnded,
+    ActionStarted,
+    AgentSaid,
+    Flush,
+    LateStep,
+    MusicStarted,
+    MusicStopped,
+    Packet,
+)
 from echoagent.testing import FakeGenerator, motion_energy, tone
 
 pytestmark = pytest.mark.anyio
@@ -49,8 +58,8 @@ def timeline(packets: list[Packet]) -> list[Packet]:
     out: list[Packet] = []
     for p in packets:
         for e in p.events:
-            if e.kind == "flush":
-                out = [q for q in out if q.seq < e.data["from_seq"]]
+            if isinstance(e, Flush):
+                out = [q for q in out if q.seq < e.from_seq]
         out.append(p)
     return out
 
@@ -130,13 +139,13 @@ async def test_action_starts_at_the_next_step_and_gesture_falls_back_to_posture(
     g = results["gesture"]
     # the packets up to seq 5 were already generated (look-ahead 1): it starts right after
     assert g["seq"] == 6 and g["starts_at_pts"] == pytest.approx(6 * STEP_SECONDS)
-    started = [e for e in by_seq[6].events if e.kind == "action_started"]
-    assert started and started[0].data["action"] == "raise_up_left_hand"
+    started = [e for e in by_seq[6].events if isinstance(e, ActionStarted)]
+    assert started and started[0].action == "raise_up_left_hand"
     assert left_arm_angle(by_seq[5]) < -1.0 < 0.5 < left_arm_angle(by_seq[7])
     # a new action replaces the running gesture
-    assert any(e.kind == "action_ended" and e.data.get("replaced_by") == "raise_up_left_hand"
+    assert any(isinstance(e, ActionEnded) and e.replaced_by == "raise_up_left_hand"
                for e in by_seq[8].events)
-    ended = [p for p in packets if any(e.kind == "action_ended" and e.data.get("fallback") == "angry"
+    ended = [p for p in packets if any(isinstance(e, ActionEnded) and e.fallback == "angry"
                                        for e in p.events)]
     assert len(ended) == 1
     end_seq = ended[0].seq
@@ -173,7 +182,7 @@ async def test_interruption_drops_exactly_the_queued_audio_and_flushed_packets()
     assert (result.item_id, result.audio_end_ms) == ("i1", 800)
     # the taken-back packet never left the client; its replacement carries the flush
     assert [p.seq for p in packets[:5]] == [0, 1, 2, 3, 4]
-    assert any(e.kind == "flush" and e.data["from_seq"] == 3 for e in packets[3].events)
+    assert Flush(3) in packets[3].events
     played = timeline(packets)
     assert [p.seq for p in played] == list(range(len(played)))
     audio = np.concatenate([p.audio for p in played])
@@ -204,9 +213,9 @@ async def test_interruption_ends_the_running_gesture_not_the_posture() -> None:
                 break
     played = timeline(packets)
     assert gesture["seq"] < result.from_seq < gesture["seq"] + 7  # it was still running
-    ended = [(p.seq, e.data) for p in played for e in p.events if e.kind == "action_ended"]
-    assert ended == [(result.from_seq, {"action": "raise_up_left_hand", "fallback": "sad",
-                                        "reason": "interrupted"})]
+    ended = [(p.seq, e) for p in played for e in p.events if isinstance(e, ActionEnded)]
+    assert ended == [(result.from_seq, ActionEnded("raise_up_left_hand", fallback="sad",
+                                                   reason="interrupted"))]
     controls = gen.sessions[0].controls
     assert controls[-1] is not None and controls[-1].exemplar is not None
     assert controls[-1].exemplar.name == "sad"  # the posture persists
@@ -215,7 +224,6 @@ async def test_interruption_ends_the_running_gesture_not_the_posture() -> None:
 
 async def test_events_on_flushed_packets_ride_on_the_regenerated_ones() -> None:
     """A transcript attached to a packet that a barge-in takes back is not lost."""
-    from echoagent.packets import PacketEvent
 
     packets: list[Packet] = []
     async with client() as c:
@@ -223,7 +231,7 @@ async def test_events_on_flushed_packets_ride_on_the_regenerated_ones() -> None:
         async for p in c:
             packets.append(p)
             if p.seq == 1 and len(packets) == 2:
-                c.add_event(PacketEvent("agent_transcript", {"text": "marker"}))
+                c.add_event(AgentSaid("marker"))
             if p.seq == 2 and len(packets) == 3:
                 before = c.next_seq
                 result = c.interrupt("r1")
@@ -232,7 +240,7 @@ async def test_events_on_flushed_packets_ride_on_the_regenerated_ones() -> None:
             if len(packets) == 8:
                 break
     assert result.flushed_packets == 1
-    marked = [p.seq for p in timeline(packets) for e in p.events if e.data.get("text") == "marker"]
+    marked = [p.seq for p in timeline(packets) for e in p.events if e == AgentSaid("marker")]
     assert marked == [3]
 
 
@@ -297,10 +305,10 @@ async def test_music_start_mix_stop_and_survives_barge_in() -> None:
     played = timeline(packets)
     by_seq = {p.seq: p for p in played}
     assert not by_seq[2].audio.any()
-    assert any(e.kind == "music_started" for e in by_seq[3].events)
+    assert any(isinstance(e, MusicStarted) for e in by_seq[3].events)
     assert by_seq[3].audio[0] == 0 and abs(by_seq[3].audio[-N // 4 :]).max() > 0.2  # fading in
     assert all(abs(by_seq[s].audio).max() > 0.3 for s in range(4, 11))  # barge-in kept it
-    stop = next(p for p in played if any(e.kind == "music_stopped" for e in p.events))
+    stop = next(p for p in played if any(isinstance(e, MusicStopped) for e in p.events))
     assert stop.seq == 11
     assert not by_seq[stop.seq + 2].audio.any()  # faded out
 
@@ -332,7 +340,7 @@ async def test_late_steps_are_counted_and_never_drift() -> None:
             if len(packets) == 4:
                 break
         assert c.stats.late_steps >= 2
-    assert any(e.kind == "late_step" for p in packets for e in p.events)
+    assert any(isinstance(e, LateStep) for p in packets for e in p.events)
     assert [p.pts for p in packets] == [step_pts(i) for i in range(4)]
     speech = tone(1.0)
     np.testing.assert_array_equal(np.concatenate([p.audio for p in packets])[: speech.size], speech)

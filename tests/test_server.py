@@ -16,6 +16,7 @@ from echoagent.generator.base import Control, GeneratorConfig
 from echoagent.generator.remote import RemoteGenerator
 from echoagent.motion.clip import MotionClip
 from echoagent.motion.skeleton import NUM_JOINTS
+from echoagent.packets import ActionStarted
 from echoagent.server import MotionServer, ServerLimits, check_bind
 from echoagent.testing import FakeGenerator, tone
 
@@ -254,7 +255,7 @@ async def test_session_with_the_shipped_reference_model() -> None:
         packets = [p async for p in s]
     assert [p.seq for p in packets] == list(range(len(packets)))
     assert agent.tool_results and agent.tool_results[0][1]
-    assert any(e.kind == "action_started" for p in packets for e in p.events)
+    assert any(isinstance(e, ActionStarted) for p in packets for e in p.events)
 
 
 def test_cli_serve_refuses_public_bind_without_token() -> None:

@@ -21,7 +21,7 @@ from echoagent.events import (
 )
 from echoagent.motion.clip import MotionClip
 from echoagent.motion.testing import still_clip
-from echoagent.packets import Packet
+from echoagent.packets import Packet, event_to_dict
 from echoagent.session import AvatarSession
 from echoagent.sinks.base import CollectingSink, Sink
 from echoagent.testing import (
@@ -62,7 +62,8 @@ def session(agent: FakeVoiceAgent, **kw: Any) -> AvatarSession:
 
 
 def events(packets: list[Packet], kind: str) -> list[tuple[int, dict[str, Any]]]:
-    return [(p.seq, e.data) for p in packets for e in p.events if e.kind == kind]
+    return [(p.seq, {k: v for k, v in event_to_dict(e).items() if k != "kind"})
+            for p in packets for e in p.events if e.type == kind]
 
 
 async def test_agent_audio_flows_to_contiguous_packets_and_the_session_ends() -> None:
@@ -105,7 +106,8 @@ async def test_tool_call_result_reaches_the_agent_and_the_action_starts_next_ste
     seq = result["seq"]
     assert result["starts_at_pts"] == pytest.approx(packets[seq].pts, abs=1e-6)
     assert events(packets, "action_started") == [
-        (seq, {"action": "raise_up_both_hands", "kind": "gesture", "seq": seq, "until_seq": seq + 8})
+        (seq, {"action": "raise_up_both_hands", "action_kind": "gesture", "seq": seq,
+               "until_seq": seq + 8})
     ]
     assert events(packets, "tool_call")[0][1]["name"] == "send_action"
     assert events(packets, "tool_result")[0][1]["ok"] is True
@@ -273,27 +275,3 @@ async def test_prefetched_exemplars_are_tokenized_once_at_start() -> None:
         packets = [p async for p in s]
     assert sorted(gen.exemplars_encoded) == sorted(s.tools.actions.names())
     assert events(packets, "action_started")[0][1]["action"] == "sad"
-
-
-async def test_interruption_by_event_id_drops_stale_chunks_but_not_the_next_reply() -> None:
-    agent = FakeVoiceAgent([AgentAudio(tone(2.0), event_id=1)], end=False)
-    packets: list[Packet] = []
-    async with session(agent) as s:
-        async for p in s:
-            packets.append(p)
-            if p.seq == 1 and len(packets) == 2:
-                agent.push(Interruption(last_event_id=1))  # ElevenLabs style: no response ids
-                agent.push(AgentAudio(tone(0.5, freq=300), event_id=1))  # stale
-                agent.push(AgentAudio(tone(0.25, freq=500), event_id=2))  # the next reply
-                agent.push(TurnEnded())
-                agent.finish()
-    by_seq: dict[int, Packet] = {}
-    for p in packets:  # apply the flush as a renderer would
-        if any(e.kind == "flush" for e in p.events):
-            by_seq = {k: v for k, v in by_seq.items() if k < p.seq}
-        by_seq[p.seq] = p
-    timeline_audio = np.concatenate([by_seq[k].audio for k in sorted(by_seq)])
-    reply = tone(0.25, freq=500)
-    start = 2 * N  # packets 0 and 1 played; the reply follows at once
-    np.testing.assert_array_equal(timeline_audio[start : start + reply.size], reply)
-    assert not timeline_audio[start + reply.size :].any()

@@ -1,9 +1,9 @@
 """echoagent.sim: the simulated voice agent and `run_simulation` (``echoagent simulate``).
 
 `ScriptedBrain` / `LLMBrain` decide what the agent says and which tools it calls;
-`SimulatedVoiceAgent` speaks it over the real ElevenLabs protocol (the fake server on
-loopback); `run_simulation` plays a script of user lines against it (or against a real
-service) through `AvatarSession` and records the result.
+`SimulatedVoiceAgent` is a `VoiceAgent` that speaks it in process, as a hosted agent seen
+through an adapter would; `run_simulation` plays a script of user lines against it (or
+against a real service's adapter) through `AvatarSession` and records the result.
 """
 
 from __future__ import annotations

@@ -3,9 +3,9 @@
     result = await run_simulation(SimulationOptions(out="out/"))    # the built-in demo
     result.files["replay"], result.duration_s, result.tool_calls
 
-The parts are the production ones: a voice agent (the simulated agent behind the fake
-ElevenLabs server, or the real ElevenLabs / OpenAI Realtime service), the real adapter,
-`AvatarSession` with its `MotionClient`, a `MotionGenerator` (the local reference model or a
+The parts are the production ones: a voice agent (the in-process simulated agent, or a
+real service's adapter that the caller builds: the CLI uses
+`adapters.environment.agent_from_environment`), `AvatarSession` with its `MotionClient`, a `MotionGenerator` (the local reference model or a
 remote ``ws://`` one) and sinks (`Recorder`, optionally `LiveViewer`).
 
 The user. A `ScriptLine` is sent to the agent as a text user message (ElevenLabs
@@ -16,9 +16,9 @@ is interrupted). The user's words go into the timeline as ``user_transcript`` ev
 
 Fast mode (``realtime=False``) runs the playout clock as fast as the generator allows. To
 make the result depend only on the seed, every step waits, before it runs, until the
-simulated agent has nothing more to send for the current playout position (it is idle, or
-holding audio back because the listener has enough) and the session has handled
-everything it sent. Real time mode never waits: it is what a live deployment does.
+simulated agent has settled (`SimulatedVoiceAgent.wait_settled`: nothing more to send for
+the current playout position, everything it sent handled by the session). Real time mode
+never waits: it is what a live deployment does.
 """
 
 from __future__ import annotations
@@ -38,6 +38,7 @@ import anyio
 import numpy as np
 import numpy.typing as npt
 
+from echoagent.agent import VoiceAgent
 from echoagent.constants import SAMPLE_RATE, STEP_SECONDS, step_pts
 from echoagent.errors import ConfigurationError, EchoAgentError
 from echoagent.events import (
@@ -56,7 +57,25 @@ from echoagent.generator.base import (
     MotionGenerator,
 )
 from echoagent.motion.clip import MotionClip
-from echoagent.packets import Packet, PacketEvent
+from echoagent.packets import (
+    ActionStarted,
+    AgentDisconnected,
+    AgentFailed,
+    AgentReconnected,
+    AgentSaid,
+    Flush,
+    GeneratorFailed,
+    Interrupted,
+    LateStep,
+    MusicStarted,
+    MusicStopped,
+    Packet,
+    ToolAnswered,
+    ToolCalled,
+    UserSaid,
+    describe_event,
+)
+from echoagent.sim.agent import SimulatedVoiceAgent
 from echoagent.sim.script import DEMO_SCRIPT, ScriptLine, load_script
 
 log = logging.getLogger("echoagent.sim")
@@ -164,7 +183,7 @@ class _WatchedAgent:
         self.audio_samples = 0
         self.counts: Counter[str] = Counter()
         self.results_sent = 0
-        self.ended = False
+        self.ended = anyio.Event()  # the agent's event stream ended
         self.closing = False
         self.last_event_at = time.monotonic()
         self.tool_seen_at: dict[str, float] = {}
@@ -191,7 +210,7 @@ class _WatchedAgent:
             try:
                 ev: Event = await self._iter.__anext__()
             except StopAsyncIteration:
-                self.ended = True
+                self.ended.set()
                 raise
             if isinstance(ev, Disconnected) and self.closing:
                 continue  # we hung up ourselves: not a disconnect worth reporting
@@ -299,7 +318,7 @@ class _Director:
         self,
         lines: Sequence[ScriptLine],
         watched: _WatchedAgent,
-        sim: Any,  # SimulatedVoiceAgent or None (a real agent)
+        sim: SimulatedVoiceAgent | None,  # None: a real agent
         options: SimulationOptions,
         say: Callable[[LiveLine], None],
     ) -> None:
@@ -326,38 +345,19 @@ class _Director:
     # the backlog the simulated agent paces itself by
     def backlog(self) -> float:
         queued = self.client.queued_seconds if self.client is not None else 0.0
-        in_flight = (self.sim.samples_sent - self.watched.audio_samples) if self.sim else 0
-        return float(queued) + max(0, in_flight) / SAMPLE_RATE
-
-    def _settled(self) -> bool:
-        sim, w = self.sim, self.watched
-        if sim is None:
-            return True
-        s = sim.server
-        sent = s.sent_types
-        return (
-            len(s.user_messages) >= len(self.replies)  # the user's line reached the agent
-            and sim.quiescent()
-            and w.audio_samples >= sim.samples_sent
-            and w.counts["tool_call"] >= sent["client_tool_call"]
-            and w.results_sent >= w.counts["tool_call"]
-            and w.counts["interruption"] >= sent["interruption"]
-            and w.counts["turn_ended"] >= sent["agent_response_complete"]
-            and w.counts["agent_transcript"]
-            >= sent["agent_response"] + sent["agent_response_correction"]
-        )
+        in_flight = self.sim.unconsumed_seconds if self.sim is not None else 0.0
+        return float(queued) + in_flight
 
     async def _settle(self) -> None:
-        deadline = time.monotonic() + 60.0
-        while not self._settled():
-            if time.monotonic() > deadline:
-                # not an EchoAgentError: the client would hold the pose and go on; this
-                # must stop the run (it surfaces as a GeneratorError from the session)
-                raise RuntimeError(
-                    f"the simulated agent did not settle (state {self.sim.state}, "
-                    f"{self.sim.samples_sent - self.watched.audio_samples} samples in flight)"
-                )
-            await anyio.sleep(0.001)
+        if self.sim is None:
+            return
+        self.sim.clock_moved()
+        with anyio.move_on_after(60.0) as guard:
+            await self.sim.wait_settled()
+        if guard.cancelled_caught:
+            # not an EchoAgentError: the client would hold the pose and go on; this
+            # must stop the run (it surfaces as a GeneratorError from the session)
+            raise RuntimeError(f"the simulated agent did not settle (state {self.sim.state})")
 
     # reply bookkeeping, at a playout position
     def _observe(self, pts: float) -> None:
@@ -404,9 +404,7 @@ class _Director:
         self.replies.append(_Reply(line, pts, w.audio_samples, w.counts["turn_ended"],
                                    sent_wall=time.monotonic()))
         if self.client is not None:  # the timeline shows it on the packet it lands on
-            self.client.add_event(PacketEvent("user_transcript", {
-                "text": line.user, "source": "user_message", "barge_in": barging,
-            }))
+            self.client.add_event(UserSaid(line.user, source="user_message", barge_in=barging))
         await w.send_text(line.user)
 
     async def _fire(self, pts: float) -> None:
@@ -443,8 +441,7 @@ class _Director:
             self._finish(pts)
         if self.finished.is_set():
             # hold the clock until the session saw the agent go, so the tail is exact
-            while not self.watched.ended:
-                await anyio.sleep(0.001)
+            await self.watched.ended.wait()
             return
         self._observe(pts)
         await self._fire(pts)
@@ -454,7 +451,7 @@ class _Director:
     async def drive_realtime(self) -> None:
         """Real time mode: watch the playout clock and speak when a line is due."""
         while not self.finished.is_set():
-            if self.client is not None and self.client._t0 is not None:
+            if self.client is not None and self.client.clock.started:
                 pts = float(self.client.played_seconds())
                 self._observe(step_pts(self.client.next_seq))
                 if pts > self.options.max_seconds or (self.sim is not None and self.sim.errors):
@@ -519,24 +516,6 @@ def default_out_dir() -> Path:
     return Path("echoagent-out") / stamp
 
 
-def _real_adapter(agent: str, registry: Any) -> Any:
-    """The real service's adapter; keys and URLs from the environment as the adapters
-    define (a ConfigurationError naming the missing variable otherwise)."""
-    if agent == "elevenlabs":
-        import os
-
-        from adapters.elevenlabs import ElevenLabsAgent, ElevenLabsConfig
-
-        return ElevenLabsAgent(ElevenLabsConfig(requires_auth=bool(os.environ.get("ELEVENLABS_API_KEY"))))
-    from adapters.openai_realtime import (
-        OpenAIRealtimeAgent,
-        OpenAIRealtimeConfig,
-        tools_from_registry,
-    )
-
-    return OpenAIRealtimeAgent(OpenAIRealtimeConfig(tools=tools_from_registry(registry)))
-
-
 async def run_simulation(
     options: SimulationOptions,
     *,
@@ -545,6 +524,7 @@ async def run_simulation(
     input_lines: AsyncIterator[str] | None = None,
     on_live_url: Callable[[str], None] | None = None,
     tools: Any = None,
+    agent_factory: Callable[[Any], VoiceAgent] | None = None,
 ) -> SimulationResult:
     """Run one conversation and write the recording (see the module docstring).
 
@@ -553,6 +533,9 @@ async def run_simulation(
     input_lines:  interactive mode: the user's lines as they are typed.
     tools:        a `ToolRegistry` (default: built-ins + installed plugins); its actions
                   are what the agent can do and what the scripted brain recognises.
+    agent_factory: ``registry -> VoiceAgent`` for ``--agent elevenlabs|openai`` (a real
+                  service; the CLI passes `adapters.environment.agent_from_environment`).
+                  An agent with a ``connect()`` coroutine is connected before the session.
     """
     from echoagent.session import AvatarSession
     from echoagent.sinks.recorder import Recorder
@@ -583,24 +566,26 @@ async def run_simulation(
     if options.agent != "sim" and not options.realtime:
         say(LiveLine(0.0, "note", f"--agent {options.agent} is a real service: running in real time"))
     out_dir = Path(options.out) if options.out is not None else default_out_dir()
-    real_adapter = _real_adapter(options.agent, registry) if options.agent != "sim" else None
+    real_adapter: VoiceAgent | None = None
+    if options.agent != "sim":
+        if agent_factory is None:
+            raise ConfigurationError(f"--agent {options.agent} needs an agent_factory (the CLI "
+                                     "builds the adapter from the environment)")
+        real_adapter = agent_factory(registry)
 
     generator, fallback = await open_generator(options.generator, say)
     brain: Any = None
     t_wall = time.monotonic()
     async with _maybe_sim(options, registry) as sim:
+        inner: Any = sim if sim is not None else real_adapter
         if sim is not None:
             brain = sim.brain
-            from adapters.elevenlabs import ElevenLabsAgent, ElevenLabsConfig
-
-            inner: Any = ElevenLabsAgent(ElevenLabsConfig(agent_id=sim.agent_id, base_url=sim.base_url))
-        else:
-            inner = real_adapter
         watched = _WatchedAgent(inner)
         director = _Director(lines, watched, sim, options, say)
         if sim is not None:
             sim.backlog = director.backlog
             sim.clock = director.now
+            sim.realtime = realtime
         gated = _GatedGenerator(generator, director.gate if not realtime else _no_gate)
         recorder = Recorder(out_dir, title="echoagent simulate")
         narrator = _Narrator(say, on_progress)
@@ -632,9 +617,10 @@ async def run_simulation(
         await anyio.to_thread.run_sync(session.client.music_library.load,
                                        session.client.music_library.find(None))
         try:
-            await watched.inner.connect()
-            await session.start()  # its task group lives until session.close()
-            async with anyio.create_task_group() as tg:
+            connect = getattr(inner, "connect", None)
+            if connect is not None:
+                await connect()
+            async with session, anyio.create_task_group() as tg:
 
                 async def hang_up() -> None:
                     await director.finished.wait()
@@ -658,7 +644,6 @@ async def run_simulation(
                 director._finish(session.client.played_seconds())
                 tg.cancel_scope.cancel()
         finally:
-            await session.close()
             if brain is not None:
                 await brain.aclose()
             with anyio.CancelScope(shield=True):
@@ -750,14 +735,6 @@ class _maybe_sim:  # noqa: N801 - reads as a context manager
 class _Narrator:
     """Sink: the running commentary from packet events, and the tool-call ledger."""
 
-    _KINDS = {
-        "user_transcript": "user", "agent_transcript": "agent", "tool_call": "tool_call", "tool_result": "tool_result",
-        "interruption": "barge_in", "flush": "flush", "music_started": "music",
-        "music_stopped": "music", "action_started": "action", "late_step": "note",
-        "generator_error": "note", "agent_error": "note", "disconnected": "note",
-        "reconnected": "note",
-    }
-
     def __init__(self, say: Callable[[LiveLine], None], on_progress: Callable[[float], None] | None) -> None:
         self.say = say
         self.on_progress = on_progress
@@ -768,30 +745,48 @@ class _Narrator:
         self._max_seq = -1
 
     async def on_packet(self, packet: Packet) -> None:
-        from echoagent.sinks.recorder import describe_event
-
         self._max_seq = packet.seq if packet.seq > self._max_seq else self._max_seq
         self.packets = self._max_seq + 1
         self.played_s = step_pts(self._max_seq + 1)
         for e in packet.events:
-            kind = self._KINDS.get(e.kind)
-            if e.kind == "tool_call":
-                entry: dict[str, Any] | None = {"call_id": e.data.get("call_id"), "name": e.data.get("name"),
-                         "arguments": e.data.get("arguments"), "pts": packet.pts, "ok": None}
-                assert entry is not None
-                self._calls[str(entry["call_id"])] = entry
-                self.tool_calls.append(entry)
-            elif e.kind == "tool_result":
-                entry = self._calls.get(str(e.data.get("call_id")))
-                if entry is not None:
-                    entry["ok"] = bool(e.data.get("ok"))
-                    entry["result"] = e.data.get("content")
-            if e.kind == "user_transcript" and e.data.get("barge_in"):
-                kind = "barge_in"
-            if kind is not None and not (e.kind == "agent_transcript" and not e.data.get("text")):
+            kind = self._line_kind(e, packet.pts)
+            if kind is not None:
                 self.say(LiveLine(packet.pts, kind, describe_event(e)))
         if self.on_progress is not None:
             self.on_progress(self.played_s)
+
+    def _line_kind(self, event: Any, pts: float) -> str | None:
+        """The commentary line kind of a packet event (None: not worth a line); keeps the
+        tool-call ledger on the way."""
+        match event:
+            case ToolCalled():
+                entry = {"call_id": event.call_id, "name": event.name,
+                         "arguments": event.arguments, "pts": pts, "ok": None}
+                self._calls[event.call_id] = entry
+                self.tool_calls.append(entry)
+                return "tool_call"
+            case ToolAnswered():
+                called = self._calls.get(event.call_id)
+                if called is not None:
+                    called["ok"] = event.ok
+                    called["result"] = event.content
+                return "tool_result"
+            case UserSaid():
+                return "barge_in" if event.barge_in else "user"
+            case AgentSaid():
+                return "agent" if event.text else None
+            case Interrupted():
+                return "barge_in"
+            case Flush():
+                return "flush"
+            case MusicStarted() | MusicStopped():
+                return "music"
+            case ActionStarted():
+                return "action"
+            case LateStep() | GeneratorFailed() | AgentFailed() | AgentDisconnected() | AgentReconnected():
+                return "note"
+            case _:
+                return None  # action_ended and anything newer: no line
 
     async def on_flush(self, from_seq: int) -> None:
         self._max_seq = min(self._max_seq, from_seq - 1)

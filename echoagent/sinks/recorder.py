@@ -22,36 +22,8 @@ import numpy as np
 
 from echoagent.constants import FPS, RENDER_FPS, SAMPLE_RATE
 from echoagent.motion.clip import MotionClip
-from echoagent.packets import Packet, PacketEvent
+from echoagent.packets import Flush, LateStep, Packet, describe_event
 from echoagent.sinks.replay import TimelineEntry, write_replay_html
-
-
-def describe_event(event: PacketEvent) -> str:
-    """One human line for a packet event (timeline rows, console output)."""
-    d = event.data
-    k = event.kind
-    if k == "user_transcript":
-        return f"user{' (barges in)' if d.get('barge_in') else ''}: {d.get('text', '')}"
-    if k == "agent_transcript":
-        return f"agent{' (cut off)' if d.get('corrected') else ''}: {d.get('text', '')}"
-    if k == "tool_call":
-        args = d.get("arguments", {})
-        return f"tool call {d.get('name', '?')}({json.dumps(args) if not isinstance(args, str) else args})"
-    if k == "tool_result":
-        status = "ok" if d.get("ok", True) else "error"
-        return f"tool result {d.get('name', '')} {status}: {d.get('content', '')}".replace("  ", " ")
-    if k in ("action_started", "action_ended"):
-        return f"{k.replace('_', ' ')}: {d.get('action', '')}"
-    if k in ("music_started", "music_stopped"):
-        title = d.get("title", "")
-        return f"{k.replace('_', ' ')}{': ' + title if title else ''}"
-    if k == "interruption":
-        dropped = d.get("dropped_samples")
-        heard = f" ({dropped / 24000:.1f} s of speech dropped)" if isinstance(dropped, int) else ""
-        return f"barge-in: the agent stops talking{heard}"
-    if k == "flush":
-        return f"flush from packet {d.get('from_seq', '?')}"
-    return k if not d else f"{k}: {json.dumps(d, default=str)[:200]}"
 
 
 def read_timeline(path: str | Path) -> tuple[list[dict[str, Any]], list[int]]:
@@ -131,10 +103,10 @@ class Recorder:
             for i, row in enumerate(face):
                 f.write(f"{i / FPS:.4f}," + ",".join(f"{v:.4f}" for v in row) + "\n")
         timeline = [
-            TimelineEntry(p.pts, e.kind, describe_event(e))
+            TimelineEntry(p.pts, e.type, describe_event(e))
             for p in packets
             for e in p.events
-            if e.kind not in ("flush", "late_step")
+            if not isinstance(e, Flush | LateStep)  # bookkeeping, not part of the story
         ]
         write_replay_html(
             self.out_dir / "replay.html", clip, face, audio, SAMPLE_RATE, timeline, title=self.title

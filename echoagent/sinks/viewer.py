@@ -34,8 +34,7 @@ from websockets.http11 import Request, Response
 
 from echoagent.constants import FPS, SAMPLE_RATE, step_pts
 from echoagent.errors import ToolError
-from echoagent.packets import Packet, PacketEvent
-from echoagent.sinks.recorder import describe_event
+from echoagent.packets import ActionStarted, Packet, describe_event
 from echoagent.sinks.replay import web_asset
 
 log = logging.getLogger(__name__)
@@ -51,7 +50,7 @@ def encode_packet_frame(packet: Packet) -> bytes:
         "pts": packet.pts,
         "frames": int(positions.shape[0]),
         "samples": int(packet.audio.shape[0]),
-        "events": [{"kind": e.kind, "text": describe_event(e)} for e in packet.events],
+        "events": [{"kind": e.type, "text": describe_event(e)} for e in packet.events],
     }
     head = json.dumps(header).encode()
     pad = b"\0" * ((4 - (4 + len(head)) % 4) % 4)
@@ -204,7 +203,7 @@ class _TapSession:
             control = self.tap._inject(control)
         chunk = await self.inner.step(audio, control)
         if self.tap.current is self:
-            events = (PacketEvent("action_started", {"action": control.exemplar.name})
+            events = (self.tap.started_event(control.exemplar.name, self.seq)
                       if control is not None and control.exemplar is not None
                       and control.exemplar.name != self.tap.last_action else None)
             if control is not None and control.exemplar is not None:
@@ -276,6 +275,11 @@ class ViewerTap:
 
     async def stop_music(self) -> dict[str, Any]:
         return await self.play_music()
+
+    def started_event(self, action: str, seq: int) -> ActionStarted:
+        spec = self.actions.get(action) if self.actions is not None else None
+        kind = spec.kind if spec is not None else "gesture"
+        return ActionStarted(action, kind, seq)
 
     def _inject(self, control: Any) -> Any:
         from echoagent.generator.base import Control

@@ -1,12 +1,20 @@
-"""`SimulatedVoiceAgent` on its own: the real adapter hears a spoken reply with a
-mid-speech tool call, and a backlog that never drains holds the voice back."""
+"""`SimulatedVoiceAgent` on its own: a spoken reply with a mid-speech tool call, a backlog
+that holds the voice back, a barge-in, and the settling an offline run steps by."""
 
 from __future__ import annotations
 
 import anyio
 
-from echoagent.events import AgentAudio, AgentTranscript, ToolCall, TurnEnded
-from echoagent.sim.agent import SimulatedVoiceAgent
+from echoagent.agent import VoiceAgent
+from echoagent.events import (
+    AgentAudio,
+    AgentTranscript,
+    Interruption,
+    SessionStarted,
+    ToolCall,
+    TurnEnded,
+)
+from echoagent.sim.agent import CHUNK_SECONDS, SimulatedVoiceAgent
 from echoagent.sim.brain import AgentTurn, PlannedToolCall
 
 
@@ -19,65 +27,93 @@ class _Brain:
         return None
 
 
-async def _connect(sim: SimulatedVoiceAgent):
-    from adapters.elevenlabs import ElevenLabsAgent, ElevenLabsConfig
-
-    agent = ElevenLabsAgent(ElevenLabsConfig(agent_id=sim.agent_id, base_url=sim.base_url))
-    await agent.connect()
-    return agent
+def test_it_is_a_voice_agent() -> None:
+    assert isinstance(SimulatedVoiceAgent(_Brain()), VoiceAgent)
 
 
 def test_reply_is_spoken_with_the_call_after_four_words():
     async def go():
-        async with SimulatedVoiceAgent(_Brain(), seed=1, response_delay=0.0) as sim:
-            agent = await _connect(sim)
-            await agent.send_text("count for me")
+        async with SimulatedVoiceAgent(_Brain(), seed=1, response_delay=0.0, speed=50.0) as sim:
+            await sim.send_text("count for me")
             audio_before_call, events = 0, []
             with anyio.fail_after(20):
-                async for ev in agent:
+                async for ev in sim:
                     events.append(ev)
                     if isinstance(ev, AgentAudio) and not any(isinstance(e, ToolCall) for e in events):
                         audio_before_call += ev.pcm.size
                     if isinstance(ev, ToolCall):
-                        await agent.send_tool_result(ev.call_id, True, "started")
+                        await sim.send_tool_result(ev.call_id, True, "started")
                     if isinstance(ev, TurnEnded):
                         break
-            await agent.close()
             return sim, events, audio_before_call
 
     sim, events, before = anyio.run(go)
+    assert isinstance(events[0], SessionStarted)
     reply = sim.replies[0]
     call_at = reply.tool_calls[0]["at_s"]
     assert 0.3 < call_at < reply.seconds - 0.3  # mid-speech, at the end of "four"
-    # the call went out once that much audio was sent (100 ms chunks)
-    assert abs(before / 24_000 - call_at) <= 0.11
+    assert abs(before / 24_000 - call_at) <= CHUNK_SECONDS + 0.01  # 100 ms chunks
     total = sum(e.pcm.size for e in events if isinstance(e, AgentAudio))
-    assert abs(total / 24_000 - reply.seconds) < 0.01  # pcm_24000: every sample arrives
+    assert abs(total / 24_000 - reply.seconds) < 0.01  # every sample arrives
     assert [e.text for e in events if isinstance(e, AgentTranscript)] == [reply.text]
-    assert sim.server.tool_results["call_0_0"]["result"] == "started"
+    assert sim.tool_results["call_0_0"] == (True, "started")
 
 
-def test_backlog_holds_the_voice_back():
+def test_backlog_holds_the_voice_back_and_it_is_settled_meanwhile():
     async def go():
         held = {"backlog": 5.0}
+        audio: list[int] = []
+        ended = anyio.Event()
+
+        async def listen(sim: SimulatedVoiceAgent) -> None:
+            async for ev in sim:
+                if isinstance(ev, AgentAudio):
+                    audio.append(ev.pcm.size)
+                if isinstance(ev, ToolCall):
+                    await sim.send_tool_result(ev.call_id, True, "ok")
+                if isinstance(ev, TurnEnded):
+                    ended.set()
+
         async with SimulatedVoiceAgent(_Brain(), backlog=lambda: held["backlog"],
                                        response_delay=0.0, lead_seconds=0.8) as sim:
-            agent = await _connect(sim)
-            await agent.send_text("count")
-            await sim.server.wait_until(lambda: sim.samples_sent > 0, timeout=20)
-            await anyio.sleep(0.3)
-            first = sim.samples_sent
-            assert sim.state == "waiting_room" and sim.quiescent()
-            held["backlog"] = 0.0  # the listener caught up: it goes on
+            async with anyio.create_task_group() as tg:
+                tg.start_soon(listen, sim)
+                await sim.send_text("count")
+                with anyio.fail_after(20):
+                    await sim.wait_settled()  # nothing happens until the backlog drains
+                    assert sim.state == "waiting_room" and audio == [2400]  # one chunk
+                    held["backlog"] = 0.0  # the listener caught up: it goes on
+                    sim.clock_moved()
+                    await ended.wait()
+                    await sim.wait_settled()
+                assert sum(audio) > 2400 and sim.state == "idle"
+                tg.cancel_scope.cancel()
+
+    anyio.run(go)
+
+
+def test_a_line_while_speaking_is_a_barge_in():
+    async def go():
+        async with SimulatedVoiceAgent(_Brain(), response_delay=0.0, speed=5.0) as sim:
+            await sim.send_text("count")
+            events = []
             with anyio.fail_after(20):
-                async for ev in agent:
+                async for ev in sim:
+                    events.append(ev)
+                    if isinstance(ev, AgentAudio) and len(events) == 4:
+                        await sim.send_text("stop")
                     if isinstance(ev, ToolCall):
-                        await agent.send_tool_result(ev.call_id, True, "ok")
+                        await sim.send_tool_result(ev.call_id, True, "ok")
                     if isinstance(ev, TurnEnded):
                         break
-            assert sim.samples_sent > first and sim.state == "idle"
-            await agent.close()
-            return first
+            return sim, events
 
-    first = anyio.run(go)
-    assert first == 2400  # one 100 ms chunk, then it waited
+    sim, events = anyio.run(go)
+    cut = next(i for i, e in enumerate(events) if isinstance(e, Interruption))
+    assert events[cut].response_id == "reply-0" and sim.replies[0].interrupted
+    corrected = events[cut + 1]
+    assert isinstance(corrected, AgentTranscript) and corrected.corrected
+    assert len(corrected.text) < len(sim.replies[0].text)  # what was heard, not the whole
+    after = [e for e in events[cut:] if isinstance(e, AgentAudio)]
+    assert after and all(e.response_id == "reply-1" for e in after)  # the answer to "stop"
+    assert [r.user_text for r in sim.replies] == ["count", "stop"]

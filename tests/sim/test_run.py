@@ -5,12 +5,14 @@ from __future__ import annotations
 import json
 import threading
 from collections.abc import Iterator
+from functools import partial
 from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
 from typing import Any
 
 import anyio
 import pytest
 
+from adapters.environment import agent_from_environment
 from echoagent.errors import ConfigurationError
 from echoagent.sim import ScriptLine, SimulationOptions, run_simulation
 from echoagent.sinks.recorder import read_timeline
@@ -170,7 +172,7 @@ def test_agent_elevenlabs_sends_user_messages(tmp_path, monkeypatch):
             monkeypatch.delenv("ELEVENLABS_API_KEY", raising=False)
             result = await run_simulation(SimulationOptions(
                 script=script, agent="elevenlabs", generator="fake", out=tmp_path / "rec",
-                tail_seconds=0.5))
+                tail_seconds=0.5), agent_factory=partial(agent_from_environment, "elevenlabs"))
             return result, fake
 
     result, fake = anyio.run(go)
@@ -192,7 +194,8 @@ def test_agent_openai_sends_input_text_and_response_create(tmp_path, monkeypatch
             monkeypatch.setenv("OPENAI_BASE_URL", fake.base_url + "/v1")
             result = await run_simulation(SimulationOptions(
                 script=script, agent="openai", generator="fake", out=tmp_path / "rec",
-                tail_seconds=0.5, reply_timeout=3.0))
+                tail_seconds=0.5, reply_timeout=3.0),
+                agent_factory=partial(agent_from_environment, "openai"))
             return result, fake
 
     result, fake = anyio.run(go)

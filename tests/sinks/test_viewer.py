@@ -84,7 +84,7 @@ def test_page_and_packets_over_the_websocket(tmp_path):
 
 
 def test_packet_frame_layout():
-    from echoagent.packets import Packet, PacketEvent
+    from echoagent.packets import Packet, ToolCalled
     from echoagent.testing import FakeGenerator
 
     async def one():
@@ -93,7 +93,7 @@ def test_packet_frame_layout():
 
     chunk = anyio.run(one)
     frame = encode_packet_frame(Packet(3, 0.8, np.full(6400, 0.5, np.float32), chunk,
-                                       (PacketEvent("tool_call", {"name": "x"}),)))
+                                       (ToolCalled("c1", "x", {}),)))
     hlen = int.from_bytes(frame[:4], "little")
     header = json.loads(frame[4:4 + hlen])
     assert header["seq"] == 3 and header["frames"] == 8 and header["samples"] == 6400
@@ -212,7 +212,7 @@ def test_viewer_tap_buttons_inject_actions_into_the_newest_session():
 
     result, shown = anyio.run(go)
     assert result == {"status": "started", "action": "raise_up_both_hands", "kind": "gesture"}
-    started = [p.seq for p in shown for e in p.events if e.kind == "action_started"]
+    started = [p.seq for p in shown for e in p.events if e.type == "action_started"]
     assert started == [1]
     # the gesture runs for its duration (2 s = 8 steps), then the arms come back down
     from echoagent.motion.skeleton import JOINT_INDEX
