@@ -37,6 +37,7 @@ import anyio.abc
 import numpy as np
 import numpy.typing as npt
 
+from echoagent.audio.pcm import float32_to_int16, int16_to_float32
 from echoagent.constants import SAMPLE_RATE
 from echoagent.events import (
     AgentAudio,
@@ -125,6 +126,8 @@ class SimulatedVoiceAgent:
         self._changed = anyio.Event()
         self._speaking_scope: anyio.CancelScope | None = None
         self._barge_in: str | None = None
+        self._sent = 0  # samples of the current reply sent
+        self._clock_target = 0.0
         self._task_group: anyio.abc.TaskGroup | None = None
         self._closed = False
 
@@ -243,13 +246,13 @@ class SimulatedVoiceAgent:
                               "call_id": c.call_id} for c in calls])
         self.replies.append(reply)
         response_id = f"reply-{index}"
-        sent = 0
+        self._sent = 0
         with anyio.CancelScope() as scope:
             self._speaking_scope = scope
             self.state = "speaking"
             if turn.text:
                 self._emit(AgentTranscript(turn.text, response_id=response_id))
-            sent = await self._speak(speech, calls, response_id)
+            await self._speak(speech, calls, response_id)
             self.state = "waiting_results"
             self._notify()
             while any(c.call_id not in self.tool_results for c in calls) and not self._closed:
@@ -258,7 +261,7 @@ class SimulatedVoiceAgent:
         if self._barge_in is not None:
             text, self._barge_in = self._barge_in, None
             reply.interrupted = True
-            heard = int(len(turn.text) * min(1.0, sent / max(1, speech.size)))
+            heard = int(len(turn.text) * min(1.0, self._sent / max(1, speech.size)))
             self._emit(Interruption(reason="user_speech", response_id=response_id))
             if turn.text:
                 self._emit(AgentTranscript(turn.text[:heard], corrected=True, response_id=response_id))
@@ -278,7 +281,9 @@ class SimulatedVoiceAgent:
             self.errors.append(str(err))
             turn = AgentTurn("Sorry, I lost my train of thought.")
         speech = await anyio.to_thread.run_sync(speak, turn.text, self.seed * 1000 + index, SAMPLE_RATE)
-        return turn, np.asarray(speech.audio, np.float32), [float(t) for t in speech.word_ends]
+        # 16-bit PCM, as every hosted agent sends its speech
+        pcm = int16_to_float32(float32_to_int16(speech.audio))
+        return turn, pcm, [float(t) for t in speech.word_ends]
 
     def _plan_calls(self, turn: AgentTurn, word_ends: list[float], index: int) -> list[_Call]:
         calls = []
@@ -289,25 +294,24 @@ class SimulatedVoiceAgent:
                                dict(planned.arguments), at))
         return sorted(calls, key=lambda c: c.at_s)
 
-    async def _speak(self, speech: npt.NDArray[np.float32], calls: list[_Call], response_id: str) -> int:
-        """Send the reply's chunks, the calls at their times; returns samples sent."""
+    async def _speak(self, speech: npt.NDArray[np.float32], calls: list[_Call], response_id: str) -> None:
+        """Send the reply's chunks and the calls at their times (``_sent``: samples sent)."""
         chunk = int(round(CHUNK_SECONDS * SAMPLE_RATE))
         pending = list(calls)
-        sent = 0
         first = True
         while True:
-            while pending and (sent >= speech.size or pending[0].at_s * SAMPLE_RATE <= sent):
+            while pending and (self._sent >= speech.size or pending[0].at_s * SAMPLE_RATE <= self._sent):
                 call = pending.pop(0)
                 self._calls_sent.append(call.call_id)
                 self._emit(ToolCall(call.call_id, call.name, call.arguments, response_id=response_id))
-            if sent >= speech.size:
-                return sent
+            if self._sent >= speech.size:
+                return
             if first:  # time to first audio: the LLM's tool calls are out, the TTS is not yet
                 first = False
                 await self._wait_clock(self.response_delay)
-            piece = speech[sent : sent + chunk]
+            piece = speech[self._sent : self._sent + chunk]
             self._emit(AgentAudio(piece, SAMPLE_RATE, response_id=response_id, item_id=response_id))
-            sent += piece.size
+            self._sent += piece.size
             await self._pace(piece.size / SAMPLE_RATE)
 
     async def _wait_clock(self, seconds: float) -> None:
