@@ -230,7 +230,7 @@ class SimulatedVoiceAgent:
                 if self._closed:
                     return
                 await self._wait_change()
-            text = self._inbox.popleft()
+            text: str | None = self._inbox.popleft()
             while text is not None and not self._closed:
                 text = await self._reply(text)
 
