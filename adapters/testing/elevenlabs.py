@@ -55,16 +55,6 @@ _CLIENT_TYPES = frozenset(
 )
 
 
-def _has_null(value: Any) -> bool:
-    if value is None:
-        return True
-    if isinstance(value, dict):
-        return any(_has_null(v) for v in value.values())
-    if isinstance(value, list):
-        return any(_has_null(v) for v in value)
-    return False
-
-
 class FakeElevenLabsServer(FakeServerBase):
     """``async with FakeElevenLabsServer(script) as fake:`` then point an
     `ElevenLabsAgent` at ``fake.base_url`` with ``agent_id=fake.agent_id``.
@@ -227,8 +217,6 @@ class FakeElevenLabsServer(FakeServerBase):
                 problem = f"source_info.source {source!r} is not a ConversationInitiationSource"
                 self.violation(problem)
                 return problem
-        if _has_null(msg):
-            self.violation("initiation message contains null (omit fields you do not override)")
         dv = msg.get("dynamic_variables")
         if dv is not None:
             if not isinstance(dv, dict):

@@ -69,8 +69,8 @@ def _null_paths(value: Any, path: str = "session") -> list[str]:
 
 class FakeOpenAIRealtimeServer(FakeServerBase):
     """``async with FakeOpenAIRealtimeServer(script) as fake:`` then point an
-    `OpenAIRealtimeAgent` at ``fake.base_url`` (it ends in ``/v1``) with
-    ``api_key=fake.api_key``.
+    `OpenAIRealtimeAgent` (or the ``openai`` SDK's client) at ``fake.base_url + "/v1"``
+    with ``api_key=fake.api_key``.
 
     The greeting plays once the client's first ``session.update`` arrived (as if the app
     asked for a response). Records: ``received``, ``session_updates``, ``tool_outputs``
@@ -176,6 +176,7 @@ class FakeOpenAIRealtimeServer(FakeServerBase):
             active=None,  # response id in progress
             calls={},  # call_id -> (spec, Event)
             items={},  # assistant item id -> ms of audio sent
+            conversation={},  # item id -> item, every item of the conversation, in order
             session_ok=anyio.Event(),
             followups=[],
             vad=True,  # server VAD on, as a new session has it
@@ -329,6 +330,8 @@ class FakeOpenAIRealtimeServer(FakeServerBase):
             )
         elif mtype == "conversation.item.delete":
             await self._on_delete(conn, msg)
+        elif mtype == "conversation.item.retrieve":
+            await self._on_retrieve(conn, msg)
         elif mtype == "conversation.item.create":
             await self._on_item_create(conn, msg)
         elif mtype == "conversation.item.truncate":
@@ -452,35 +455,16 @@ class FakeOpenAIRealtimeServer(FakeServerBase):
                 client_event=ceid,
             )
             return
+        if not await self._check_item(conn, item, ceid):
+            return
+        await self._add_item(
+            conn, {"id": self._id("item"), "object": "realtime.item", "status": "completed", **item}
+        )
         if item.get("type") == "function_call_output":
-            call_id = item.get("call_id")
-            output = item.get("output")
-            calls: dict[str, tuple[ScriptedToolCall, anyio.Event]] = conn.extra["calls"]
-            if not isinstance(output, str):
-                await self._error(
-                    conn,
-                    "invalid_request_error",
-                    "invalid_type",
-                    "function_call_output.output must be a string",
-                    violation=True,
-                    client_event=ceid,
-                )
-                return
-            if call_id not in calls:
-                await self._error(
-                    conn,
-                    "invalid_request_error",
-                    "invalid_value",
-                    f"no function call with call_id {call_id!r}",
-                    violation=True,
-                    client_event=ceid,
-                )
-                return
-            if call_id in self.tool_outputs:
-                self.violation(f"second function_call_output for {call_id}")
-                return
+            call_id = item["call_id"]
+            output = item["output"]
             self.tool_outputs[call_id] = item
-            spec, done = calls[call_id]
+            spec, done = conn.extra["calls"][call_id]
             expected = spec.expect_result
             if isinstance(expected, str) and output != expected:
                 self.violation(f"tool {spec.name}: expected output {expected!r}, got {output!r}")
@@ -495,34 +479,47 @@ class FakeOpenAIRealtimeServer(FakeServerBase):
             if spec.followup is not None:
                 conn.extra["followups"].append(spec.followup)
             done.set()
-            self._notify()
-        elif item.get("type") == "message":
-            content = item.get("content")
-            if item.get("role") not in ("user", "system", "assistant") or not isinstance(
-                content, list
-            ):
-                await self._error(
-                    conn,
-                    "invalid_request_error",
-                    "invalid_value",
-                    "bad message item",
-                    violation=True,
-                    client_event=ceid,
-                )
-                return
+        elif item.get("type") == "message" and item.get("role") == "user":
             texts = [
                 c.get("text")
-                for c in content
+                for c in item["content"]
                 if isinstance(c, dict) and c.get("type") == "input_text"
             ]
-            if item.get("role") == "user" and texts:
+            if texts:
                 text = " ".join(t for t in texts if isinstance(t, str))
                 # The client's response.create will ask for the reply.
                 conn.extra["followups"].append(
                     await self.script.next_turn(text, conn.turn_index) or Turn()
                 )
                 conn.turn_index += 1
-            self._notify()
+        self._notify()
+
+    async def _check_item(self, conn: ConnState, item: dict[str, Any], ceid: Any) -> bool:
+        """Whether the real server would take ``item`` (its error event if not)."""
+        problem: tuple[str, str] | None = None
+        if isinstance(item.get("id"), str) and item["id"] in conn.extra["conversation"]:
+            problem = ("invalid_value", f"Item with id {item['id']!r} already exists")
+        elif item.get("type") == "function_call_output":
+            call_id = item.get("call_id")
+            if not isinstance(item.get("output"), str):
+                problem = ("invalid_type", "function_call_output.output must be a string")
+            elif call_id not in conn.extra["calls"]:
+                problem = ("invalid_value", f"no function call with call_id {call_id!r}")
+            elif call_id in self.tool_outputs:
+                self.violation(f"second function_call_output for {call_id}")
+                return False
+        elif item.get("type") == "message" and (
+            item.get("role") not in ("user", "system", "assistant")
+            or not isinstance(item.get("content"), list)
+        ):
+            problem = ("invalid_value", "bad message item")
+        if problem is None:
+            return True
+        code, message = problem
+        await self._error(
+            conn, "invalid_request_error", code, message, violation=True, client_event=ceid
+        )
+        return False
 
     async def _on_truncate(self, conn: ConnState, msg: dict[str, Any]) -> None:
         self.truncates.append(msg)
@@ -618,6 +615,18 @@ class FakeOpenAIRealtimeServer(FakeServerBase):
             conn,
             {"type": "input_audio_buffer.committed", "event_id": self._id("event"), "item_id": user_item},
         )
+        transcript = text if conn.extra["transcription"] else None
+        await self._add_item(
+            conn,
+            {
+                "id": user_item,
+                "object": "realtime.item",
+                "type": "message",
+                "role": "user",
+                "status": "completed",
+                "content": [{"type": "input_audio", "transcript": transcript}],
+            },
+        )
         if conn.extra["transcription"]:
             await self.send_json(
                 conn,
@@ -653,20 +662,58 @@ class FakeOpenAIRealtimeServer(FakeServerBase):
         conn.turn_index += 1
         self._notify()
 
-    async def _on_delete(self, conn: ConnState, msg: dict[str, Any]) -> None:
+    async def _known_item(self, conn: ConnState, msg: dict[str, Any]) -> str | None:
+        """The message's ``item_id`` if the conversation has that item; else the real
+        server's ``item_not_found`` error."""
         item_id = msg.get("item_id")
-        items: dict[str, float] = conn.extra["items"]
-        if not isinstance(item_id, str) or item_id not in items:
-            await self._error(
-                conn,
-                "invalid_request_error",
-                "item_not_found",
-                f"Item with item_id not found: {item_id!r}",
-                violation=True,
-                client_event=msg.get("event_id"),
-            )
+        if isinstance(item_id, str) and item_id in conn.extra["conversation"]:
+            return item_id
+        await self._error(
+            conn,
+            "invalid_request_error",
+            "item_not_found",
+            f"Item with item_id not found: {item_id!r}",
+            violation=True,
+            client_event=msg.get("event_id"),
+        )
+        return None
+
+    async def _on_retrieve(self, conn: ConnState, msg: dict[str, Any]) -> None:
+        item_id = await self._known_item(conn, msg)
+        if item_id is None:
             return
-        del items[item_id]
+        await self.send_json(
+            conn,
+            {
+                "type": "conversation.item.retrieved",
+                "event_id": self._id("event"),
+                "item": conn.extra["conversation"][item_id],
+            },
+        )
+
+    async def _add_item(self, conn: ConnState, item: dict[str, Any]) -> None:
+        """Put an item the client created (or committed audio) into the conversation and
+        announce it, as the GA server does: ``conversation.item.added`` then ``.done``."""
+        conversation: dict[str, dict[str, Any]] = conn.extra["conversation"]
+        previous = next(reversed(conversation), None)
+        conversation[item["id"]] = item
+        for kind in ("added", "done"):
+            await self.send_json(
+                conn,
+                {
+                    "type": f"conversation.item.{kind}",
+                    "event_id": self._id("event"),
+                    "previous_item_id": previous,
+                    "item": item,
+                },
+            )
+
+    async def _on_delete(self, conn: ConnState, msg: dict[str, Any]) -> None:
+        item_id = await self._known_item(conn, msg)
+        if item_id is None:
+            return
+        del conn.extra["conversation"][item_id]
+        conn.extra["items"].pop(item_id, None)
         self.deletes.append(item_id)
         await self.send_json(
             conn,
@@ -792,6 +839,14 @@ class FakeOpenAIRealtimeServer(FakeServerBase):
             state["item"] = item_id
             conn.extra["items"][item_id] = 0.0
             self.item_audio_ms[item_id] = 0.0
+            conn.extra["conversation"][item_id] = {
+                "id": item_id,
+                "object": "realtime.item",
+                "type": "message",
+                "role": "assistant",
+                "status": "in_progress",
+                "content": [],
+            }
             await self.send_json(
                 conn,
                 {
@@ -908,6 +963,8 @@ class FakeOpenAIRealtimeServer(FakeServerBase):
             },
         )
         output.append(item)
+        if item_id in conn.extra["conversation"]:  # (the client may have deleted it)
+            conn.extra["conversation"][item_id] = {"object": "realtime.item", **item}
         state["item"] = None
         state["index"] += 1
 
@@ -987,6 +1044,7 @@ class FakeOpenAIRealtimeServer(FakeServerBase):
             },
         )
         output.append(item)
+        conn.extra["conversation"][item_id] = {"object": "realtime.item", **item}
         self.tool_calls_sent.append(item)
         state["index"] += 1
         self._notify()

@@ -348,6 +348,9 @@ async def test_initiation_sends_no_source_outside_the_servers_enum() -> None:
     assert info is None or info.get("source") in INITIATION_SOURCES
     request = fake.ws_requests[0]
     assert "source=" not in request and "version=" not in request
+    # Our own convention (the service accepts nulls for its optional fields): omit what we
+    # do not override.
+    assert "null" not in json.dumps(fake.initiations[0])
 
 
 async def test_mic_audio_before_the_metadata_is_held_and_sent_in_the_negotiated_format() -> None:

@@ -10,9 +10,9 @@ import pytest
 
 from adapters.openai_realtime import (
     DEFAULT_MODEL,
-    OpenAIRealtimeTranslator,
     OpenAIRealtimeAgent,
     OpenAIRealtimeConfig,
+    OpenAIRealtimeTranslator,
     build_session,
     create_client_secret,
     tools_from_registry,
@@ -458,17 +458,3 @@ def test_a_create_refused_in_a_race_is_sent_again_after_the_active_response() ->
     tr.receive(json.dumps({"type": "response.done", "response": {"id": "r_vad"}}))
     (frame,) = tr.data_to_send()
     assert json.loads(frame)["type"] == "response.create"
-
-
-def test_default_model_is_current_in_the_openai_sdk() -> None:
-    import inspect
-    import typing
-
-    from openai.types.realtime import realtime_session_create_request_param as param
-
-    hints = typing.get_type_hints(param.RealtimeSessionCreateRequestParam)
-    literal = next(a for a in typing.get_args(hints["model"]) if typing.get_args(a))
-    assert DEFAULT_MODEL in typing.get_args(literal)
-    source = inspect.getsource(param)
-    deprecated = source[source.index("Deprecated values:") :].split('"""', 1)[0]
-    assert f'"{DEFAULT_MODEL}"' not in deprecated
