@@ -10,6 +10,7 @@ from websockets.asyncio.server import ServerConnection, serve
 from websockets.http11 import Request, Response
 
 import adapters
+import adapters.transport as transport_module
 from adapters.transport import (
     ConnectTarget,
     ReconnectPolicy,
@@ -129,3 +130,36 @@ def test_adapters_do_not_import_torch() -> None:
     code = "import sys, adapters, adapters.testing; print('torch' in sys.modules)"
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "False"
+
+
+def test_proxy_support_follows_the_installed_websockets() -> None:
+    import websockets
+
+    major = int(websockets.__version__.split(".")[0])
+    assert transport_module.SUPPORTS_PROXY is (major >= 15)
+
+
+async def test_a_proxy_on_websockets_before_15_is_a_clear_error(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    """websockets 13/14 have no ``proxy=``: a set proxy is refused up front (not a raw
+    TypeError from inside the library); an unset one connects as usual (the run on the
+    minimum versions in .ci/run exercises that path for real)."""
+    monkeypatch.setattr(transport_module, "SUPPORTS_PROXY", False)
+    t = WebSocketTransport(
+        _target("ws://127.0.0.1:9/"), TransportOptions(proxy="http://proxy.invalid:3128")
+    )
+    with pytest.raises(ConfigurationError, match="proxy needs websockets >= 15"):
+        await t.connect()
+
+    async def echo(ws: ServerConnection) -> None:
+        async for msg in ws:
+            await ws.send(msg)
+
+    async with serve(echo, "127.0.0.1", 0) as server:
+        port = server.sockets[0].getsockname()[1]
+        t = WebSocketTransport(_target(f"ws://127.0.0.1:{port}/"))
+        await t.connect()
+        await t.send("through")
+        assert await t.recv() == "through"
+        await t.close()
