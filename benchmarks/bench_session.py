@@ -46,7 +46,7 @@ def make_generator(kind: str) -> tuple[MotionGenerator, str]:
 
         gen = LocalGenerator(threads=1)
         try:
-            gen.engine()
+            gen.load()
             return gen, "shipped reference model (LocalGenerator, CPU, 1 thread)"
         except WeightsError as err:
             if kind == "local":

@@ -8,11 +8,13 @@ happen inside the commands that need them, so `echoagent --help` stays fast.
 from __future__ import annotations
 
 import sys
-from typing import Annotated
+from typing import Annotated, get_args
 
 import typer
 
 import echoagent
+from echoagent.generator.patterns import PatternName
+from echoagent.training.recipes import STAGE_RECIPES, variants_help  # plain data, no torch
 
 app = typer.Typer(
     name="echoagent",
@@ -286,17 +288,19 @@ def eval_motion(
     Console(width=100).print(table)
 
 
-# --- train / bench (echoagent.generator) ----------------------------------------------
-_TRAIN_STAGES = ("audio-tokenizer", "motion-tokenizer", "generator")  # echoagent.generator.train
+# --- train (echoagent.training) / bench (echoagent.eval.latency) -----------------------
+_TRAIN_STAGES = tuple(STAGE_RECIPES)
 
 
 @app.command("train")
 def train(
-    stage: Annotated[str, typer.Argument(help="audio-tokenizer, motion-tokenizer or generator.")],
+    stage: Annotated[str, typer.Argument(help=f"{', '.join(_TRAIN_STAGES[:-1])} or "
+                                              f"{_TRAIN_STAGES[-1]}.")],
     out: Annotated[
-        str | None,
-        typer.Option("--out", help="Weights directory (default: the package's own weights)."),
-    ] = None,
+        str,
+        typer.Option("--out", help="Weights directory to write (run it with "
+                                   "LocalGenerator(weights=OUT) or serve --weights OUT)."),
+    ],
     corpus: Annotated[
         str | None, typer.Option("--corpus", help="A corpus built by `echoagent corpus build`.")
     ] = None,
@@ -315,7 +319,7 @@ def train(
     batch_size: Annotated[int | None, typer.Option("--batch-size")] = None,
     lr: Annotated[float | None, typer.Option("--lr")] = None,
     variant: Annotated[
-        str | None, typer.Option("--variant", help="Model preset (e.g. tiny, conv, attention).")
+        str | None, typer.Option("--variant", help=variants_help())
     ] = None,
     ckpt_dir: Annotated[
         str | None, typer.Option("--ckpt-dir", help="Checkpoints (default OUT/ckpt/STAGE).")
@@ -323,7 +327,8 @@ def train(
     ckpt_every: Annotated[int, typer.Option("--ckpt-every")] = 250,
     threads: Annotated[int | None, typer.Option("--threads", help="torch CPU threads.")] = None,
 ) -> None:
-    """Train a model of the reference generator; writes fp16 weights + manifest to OUT."""
+    """Train a model of the reference generator; writes fp16 weights + manifest to OUT
+    (checkpoints to OUT/ckpt/STAGE unless --ckpt-dir)."""
     from pathlib import Path
 
     from echoagent.errors import EchoAgentError
@@ -332,11 +337,10 @@ def train(
         raise _fail(f"unknown stage {stage!r}; one of {', '.join(_TRAIN_STAGES)}")
     if corpus is None and data is None:
         raise _fail("give --corpus DIR (from `echoagent corpus build`) or --data DIR")
-    from echoagent.generator.train import TrainOptions, run_stage
+    from echoagent.training.loop import TrainOptions, run_stage
 
-    weights_dir = Path(echoagent.__file__).resolve().parent / "generator" / "weights"
     options = TrainOptions(
-        out=Path(out) if out else weights_dir,
+        out=Path(out),
         corpus=Path(corpus) if corpus else None,
         data=Path(data) if data else None,
         joint_map=joint_map,
@@ -361,11 +365,20 @@ def train(
         typer.echo(f"  wrote {path}")
 
 
+# The model shapes of `echoagent.generator.lm.PRESETS` (a test keeps them equal; naming
+# them here keeps torch out of `echoagent --help`), and the token patterns.
+_BENCH_PRESETS = ("tiny", "paper")
+_PATTERNS: tuple[str, ...] = get_args(PatternName)
+
+
 @app.command("bench")
 def bench(
-    preset: Annotated[str, typer.Option("--preset", help="tiny (shipped) or paper.")] = "tiny",
+    preset: Annotated[
+        str, typer.Option("--preset", help=f"{' or '.join(_BENCH_PRESETS)} (tiny is shipped).")
+    ] = "tiny",
     pattern: Annotated[
-        str | None, typer.Option("--pattern", help="parallel or flattened (default: the weights').")
+        str | None, typer.Option("--pattern", help=f"{' or '.join(_PATTERNS)} "
+                                                   "(default: the weights').")
     ] = None,
     device: Annotated[str, typer.Option("--device", help="cpu or cuda.")] = "cpu",
     steps: Annotated[int, typer.Option("--steps", help="Measured steps (>= 50 for the table).")] = 60,
@@ -382,7 +395,8 @@ def bench(
     ] = 1,
     json_out: Annotated[str | None, typer.Option("--json", help="Also write JSON here.")] = None,
     mode: Annotated[
-        str, typer.Option("--mode", help="Several sessions: 'batched' (one pass) or 'threads'.")
+        str, typer.Option("--mode", help="Several sessions: 'batched' (one pass) or 'threads' "
+                                         "(one worker thread each).")
     ] = "batched",
 ) -> None:
     """Per-stage latency per 266.7 ms step (the paper's Table 6) on this machine."""
@@ -397,16 +411,20 @@ def bench(
         raise _fail(f"--sessions takes numbers like 1,4,8; got {sessions!r}") from None
     if not counts or min(counts) < 1:
         raise _fail("--sessions needs at least one count >= 1")
-    if pattern not in (None, "parallel", "flattened"):
-        raise _fail(f"unknown --pattern {pattern!r}; use parallel or flattened")
-    if preset not in ("tiny", "paper"):
-        raise _fail(f"unknown --preset {preset!r}; use tiny or paper")
+    if pattern is not None and pattern not in _PATTERNS:
+        raise _fail(f"unknown --pattern {pattern!r}; use {' or '.join(_PATTERNS)}")
+    if preset not in _BENCH_PRESETS:
+        raise _fail(f"unknown --preset {preset!r}; use {' or '.join(_BENCH_PRESETS)}")
+    from echoagent.eval.latency import BENCH_MODES
+
+    if mode not in BENCH_MODES:
+        raise _fail(f"unknown --mode {mode!r}; use {' or '.join(BENCH_MODES)}")
     if device.startswith("cuda"):
         import torch
 
         if not torch.cuda.is_available():
             raise _fail("--device cuda: no CUDA GPU is available here", code=1)
-    from echoagent.generator.bench import run_bench
+    from echoagent.eval.latency import run_bench
 
     try:
         report = run_bench(preset, pattern=pattern, device=device, steps=steps, warmup=warmup,
@@ -454,12 +472,12 @@ def serve(
     elif generator == "local":
         from echoagent.generator.local import LocalGenerator
 
-        gen = LocalGenerator(weights, device=device)
+        gen = LocalGenerator(weights, device=device, threads=1)  # this process is ours
     else:
         raise _fail(f"unknown generator {generator!r}; use 'local' or 'fake'")
     try:
         if generator == "local":
-            gen.engine()  # type: ignore[attr-defined]  # load now: fail before listening
+            gen.load()  # type: ignore[attr-defined]  # load now: fail before listening
         live = None
         if viewer is not None:
             from echoagent.sinks.viewer import LiveViewer, ViewerTap

@@ -211,7 +211,7 @@ def _reference_model(shipped: bool):  # type: ignore[no-untyped-def]
         return LocalGenerator.random_init("tiny", seed=0)
     gen = LocalGenerator()
     try:
-        gen.engine()
+        gen.load()
     except WeightsError as err:
         pytest.skip(f"the shipped reference weights are not built yet: {err}")
     return gen

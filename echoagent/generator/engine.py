@@ -32,7 +32,12 @@ import numpy.typing as npt
 import torch
 
 from echoagent.audio.noise import pink_noise
-from echoagent.constants import FRAMES_PER_STEP, SAMPLES_PER_STEP
+from echoagent.constants import (
+    FRAMES_PER_STEP,
+    LATENT_HZ,
+    NUM_BLENDSHAPES,
+    SAMPLES_PER_STEP,
+)
 from echoagent.generator.base import Control, Exemplar, GeneratorConfig, MotionChunk
 from echoagent.generator.lm import KVCache, MotionLM, Sampler
 
@@ -143,7 +148,7 @@ class StreamingEngine:
 
         cfg = config or GeneratorConfig()  # GeneratorConfig validates its own fields
         # The trained window is the most a session can use; a shorter one is allowed.
-        latents = min(self.lm.cfg.context_latents, max(1, round(cfg.context_seconds * 7.5)))
+        latents = min(self.lm.cfg.context_latents, max(1, round(cfg.context_seconds * LATENT_HZ)))
         gen = torch.Generator(device="cpu").manual_seed(int(cfg.seed))
         return SessionState(
             config=cfg,
@@ -288,7 +293,7 @@ class StreamingEngine:
         if s.face is not None:
             face = np.asarray(s.face.step(audio), dtype=np.float32)
         else:
-            face = np.zeros((FRAMES_PER_STEP, 52), dtype=np.float32)
+            face = np.zeros((FRAMES_PER_STEP, NUM_BLENDSHAPES), dtype=np.float32)
         t5 = time.perf_counter()
         timings["face"] = (t5 - t4) * 1e3
         timings["total"] = (t5 - t0) * 1e3
@@ -362,7 +367,7 @@ class StreamingEngine:
         t4 = time.perf_counter()
         faces = [
             np.asarray(s.face.step(a), dtype=np.float32) if s.face is not None
-            else np.zeros((FRAMES_PER_STEP, 52), dtype=np.float32)
+            else np.zeros((FRAMES_PER_STEP, NUM_BLENDSHAPES), dtype=np.float32)
             for s, a in zip(states, audios, strict=True)
         ]
         t5 = time.perf_counter()

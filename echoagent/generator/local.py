@@ -230,15 +230,17 @@ class LocalGenerator:
 
     weights: a weights directory (default: the package's shipped weights);
     device:  a torch device string ("cpu", "cuda");
-    threads: torch intra-op threads for the process. The model is bound by the latency of
-             many small ops, for which one thread is fastest (and leaves the other cores to
-             other sessions); None leaves torch's setting alone;
+    threads: opt-in: set torch's intra-op thread count when the models load. This is a
+             process-wide setting (`torch.set_num_threads`): it changes every other torch
+             user in the process too, so only the process's owner should pass it (the CLI
+             passes 1). The model is bound by the latency of many small ops, for which one
+             thread is fastest. None (the default) leaves torch's setting alone;
     engine:  a ready `StreamingEngine` (tests, benchmarks); overrides ``weights``;
     batch:   step concurrent sessions as one batch (continuous batching: one LM and one
              decoder pass for every session whose step is waiting). Results equal
              unbatched stepping up to float rounding; ``batch=False`` makes every session
              bit-for-bit independent of the others' timing.
-    The models load on first use, in a worker thread.
+    The models load on first use, in a worker thread; `load` loads them now.
     """
 
     def __init__(
@@ -246,10 +248,12 @@ class LocalGenerator:
         weights: Path | str | None = None,
         *,
         device: str = "cpu",
-        threads: int | None = 1,
+        threads: int | None = None,
         engine: StreamingEngine | None = None,
         batch: bool = True,
     ) -> None:
+        if threads is not None and threads < 1:
+            raise ValueError(f"threads must be >= 1 or None, got {threads}")
         self._weights = weights
         self._device = device
         self._threads = threads
@@ -261,7 +265,7 @@ class LocalGenerator:
     @classmethod
     def random_init(
         cls, preset: str = "tiny", *, pattern: str = "parallel", seed: int = 0,
-        device: str = "cpu", threads: int | None = 1, batch: bool = True, **overrides: Any,
+        device: str = "cpu", threads: int | None = None, batch: bool = True, **overrides: Any,
     ) -> LocalGenerator:
         """Random-init models of the shipped shapes (tests, GPU benchmarks of ``paper``)."""
         engine = random_engine(preset, pattern=pattern, seed=seed, device=device, **overrides)
@@ -276,8 +280,10 @@ class LocalGenerator:
             blendshape_names=ARKIT_BLENDSHAPES,
         )
 
-    def engine(self) -> StreamingEngine:
-        """The loaded engine (loads the weights on first call; blocking)."""
+    def load(self) -> StreamingEngine:
+        """Load the models now (blocking: call it from a worker thread in async code) and
+        return the engine; later calls return the same engine. Raises `WeightsError` for
+        missing or corrupt weights, so a server can fail before it listens."""
         with self._load_lock:
             if self._threads is not None:
                 import torch
@@ -291,12 +297,12 @@ class LocalGenerator:
             return self._engine
 
     async def open(self, config: GeneratorConfig | None = None) -> LocalSession:
-        engine = await anyio.to_thread.run_sync(self.engine)
+        engine = await anyio.to_thread.run_sync(self.load)
         state = await anyio.to_thread.run_sync(engine.new_session, config or GeneratorConfig())
         return LocalSession(engine, state, self._batcher if self._batch else None)
 
     async def encode_exemplar(self, name: str, clip: MotionClip) -> Exemplar:
-        engine = await anyio.to_thread.run_sync(self.engine)
+        engine = await anyio.to_thread.run_sync(self.load)
         return await anyio.to_thread.run_sync(engine.encode_exemplar, name, clip)
 
     async def aclose(self) -> None:

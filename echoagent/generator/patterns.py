@@ -44,6 +44,8 @@ from typing import Literal
 import numpy as np
 import numpy.typing as npt
 
+from echoagent.constants import LATENTS_PER_STEP
+
 PatternName = Literal["flattened", "parallel"]
 
 
@@ -57,7 +59,7 @@ class CodeLayout:
     motion_layers: int = 6
     motion_parts: int = 3  # upper, lower, hands (skeleton.PART_NAMES order)
     motion_codebook: int = 512
-    latents_per_step: int = 2  # 8 frames per generator step = 2 latents of 4 frames
+    latents_per_step: int = LATENTS_PER_STEP  # 8 frames per step = 2 latents of 4 frames
 
     @property
     def audio_streams(self) -> int:

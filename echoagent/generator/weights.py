@@ -35,20 +35,12 @@ WEIGHTS_DIR = Path(__file__).resolve().parent / "weights"
 MANIFEST = "manifest.json"
 FORMAT = 1
 
-# How to re-create each shipped file (also written into the manifest).
+# How to re-create a weights file whose manifest entry is missing (a listed file's own
+# entry records the exact command that made it). ``--out`` names the directory to write.
 RECREATE_COMMANDS: dict[str, str] = {
-    "audio_tokenizer": (
-        "echoagent corpus build --out corpus && "
-        "echoagent train audio-tokenizer --corpus corpus --out echoagent/generator/weights"
-    ),
-    "motion_tokenizer": (
-        "echoagent corpus build --out corpus && "
-        "echoagent train motion-tokenizer --corpus corpus --out echoagent/generator/weights"
-    ),
-    "generator": (
-        "echoagent corpus build --out corpus && "
-        "echoagent train generator --corpus corpus --out echoagent/generator/weights"
-    ),
+    name: (f"echoagent corpus build --hours 12 --out corpus && "
+           f"echoagent train {name.replace('_', '-')} --corpus corpus --out WEIGHTS_DIR")
+    for name in ("audio_tokenizer", "motion_tokenizer", "generator")
 }
 
 # Buffers that only matter while training; dropped from shipped files.
@@ -56,9 +48,7 @@ _TRAINING_ONLY_SUFFIXES = (".ema_sum", ".ema_count")
 
 
 def recreate_command(name: str) -> str:
-    return RECREATE_COMMANDS.get(
-        name, f"echoagent train {name.replace('_', '-')} --corpus DIR --out DIR"
-    )
+    return RECREATE_COMMANDS.get(name, "echoagent train generator --corpus DIR --out DIR")
 
 
 def _sha256(data: bytes) -> str:
@@ -95,13 +85,16 @@ def save_weights(
     name: str,
     state_dict: dict[str, torch.Tensor],
     config: dict[str, Any],
-    directory: Path | str | None = None,
+    directory: Path | str,
     *,
     command: str | None = None,
     meta: dict[str, Any] | None = None,
 ) -> Path:
-    """Write ``<directory>/<name>.pt`` (fp16) and record its sha256 in the manifest."""
-    d = Path(directory) if directory is not None else WEIGHTS_DIR
+    """Write ``<directory>/<name>.pt`` (fp16) and record its sha256 in the manifest.
+
+    There is no default directory: weights are written where the caller says, never into
+    the installed package unless it is named."""
+    d = Path(directory)
     d.mkdir(parents=True, exist_ok=True)
     payload = {
         "name": name,

@@ -2,8 +2,10 @@
 
 A reference is one of:
 
-- ``"builtin:<name>"``: the procedural clip of a corpus action family (the seed-0
-  variation of `echoagent.corpus.exemplar_clip`; deterministic, so the same every run);
+- ``"builtin:<name>"``: the built-in clip of an action family, shipped as data
+  (``echoagent/motion/data/builtin_exemplars.npz``: the seed-0 variation of the corpus's
+  `exemplar_clip`, written by ``python -m echoagent.corpus.builtin_exemplars``; the
+  runtime never imports the corpus);
 - a path to a ``.bvh`` file (read onto our skeleton, resampled to 30 fps);
 - a path to a ``.npz`` file with arrays ``root_pos`` (T, 3), ``rotations`` (T, J, 4) and
   optionally ``fps`` (default 30).
@@ -21,17 +23,35 @@ from echoagent.errors import ConfigurationError
 from echoagent.motion.clip import MotionClip
 
 BUILTIN_PREFIX = "builtin:"
+BUILTIN_EXEMPLARS_PATH = Path(__file__).resolve().parent / "data" / "builtin_exemplars.npz"
 
 
-@lru_cache(maxsize=64)
-def _builtin(name: str) -> MotionClip:
-    from echoagent.corpus import ACTION_FAMILIES, exemplar_clip
-
-    if name not in ACTION_FAMILIES:
+@lru_cache(maxsize=1)
+def _builtin_clips() -> dict[str, MotionClip]:
+    """Every shipped built-in clip (read once: ~35 clips of 2-3 s)."""
+    try:
+        with np.load(BUILTIN_EXEMPLARS_PATH, allow_pickle=False) as z:
+            fps = int(z["fps"])
+            names = sorted({key.rsplit(".", 1)[0] for key in z.files if key != "fps"})
+            return {n: MotionClip(z[f"{n}.root_pos"], z[f"{n}.rotations"], fps) for n in names}
+    except (OSError, KeyError, ValueError) as err:
         raise ConfigurationError(
-            f"unknown exemplar 'builtin:{name}'; built-in clips: {', '.join(sorted(ACTION_FAMILIES))}"
+            f"the built-in exemplars {BUILTIN_EXEMPLARS_PATH} are missing or unreadable ({err}); "
+            "re-create them with: python -m echoagent.corpus.builtin_exemplars") from err
+
+
+def builtin_names() -> tuple[str, ...]:
+    """The names ``builtin:<name>`` resolves (every action family), sorted."""
+    return tuple(_builtin_clips())
+
+
+def _builtin(name: str) -> MotionClip:
+    clips = _builtin_clips()
+    if name not in clips:
+        raise ConfigurationError(
+            f"unknown exemplar 'builtin:{name}'; built-in clips: {', '.join(clips)}"
         )
-    return exemplar_clip(name, seed=0)
+    return clips[name]
 
 
 def _to_30fps(clip: MotionClip) -> MotionClip:
@@ -86,4 +106,4 @@ def load_exemplar(ref: str) -> MotionClip:
     return _to_30fps(clip)
 
 
-__all__ = ["BUILTIN_PREFIX", "load_exemplar"]
+__all__ = ["BUILTIN_EXEMPLARS_PATH", "BUILTIN_PREFIX", "builtin_names", "load_exemplar"]

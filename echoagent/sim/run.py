@@ -483,8 +483,8 @@ async def open_generator(spec: str, say: Callable[[LiveLine], None]) -> tuple[Mo
     if spec == "random":  # the reference architecture untrained: for timing, not for looks
         from echoagent.generator.local import LocalGenerator
 
-        rand = LocalGenerator.random_init()
-        await anyio.to_thread.run_sync(rand.engine)
+        rand = LocalGenerator.random_init(threads=1)
+        await anyio.to_thread.run_sync(rand.load)
         return rand, False
     if spec != "local":
         raise ConfigurationError(f"--generator takes local, fake or ws://host:port; got {spec!r}")
@@ -493,8 +493,8 @@ async def open_generator(spec: str, say: Callable[[LiveLine], None]) -> tuple[Mo
     try:
         from echoagent.generator.local import LocalGenerator
 
-        local = LocalGenerator()
-        await anyio.to_thread.run_sync(local.engine)
+        local = LocalGenerator(threads=1)  # the CLI owns the process: one torch thread
+        await anyio.to_thread.run_sync(local.load)
         return local, False
     except (WeightsError, ImportError) as err:
         log.warning("%s (%s)", FAKE_FALLBACK_WARNING, err)

@@ -129,7 +129,7 @@ async def test_rollback_and_exemplar(generator: LocalGenerator) -> None:
 def test_missing_weights_raise_weights_error(tmp_path) -> None:
     gen = LocalGenerator(tmp_path)
     with pytest.raises(WeightsError):
-        gen.engine()
+        gen.load()
 
 
 @pytest.fixture

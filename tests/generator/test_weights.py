@@ -145,7 +145,7 @@ def test_shipped_tokenizers_stream_and_reconstruct_corpus_motion() -> None:
     if "motion_tokenizer.pt" not in read_manifest(WEIGHTS_DIR)["files"]:
         pytest.skip("no shipped motion tokenizer yet")
     from echoagent.corpus import generate_clip
-    from echoagent.generator.train_tokenizers import pose_positions
+    from echoagent.training.tokenizers import pose_positions
 
     clip = generate_clip("speech", 12345, seconds=6.0)  # a seed the corpus build never uses
     feats = torch.from_numpy(clip_to_features(clip.motion))[: 176]
@@ -177,7 +177,7 @@ def test_shipped_motion_tokenizer_keeps_the_actions() -> None:
     perform the action (the first shipped tokenizer kept 4 of 13)."""
     if "motion_tokenizer.pt" not in read_manifest(WEIGHTS_DIR)["files"]:
         pytest.skip("no shipped motion tokenizer yet")
-    from echoagent.generator.eval_tokenizers import action_roundtrip_table
+    from echoagent.eval.tokenizers import action_roundtrip_table
 
     hits = action_roundtrip_table(load_motion_tokenizer(), seeds=1)
     missed = sorted(a for a, h in hits.items() if not h)

@@ -1,6 +1,6 @@
 """Training the generator LM (the ``generator`` stage of ``echoagent train``).
 
-    echoagent train generator --corpus corpus --out echoagent/generator/weights
+    echoagent train generator --corpus corpus --out W
 
 Pipeline:
 
@@ -16,26 +16,23 @@ Pipeline:
 3. a final evaluation on the held-out clips (teacher-forced CE per RVQ layer, layer-0
    accuracy), then the weights are exported through `save_weights("generator", ...)`.
 
-Variants (``--variant``): ``tiny`` (the shipped model: parallel pattern, hierarchical
-corruption, exemplar-control loss settings), ``tiny-plain`` (the same without the
-exemplar-control settings), ``tiny-nocorrupt`` (Table 2's ablation), ``tiny-uniform`` (uniform
-corruption), ``tiny-flattened`` (the paper's flattened pattern), ``paper`` (the
-Qwen2.5-0.5B shape; for GPUs).
+The recipes (``--variant``) are data in `echoagent.training.recipes` (``GENERATOR_RECIPES``).
 """
 
 from __future__ import annotations
 
 import hashlib
 import math
-from dataclasses import asdict, dataclass, field, replace
+from dataclasses import asdict, dataclass, replace
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from echoagent.constants import FRAMES_PER_LATENT, LATENT_HZ, SAMPLES_PER_FRAME
 from echoagent.errors import ConfigurationError
-from echoagent.generator.corruption import hierarchical_corrupt, uniform_corrupt
-from echoagent.generator.train import (
+from echoagent.training.corruption import hierarchical_corrupt, uniform_corrupt
+from echoagent.training.loop import (
     TrainLoop,
     TrainOptions,
     TrainResult,
@@ -44,103 +41,14 @@ from echoagent.generator.train import (
     step_decay,
     write_eval,
 )
+from echoagent.training.recipes import LMTrainConfig, recipe
+
+if TYPE_CHECKING:
+    import torch
+
+    from echoagent.generator.lm import MotionLM
 
 STAGE = "generator"
-FRAMES_PER_LATENT = 4
-LATENT_HZ = 7.5
-
-
-@dataclass(frozen=True)
-class LMTrainConfig:
-    preset: str = "tiny"
-    pattern: str = "parallel"
-    corruption: str = "hierarchical"  # "hierarchical", "uniform" or "none"
-    corruption_max: float = 0.5  # each batch draws its rate uniformly in [0.1, max]
-    window_latents: int = 40  # 5.3 s training windows (> the 4 s attention window)
-    batch_size: int = 12
-    lr: float = 1.5e-3
-    weight_decay: float = 0.1
-    steps: int = 900  # sized for ~35 min on a shared 2-core CPU
-    warmup: int = 50
-    exemplar_phase: float = 0.35  # fraction of steps before exemplar episodes start
-    exemplar_fraction: float = 0.4  # share of a phase-2 batch that are exemplar episodes
-    grad_clip: float = 1.0
-    weights_name: str = "generator"
-    init: str | None = None  # start from these weights in --out (a fine-tuning stage)
-    # Loss weight of the action's latents in exemplar episodes (1: plain mean). The span is
-    # a few latents of a 40-latent window, so unweighted it barely steers the gradient.
-    action_weight: float = 1.0
-    # Add the motion layer-0 embeddings to the exemplar-token embeddings before training:
-    # the exemplar rows are their own vocabulary, learnt only from the few exemplar
-    # episodes; seeded this way the prefix starts out meaning the poses the model knows.
-    seed_exemplar_embed: bool = False
-    # Train only the exemplar pathway (exemplar-token embeddings and the summary projection),
-    # the backbone frozen: generation without an exemplar stays exactly the shipped model's,
-    # and a few hundred action episodes cannot overfit the backbone.
-    exemplar_only: bool = False
-    # Teacher forcing lets the model continue an action from its own motion context once it
-    # has begun, so the exemplar only matters where the action starts. ``onset_latents`` > 0
-    # puts ``action_weight`` on the action's first latents only; ``span_corruption`` replaces
-    # that share of the context codes inside the action with random codes, so the model has
-    # to take the action from the exemplar rather than copy it from the context.
-    onset_latents: int = 0
-    span_corruption: float = 0.0
-    # Clip kinds never used as plain (exemplar-free) windows. The corpus performs actions
-    # in "exemplar" clips (over room tone) and "action_episode" clips; as plain windows they
-    # teach the model to act unasked, e.g. to raise a hand whenever the room is quiet.
-    plain_exclude: tuple[str, ...] = ()
-    # Share of exemplar episodes whose exemplar is the performance itself rather than
-    # another performance of its action: a copy task, so that reading the exemplar pays
-    # off beyond recognising which of the corpus's families it shows.
-    self_exemplar: float = 0.0
-    overrides: dict[str, Any] = field(default_factory=dict)  # LMConfig overrides
-
-
-# The shipped recipe: the defaults plus the exemplar-control settings (see LMTrainConfig),
-# an onset-weighted loss and corrupted context inside the action, so the action has to come
-# from the exemplar. Without them the model ignores the exemplar (docs/results.md).
-CONTROL = LMTrainConfig(action_weight=3.0, onset_latents=6, span_corruption=0.3)
-# Its fine-tuning stage: from generator.pt in --out, exemplar episodes from the first step,
-# plain (exemplar-free) windows never drawn from clips that perform an action.
-FINETUNE = replace(CONTROL, lr=3e-4, warmup=20, exemplar_phase=0.0, init="generator",
-                   plain_exclude=("exemplar", "action_episode"))
-
-VARIANTS: dict[str, LMTrainConfig] = {
-    "tiny": CONTROL,
-    # The first shipped recipe, without the exemplar-control settings.
-    "tiny-plain": LMTrainConfig(weights_name="generator_plain"),
-    "tiny-nocorrupt": replace(CONTROL, corruption="none", weights_name="generator_nocorrupt"),
-    "tiny-uniform": replace(CONTROL, corruption="uniform", corruption_max=0.3,
-                            weights_name="generator_uniform"),
-    "tiny-flattened": replace(CONTROL, pattern="flattened", batch_size=4, window_latents=34,
-                              weights_name="generator_flattened"),
-    "paper": replace(CONTROL, preset="paper", batch_size=32, lr=3e-4,
-                     weights_name="generator_paper"),
-    # Fine-tune of generator.pt in --out: plain windows only from clips without actions.
-    "tiny-calm": replace(FINETUNE, steps=800, weights_name="generator_calm"),
-    # The shipped second stage: tiny-calm's settings for 1600 steps on a corpus with every
-    # action (`corpus build --include-wave`), written over generator.pt in --out.
-    "tiny-finetune": replace(FINETUNE, steps=1600),
-    # Experiment: the fine-tune with half of its exemplar episodes a copy task.
-    "tiny-copy": replace(FINETUNE, steps=1600, self_exemplar=0.5, weights_name="generator_copy"),
-    # Curriculum stage 3 on its own: exemplar-heavy fine-tuning of generator.pt in --out.
-    "tiny-control": LMTrainConfig(steps=300, lr=4e-4, warmup=20, exemplar_phase=0.0,
-                                  exemplar_fraction=0.6, init="generator"),
-    # Longer stage 3: action-span loss weight and exemplar embeddings seeded from motion.
-    "tiny-control2": LMTrainConfig(steps=1800, lr=5e-4, warmup=30, exemplar_phase=0.0,
-                                   exemplar_fraction=0.6, init="generator", action_weight=3.0,
-                                   seed_exemplar_embed=True),
-    # Onset-weighted, with the action's context corrupted (see LMTrainConfig).
-    "tiny-control4": LMTrainConfig(steps=1400, lr=3e-4, warmup=30, exemplar_phase=0.0,
-                                   exemplar_fraction=0.5, init="generator", action_weight=4.0,
-                                   seed_exemplar_embed=True, onset_latents=6,
-                                   span_corruption=0.5),
-    # The same as control2 with the backbone frozen (only the exemplar pathway learns).
-    "tiny-control3": LMTrainConfig(steps=1500, lr=3e-3, warmup=30, exemplar_phase=0.0,
-                                   exemplar_fraction=1.0, init="generator", action_weight=3.0,
-                                   seed_exemplar_embed=True, exemplar_only=True),
-}
-
 
 # --- tokenized corpus -----------------------------------------------------------------
 
@@ -200,12 +108,12 @@ def tokenize_clips(clips: list[Any], audio_tok: Any, motion_tok: Any) -> list[To
                 continue
             feats = torch.from_numpy(np.ascontiguousarray(c.features[:t]))[None]
             m = motion_tok.encode(feats)[0].numpy()  # (T/4, P, Q)
-            audio = torch.from_numpy(np.ascontiguousarray(c.audio[: t * 800]))[None]
-            a = audio_tok.encode(audio)[0].numpy()  # (T * 2.5, 2)
+            audio = torch.from_numpy(np.ascontiguousarray(c.audio[: t * SAMPLES_PER_FRAME]))
+            a = audio_tok.encode(audio[None])[0].numpy()  # (T * 2.5, 2)
             n = m.shape[0]
             out.append(TokenClip(
                 name=c.name, kind=c.kind,
-                audio=a.reshape(n, 10, 2).astype(np.int16),
+                audio=a.reshape(n, -1, a.shape[-1]).astype(np.int16),  # (T/4, 10, 2)
                 motion=m.transpose(0, 2, 1).astype(np.int16),
                 actions=clip_actions(dict(c.meta), n),
             ))
@@ -256,18 +164,51 @@ def tokenizer_fingerprint(weights_dir: Path | None) -> str:
 # --- batches --------------------------------------------------------------------------
 
 
+@dataclass
+class EpisodeBatch:
+    """B training windows of T latents (numpy, what `EpisodeSampler.sample` draws)."""
+
+    audio: np.ndarray  # (B, T, 10, 2) int64 audio codes
+    motion: np.ndarray  # (B, T, Q, P) int64 motion codes (the targets)
+    valid: np.ndarray  # (B, T) bool: latents that hold data (the rest is padding)
+    prefix: np.ndarray  # (B, E, P) int64 exemplar codes (RVQ layer 0), E = max exemplar
+    prefix_len: np.ndarray  # (B,) int64 exemplar length per row (0: no exemplar)
+    visible: np.ndarray  # (B, T) bool: latents that see the exemplar (from the onset)
+    span: np.ndarray  # (B, T) bool: the action's latents (exemplar episodes)
+
+    @classmethod
+    def single(cls, audio: np.ndarray, motion: np.ndarray, parts: int) -> EpisodeBatch:
+        """One exemplar-free window: ``audio`` (T, 10, 2), ``motion`` (T, Q, P)."""
+        n = len(motion)
+        return cls(audio=audio[None].astype(np.int64), motion=motion[None].astype(np.int64),
+                   valid=np.ones((1, n), bool), prefix=np.zeros((1, 1, parts), np.int64),
+                   prefix_len=np.zeros(1, np.int64), visible=np.zeros((1, n), bool),
+                   span=np.zeros((1, n), bool))
+
+
+@dataclass
+class LMInputs:
+    """An `EpisodeBatch` as the model's torch inputs (see `MotionLM.forward`)."""
+
+    ids: torch.Tensor  # (B, N, W) pattern ids, the motion context corrupted
+    targets: torch.Tensor  # (B, T, Q, P) clean motion codes
+    valid: torch.Tensor  # (B, T) bool
+    prefix_ids: torch.Tensor | None = None  # (B, E * pp, W) exemplar prefix ids
+    prefix_mask: torch.Tensor | None = None  # (B, E * pp) bool
+    visible: torch.Tensor | None = None  # (B, T) bool
+
+
 class EpisodeSampler:
     """Training windows and exemplar episodes from tokenized clips (numpy only)."""
 
     def __init__(self, clips: list[TokenClip], window: int, max_exemplar: int,
                  exemplars: dict[str, list[np.ndarray]] | None = None,
-                 plain_exclude: tuple[str, ...] = (), self_exemplar: float = 0.0) -> None:
+                 plain_exclude: tuple[str, ...] = ()) -> None:
         self.clips = [c for c in clips if len(c.motion) >= 4]
         if not self.clips:
             raise ConfigurationError("no tokenized clip is long enough to train on")
         self.window = window
         self.max_exemplar = max_exemplar
-        self.self_exemplar = self_exemplar
         lengths = np.array([0 if c.kind in plain_exclude else len(c.motion)
                             for c in self.clips], dtype=np.float64)
         if lengths.sum() == 0:
@@ -284,7 +225,8 @@ class EpisodeSampler:
     def action_names(self) -> list[str]:
         return sorted(self.occurrences)
 
-    def _window(self, rng: np.random.Generator, ci: int, start: int | None = None) -> tuple:
+    def _window(self, rng: np.random.Generator, ci: int,
+                start: int | None = None) -> tuple[TokenClip, int, int]:
         c = self.clips[ci]
         n = len(c.motion)
         w = min(self.window, n)
@@ -303,16 +245,20 @@ class EpisodeSampler:
         ex = pool[int(rng.integers(0, len(pool)))]
         return np.asarray(ex[: self.max_exemplar], dtype=np.int64)
 
-    def sample(self, rng: np.random.Generator, batch: int, exemplar_fraction: float) -> dict:
+    def sample(self, rng: np.random.Generator, batch: int,
+               exemplar_fraction: float) -> EpisodeBatch:
         w = self.window
         lay_q, lay_p = self.clips[0].motion.shape[1:]
-        audio = np.zeros((batch, w, 10, 2), dtype=np.int64)
-        motion = np.zeros((batch, w, lay_q, lay_p), dtype=np.int64)
-        valid = np.zeros((batch, w), dtype=bool)
-        prefix = np.zeros((batch, self.max_exemplar, lay_p), dtype=np.int64)
-        prefix_len = np.zeros(batch, dtype=np.int64)
-        visible = np.zeros((batch, w), dtype=bool)
-        span = np.zeros((batch, w), dtype=bool)  # the action's latents (exemplar episodes)
+        audio_shape = self.clips[0].audio.shape[1:]
+        out = EpisodeBatch(
+            audio=np.zeros((batch, w, *audio_shape), dtype=np.int64),
+            motion=np.zeros((batch, w, lay_q, lay_p), dtype=np.int64),
+            valid=np.zeros((batch, w), dtype=bool),
+            prefix=np.zeros((batch, self.max_exemplar, lay_p), dtype=np.int64),
+            prefix_len=np.zeros(batch, dtype=np.int64),
+            visible=np.zeros((batch, w), dtype=bool),
+            span=np.zeros((batch, w), dtype=bool),
+        )
         n_ex = int(round(batch * exemplar_fraction)) if self.occurrences else 0
         names = self.action_names
         for b in range(batch):
@@ -323,24 +269,19 @@ class EpisodeSampler:
                 # The action starts 0.5-3 s into the window (context before it).
                 lead = int(rng.integers(4, 23))
                 c, start, n = self._window(rng, ci, a0 - lead)
-                if self.self_exemplar > 0 and rng.random() < self.self_exemplar:
-                    ex = np.asarray(self.clips[ci].motion[a0:a1, 0][: self.max_exemplar],
-                                    dtype=np.int64)
-                else:
-                    ex = self.exemplar_codes(rng, name, ci)
-                prefix[b, : len(ex)] = ex
-                prefix_len[b] = len(ex)
+                ex = self.exemplar_codes(rng, name, ci)
+                out.prefix[b, : len(ex)] = ex
+                out.prefix_len[b] = len(ex)
                 onset = max(0, a0 - start - int(rng.integers(0, 3)))  # sent a moment early
-                visible[b, onset:n] = True
-                span[b, max(0, a0 - start):max(0, min(a1 - start, n))] = True
+                out.visible[b, onset:n] = True
+                out.span[b, max(0, a0 - start):max(0, min(a1 - start, n))] = True
             else:
                 ci = int(rng.choice(len(self.clips), p=self.probs))
                 c, start, n = self._window(rng, ci)
-            audio[b, :n] = c.audio[start : start + n]
-            motion[b, :n] = c.motion[start : start + n]
-            valid[b, :n] = True
-        return {"audio": audio, "motion": motion, "valid": valid, "prefix": prefix,
-                "prefix_len": prefix_len, "visible": visible, "span": span}
+            out.audio[b, :n] = c.audio[start : start + n]
+            out.motion[b, :n] = c.motion[start : start + n]
+            out.valid[b, :n] = True
+        return out
 
 
 def onset_mask(span: np.ndarray, n: int) -> np.ndarray:
@@ -348,84 +289,54 @@ def onset_mask(span: np.ndarray, n: int) -> np.ndarray:
     return span & (np.cumsum(span, axis=1) <= n)
 
 
-def build_tensors(model: Any, batch: dict, corruption: str, rate: float,
+def build_tensors(model: MotionLM, batch: EpisodeBatch, corruption: str, rate: float,
                   rng: np.random.Generator, device: Any,
-                  span_corruption: float = 0.0) -> dict[str, Any]:
+                  span_corruption: float = 0.0) -> LMInputs:
     """Pattern ids (with the motion context corrupted) and targets as torch tensors."""
     import torch
 
     pattern = model.pattern
     k = model.cfg.layout.motion_codebook
-    motion = batch["motion"]
+    motion = batch.motion
     if corruption == "hierarchical":
         ctx = hierarchical_corrupt(motion, rate, k, rng)
     elif corruption == "uniform":
         ctx = uniform_corrupt(motion, rate, k, rng)
     else:
         ctx = motion
-    if span_corruption > 0.0 and "span" in batch and batch["span"].any():
-        inside = batch["span"][:, :, None, None]
+    if span_corruption > 0.0 and batch.span.any():
+        inside = batch.span[:, :, None, None]
         ctx = np.where(inside, uniform_corrupt(ctx, span_corruption, k, rng), ctx)
-    ids = pattern.build(batch["audio"], ctx)  # (B, N, W)
-    valid = batch["valid"]
-    pad_latent = ~valid
+    ids = pattern.build(batch.audio, ctx)  # (B, N, W)
+    pad_latent = ~batch.valid
     if pad_latent.any():  # padded latents: empty positions (zero embedding)
         ppl = pattern.positions_per_latent
         ids[np.repeat(pad_latent, ppl, axis=1)] = pattern.vocab.pad
-    out = {
-        "ids": torch.from_numpy(ids).to(device),
-        "targets": torch.from_numpy(motion).to(device),
-        "valid": torch.from_numpy(valid).to(device),
-        "prefix_ids": None, "prefix_mask": None, "visible": None,
-    }
-    plen = batch["prefix_len"]
+    out = LMInputs(ids=torch.from_numpy(ids).to(device),
+                   targets=torch.from_numpy(motion).to(device),
+                   valid=torch.from_numpy(batch.valid).to(device))
+    plen = batch.prefix_len
     if plen.max() > 0:
         pmax = int(plen.max())
-        pre = pattern.prefix(batch["prefix"][:, :pmax])  # (B, pmax * pp, W)
+        pre = pattern.prefix(batch.prefix[:, :pmax])  # (B, pmax * pp, W)
         pp = pattern.prefix_positions_per_latent
         mask = np.arange(pmax * pp)[None] < (plen * pp)[:, None]
-        out["prefix_ids"] = torch.from_numpy(pre).to(device)
-        out["prefix_mask"] = torch.from_numpy(mask).to(device)
-        out["visible"] = torch.from_numpy(batch["visible"]).to(device)
+        out.prefix_ids = torch.from_numpy(pre).to(device)
+        out.prefix_mask = torch.from_numpy(mask).to(device)
+        out.visible = torch.from_numpy(batch.visible).to(device)
     return out
-
-
-def seed_exemplar_embeddings(model: Any) -> None:
-    """exemplar row e[p, k] += motion row m[0, p, k] (first RVQ layer, same part, code)."""
-    import torch
-
-    vocab = model.pattern.vocab
-    lay = model.cfg.layout
-    n = lay.motion_parts * lay.motion_codebook
-    with torch.no_grad():
-        w = model.embed.weight
-        w[vocab.exemplar_offset:vocab.exemplar_offset + n] += w[
-            vocab.motion_offset:vocab.motion_offset + n].clone()
-
-
-def freeze_all_but_exemplar_pathway(model: Any) -> None:
-    """Only the exemplar-token embedding rows and the summary projection keep gradients."""
-    import torch
-
-    vocab = model.pattern.vocab
-    lay = model.cfg.layout
-    lo = vocab.exemplar_offset
-    hi = lo + lay.motion_parts * lay.motion_codebook
-    for name, p in model.named_parameters():
-        p.requires_grad_(name in ("embed.weight", "cond_proj.weight"))
-    rows = torch.zeros(model.embed.weight.shape[0], 1, device=model.embed.weight.device)
-    rows[lo:hi] = 1.0
-    model.embed.weight.register_hook(lambda g: g * rows)
 
 
 # --- the stage ------------------------------------------------------------------------
 
+# LMTrainConfig fields a caller may set through ``TrainOptions.extra`` (tests, notebooks).
+_EXTRA_KNOBS = ("window_latents", "corruption", "corruption_max", "exemplar_phase",
+                "exemplar_fraction", "weights_name", "pattern", "init", "action_weight",
+                "onset_latents", "span_corruption", "plain_exclude")
 
-def _variant(opts: TrainOptions) -> LMTrainConfig:
-    name = opts.variant or "tiny"
-    if name not in VARIANTS:
-        raise ConfigurationError(f"unknown generator variant {name!r}; one of {sorted(VARIANTS)}")
-    cfg = VARIANTS[name]
+
+def _train_config(opts: TrainOptions) -> LMTrainConfig:
+    cfg: LMTrainConfig = recipe(STAGE, opts.variant).settings
     changes: dict[str, Any] = {}
     if opts.steps is not None:
         changes["steps"] = opts.steps
@@ -433,10 +344,7 @@ def _variant(opts: TrainOptions) -> LMTrainConfig:
         changes["batch_size"] = opts.batch_size
     if opts.lr is not None:
         changes["lr"] = opts.lr
-    for key in ("window_latents", "corruption", "corruption_max", "exemplar_phase",
-                "exemplar_fraction", "weights_name", "pattern", "init", "action_weight",
-                "seed_exemplar_embed", "exemplar_only", "onset_latents", "span_corruption",
-                "plain_exclude", "self_exemplar"):
+    for key in _EXTRA_KNOBS:
         if key in opts.extra:
             changes[key] = opts.extra[key]
     if "overrides" in opts.extra:
@@ -445,19 +353,13 @@ def _variant(opts: TrainOptions) -> LMTrainConfig:
 
 
 def _builtin_exemplars(motion_tok: Any, names: list[str]) -> dict[str, list[np.ndarray]]:
-    """Tokenized built-in exemplar clips, when the exemplar library exists."""
-    try:
-        from echoagent.motion.exemplars import load_exemplar
-    except ImportError:
-        return {}
-    out: dict[str, list[np.ndarray]] = {}
-    for name in names:
-        try:
-            clip = load_exemplar(f"builtin:{name}")
-        except Exception:  # not a built-in action (a corpus-only family)
-            continue
-        out[name] = [np.asarray(motion_tok.encode_exemplar(clip), dtype=np.int64)]
-    return out
+    """The shipped built-in exemplar clips of ``names``, tokenized (layer-0 codes)."""
+    from echoagent.motion.exemplars import builtin_names, load_exemplar
+
+    shipped = set(builtin_names())
+    return {name: [np.asarray(motion_tok.encode_exemplar(load_exemplar(f"builtin:{name}")),
+                              dtype=np.int64)]
+            for name in names if name in shipped}
 
 
 @dataclass
@@ -470,7 +372,7 @@ class PreparedData:
 
 def prepare_data(opts: TrainOptions, tokenizer_dir: Path | None, ckpt_dir: Path) -> PreparedData:
     """Load the clips and tokenize them once (cached in ``ckpt_dir/../tokens-<key>.npz``)."""
-    from echoagent.generator.data import load_training_clips, split_clips
+    from echoagent.training.data import load_training_clips, split_clips
     from echoagent.generator.weights import load_audio_tokenizer, load_motion_tokenizer
 
     audio_tok = load_audio_tokenizer(tokenizer_dir)
@@ -511,7 +413,7 @@ def _say(opts: TrainOptions, msg: str) -> None:
         print(msg, flush=True)
 
 
-def evaluate_lm(model: Any, clips: list[TokenClip], window: int, device: Any) -> dict[str, float]:
+def evaluate_lm(model: MotionLM, clips: list[TokenClip], window: int, device: Any) -> dict[str, float]:
     """Teacher-forced CE per RVQ layer and layer-0 accuracy on non-overlapping windows."""
     import torch
 
@@ -526,16 +428,14 @@ def evaluate_lm(model: Any, clips: list[TokenClip], window: int, device: Any) ->
                 n = min(window, len(c.motion) - s)
                 if n < 2:
                     continue
-                batch = {"audio": c.audio[None, s:s + n].astype(np.int64),
-                         "motion": c.motion[None, s:s + n].astype(np.int64),
-                         "valid": np.ones((1, n), bool), "prefix": np.zeros((1, 1, 3), np.int64),
-                         "prefix_len": np.zeros(1, np.int64), "visible": np.zeros((1, n), bool)}
+                batch = EpisodeBatch.single(c.audio[s:s + n], c.motion[s:s + n],
+                                            model.cfg.layout.motion_parts)
                 t = build_tensors(model, batch, "none", 0.0, rng, device)
-                logits = model(t["ids"], t["targets"])
-                _, per_layer = model.loss(logits, t["targets"])
+                logits = model(t.ids, t.targets)
+                _, per_layer = model.loss(logits, t.targets)
                 totals += per_layer.cpu().numpy() * n
                 correct0 += float((logits[..., 0, :, :].argmax(-1) ==
-                                   t["targets"][..., 0, :]).float().mean()) * n
+                                   t.targets[..., 0, :]).float().mean()) * n
                 count += n
     model.train()
     if count == 0:
@@ -555,7 +455,7 @@ def train_generator(opts: TrainOptions) -> TrainResult:
     from echoagent.generator.patterns import CodeLayout
     from echoagent.generator.weights import save_weights
 
-    tcfg = _variant(opts)
+    tcfg = _train_config(opts)
     if opts.threads is not None:
         torch.set_num_threads(opts.threads)
     ckpt_dir = Path(opts.ckpt_dir or default_ckpt_dir(opts.out, STAGE))
@@ -581,15 +481,11 @@ def train_generator(opts: TrainOptions) -> TrainResult:
         load_state_into(model, payload["state_dict"], tcfg.init)
         _say(opts, f"generator: starting from {opts.out}/{tcfg.init}.pt "
                    f"({payload['meta'].get('steps', '?')} steps)")
-    if tcfg.seed_exemplar_embed:
-        seed_exemplar_embeddings(model)
-    if tcfg.exemplar_only:
-        freeze_all_but_exemplar_pathway(model)
     sampler = EpisodeSampler(
         data.train, tcfg.window_latents, lm_cfg.max_exemplar_latents,
         _builtin_exemplars(data.motion_tok, sorted({a for c in data.train for a, _, _ in
                                                      c.actions})),
-        plain_exclude=tuple(tcfg.plain_exclude), self_exemplar=tcfg.self_exemplar,
+        plain_exclude=tuple(tcfg.plain_exclude),
     )
     _say(opts, f"generator: {model.num_params() / 1e6:.1f}M parameters, pattern "
                f"{lm_cfg.pattern}, corruption {tcfg.corruption}, {len(data.train)} train / "
@@ -615,14 +511,14 @@ def train_generator(opts: TrainOptions) -> TrainResult:
         rate = float(data_rng.uniform(0.1, tcfg.corruption_max))
         t = build_tensors(model, batch, tcfg.corruption, rate, data_rng, device,
                           tcfg.span_corruption)
-        logits = model(t["ids"], t["targets"], t["prefix_ids"], t["prefix_mask"], t["visible"])
-        weight = t["valid"].float()
+        logits = model(t.ids, t.targets, t.prefix_ids, t.prefix_mask, t.visible)
+        weight = t.valid.float()
         if tcfg.action_weight != 1.0:
-            focus = batch["span"] if tcfg.onset_latents <= 0 else onset_mask(
-                batch["span"], tcfg.onset_latents)
+            focus = batch.span if tcfg.onset_latents <= 0 else onset_mask(
+                batch.span, tcfg.onset_latents)
             span = torch.from_numpy(focus).to(device)
             weight = weight * (1.0 + (tcfg.action_weight - 1.0) * span.float())
-        loss, per_layer = model.loss(logits, t["targets"], weight)
+        loss, per_layer = model.loss(logits, t.targets, weight)
         optim.zero_grad(set_to_none=True)
         loss.backward()
         torch.nn.utils.clip_grad_norm_(model.parameters(), tcfg.grad_clip)
@@ -641,7 +537,8 @@ def train_generator(opts: TrainOptions) -> TrainResult:
         weights.append(save_weights(
             tcfg.weights_name, {k: v for k, v in model.state_dict().items()}, lm_cfg.to_dict(),
             opts.out,
-            command=recreate_command(opts.corpus, opts.variant or "tiny", tcfg.steps, opts.seed),
+            command=recreate_command(opts.corpus, opts.variant or "tiny", tcfg.steps, opts.seed,
+                                     opts.out),
             meta=meta,
         ))
     result = TrainResult(STAGE, loop.step, loop.seconds, losses, result_eval, weights)
@@ -669,37 +566,3 @@ def recreate_command(corpus: Path | str | None, variant: str, steps: int, seed: 
         train += f" --out {out}"
     return f"{build} && {train}"
 
-
-def export_checkpoint(
-    ckpt_dir: Path | str, out: Path | str, variant: str = "tiny",
-    tokenizers: Path | str | None = None, command: str | None = None,
-    meta: dict[str, Any] | None = None,
-) -> Path:
-    """Export the latest checkpoint of a (possibly unfinished) run as generator weights."""
-    import torch
-
-    from echoagent.generator.lm import MotionLM
-    from echoagent.generator.lm import preset as lm_preset
-    from echoagent.generator.patterns import CodeLayout
-    from echoagent.generator.weights import load_motion_tokenizer, save_weights
-
-    tcfg = VARIANTS[variant]
-    state = torch.load(Path(ckpt_dir) / "latest.pt", weights_only=False)
-    mt = load_motion_tokenizer(tokenizers)
-    at_cfg_size = 512
-    try:
-        from echoagent.generator.weights import load_audio_tokenizer
-
-        at_cfg_size = load_audio_tokenizer(tokenizers).config.codebook_size
-    except Exception:  # pragma: no cover - the audio tokenizer always ships with the motion one
-        pass
-    layout = CodeLayout(audio_codebook=at_cfg_size, motion_codebook=mt.config.codebook_size,
-                        motion_layers=mt.config.num_quantizers,
-                        motion_parts=len(mt.config.parts))
-    cfg = lm_preset(tcfg.preset, pattern=tcfg.pattern, layout=layout, **tcfg.overrides)
-    model = MotionLM(cfg)
-    model.load_state_dict(state["model"])
-    info = {"variant": variant, "train": asdict(tcfg), "steps": int(state["step"]),
-            "seconds": round(float(state["seconds"]), 1), "partial": True, **(meta or {})}
-    return save_weights(tcfg.weights_name, model.state_dict(), cfg.to_dict(), out,
-                        command=command, meta=info)

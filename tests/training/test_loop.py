@@ -12,7 +12,7 @@ import torch
 from echoagent.audio.wav import write_wav
 from echoagent.errors import ConfigurationError
 from echoagent.generator import train_tokenizers
-from echoagent.generator.data import (
+from echoagent.training.data import (
     AudioWindows,
     MotionWindows,
     PairedClip,
@@ -20,7 +20,7 @@ from echoagent.generator.data import (
     load_user_clips,
     split_clips,
 )
-from echoagent.generator.train import STAGES, TrainOptions, run_stage
+from echoagent.training.loop import STAGES, TrainOptions, run_stage
 from echoagent.generator.weights import load_audio_tokenizer, load_motion_tokenizer
 from echoagent.motion.bvh import write_bvh
 from echoagent.motion.features import clip_to_features
@@ -58,7 +58,7 @@ def _state(path: Path) -> dict[str, torch.Tensor]:
 
 def test_registry_has_the_three_stages() -> None:
     assert {"audio-tokenizer", "motion-tokenizer", "generator"} <= set(STAGES)
-    assert STAGES["generator"].target == "echoagent.generator.train_lm:train_generator"
+    assert STAGES["generator"].target == "echoagent.training.generator:train_generator"
     with pytest.raises(ConfigurationError, match="unknown training stage"):
         run_stage("nope", TrainOptions(out=Path(".")))
 
@@ -258,7 +258,7 @@ def test_cli_trains_on_user_data(tmp_path: Path) -> None:
 
 def test_trains_from_a_built_corpus(tmp_path: Path) -> None:
     from echoagent.corpus import build_corpus
-    from echoagent.generator.data import load_corpus_clips
+    from echoagent.training.data import load_corpus_clips
 
     build_corpus(tmp_path / "corpus", hours=40 / 3600, seed=1)
     clips = load_corpus_clips(tmp_path / "corpus")
@@ -270,7 +270,7 @@ def test_trains_from_a_built_corpus(tmp_path: Path) -> None:
 
 
 def test_joint_map_files(tmp_path: Path) -> None:
-    from echoagent.generator.data import read_joint_map
+    from echoagent.training.data import read_joint_map
 
     (tmp_path / "m.yaml").write_text("LeftArm: leftUpperArm\n")
     assert read_joint_map(tmp_path / "m.yaml") == {"LeftArm": "leftUpperArm"}

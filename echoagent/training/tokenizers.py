@@ -1,5 +1,5 @@
 """The two tokenizer training stages (``audio-tokenizer``, ``motion-tokenizer``) and their
-evaluation. Registered in `echoagent.generator.train`; run with ``echoagent train``.
+evaluation. Registered in `echoagent.training.loop`; run with ``echoagent train``.
 
 Motion objective (paper eq. 24, appendix D): L1 on normalised features + eta * RVQ
 commitment + FK terms on global joint positions (FK of the decoded features, root
@@ -23,9 +23,8 @@ import numpy as np
 import torch
 import torch.nn.functional as F
 
-from echoagent.errors import ConfigurationError
 from echoagent.generator.audio_tokenizer import AudioTokenizer, AudioTokenizerConfig
-from echoagent.generator.data import (
+from echoagent.training.data import (
     AudioWindows,
     MotionWindows,
     PairedClip,
@@ -35,7 +34,8 @@ from echoagent.generator.data import (
     split_clips,
 )
 from echoagent.generator.motion_tokenizer import MotionTokenizer, MotionTokenizerConfig
-from echoagent.generator.train import (
+from echoagent.training.recipes import recipe
+from echoagent.training.loop import (
     TrainLoop,
     TrainOptions,
     TrainResult,
@@ -44,27 +44,6 @@ from echoagent.generator.train import (
     write_eval,
 )
 from echoagent.generator.weights import save_weights
-
-AUDIO_VARIANTS: dict[str, AudioTokenizerConfig] = {
-    "default": AudioTokenizerConfig(),
-    "tiny": AudioTokenizerConfig(dim=16, layers=1, latent_dim=8, codebook_size=32, n_mels=16),
-}
-
-MOTION_VARIANTS: dict[str, MotionTokenizerConfig] = {
-    # the shipped tokenizer: attention + body parts (Table 1's last row)
-    "parts": MotionTokenizerConfig(),
-    # Table 1 baselines: one codebook stack over all features
-    "attention": MotionTokenizerConfig(parts=("all",), dim=128),
-    "conv": MotionTokenizerConfig(parts=("all",), dim=128, arch="conv", enc_layers=3,
-                                  dec_layers=3),
-    # Table 1 ablations of the attention model (no body parts)
-    "attention-no-dual-path": MotionTokenizerConfig(parts=("all",), dim=128, dual_path=False),
-    "attention-no-look-back-limit": MotionTokenizerConfig(parts=("all",), dim=128,
-                                                          window=100_000),
-    # for tests
-    "tiny": MotionTokenizerConfig(dim=16, heads=2, enc_layers=1, lat_layers=1, dec_layers=1,
-                                  window=8, latent_dim=8, codebook_size=16, num_quantizers=6),
-}
 
 # share of the motion tokenizer's training windows drawn over an action (see MotionWindows)
 ACTION_SHARE = 0.5
@@ -76,13 +55,6 @@ FK_WEIGHTS = {"pos": 0.02, "vel": 0.2, "acc": 0.2, "foot_vel": 0.3, "foot_pos": 
               "head": 0.1}
 COMMIT_WEIGHT = 0.5  # eta of the paper's appendix
 AUDIO_COMMIT_WEIGHT = 0.25
-
-
-def _variant(table: dict[str, Any], name: str | None, default: str) -> Any:
-    key = name or default
-    if key not in table:
-        raise ConfigurationError(f"unknown variant {key!r}; one of {sorted(table)}")
-    return table[key]
 
 
 def recreate_command(stage: str, opts: TrainOptions, steps: int) -> str:
@@ -103,7 +75,7 @@ def recreate_command(stage: str, opts: TrainOptions, steps: int) -> str:
         src += f" --data {opts.data}"
         if opts.joint_map:
             src += f" --joint-map {opts.joint_map}"
-    cmd = f"echoagent train {stage}{src} --steps {steps} --seed {opts.seed}"
+    cmd = f"echoagent train {stage}{src} --steps {steps} --seed {opts.seed} --out {opts.out}"
     if opts.variant:
         cmd += f" --variant {opts.variant}"
     if opts.batch_size:
@@ -164,7 +136,7 @@ def evaluate_audio_tokenizer(model: AudioTokenizer, clips: Sequence[PairedClip],
 
 def train_audio_tokenizer(opts: TrainOptions) -> TrainResult:
     _threads(opts)
-    cfg: AudioTokenizerConfig = _variant(AUDIO_VARIANTS, opts.variant, "default")
+    cfg = AudioTokenizerConfig(**recipe("audio-tokenizer", opts.variant).settings)
     clips = load_training_clips(opts.corpus, opts.data, opts.joint_map)
     train_clips, val_clips = split_clips(clips)
     rng = seed_everything(opts.seed)
@@ -365,7 +337,7 @@ def _fids(real: list[np.ndarray], fake: list[np.ndarray]) -> dict[str, float]:
 
 def train_motion_tokenizer(opts: TrainOptions) -> TrainResult:
     _threads(opts)
-    cfg: MotionTokenizerConfig = _variant(MOTION_VARIANTS, opts.variant, "parts")
+    cfg = MotionTokenizerConfig(**recipe("motion-tokenizer", opts.variant).settings)
     clips = load_training_clips(opts.corpus, opts.data, opts.joint_map)
     train_clips, val_clips = split_clips(clips)
     rng = seed_everything(opts.seed)

@@ -7,7 +7,7 @@ from pathlib import Path
 
 import pytest
 
-from echoagent.generator.evaluate import END, START, EvalSpec, run_quality, write_section
+from echoagent.eval.generator import END, START, EvalSpec, run_quality, write_section
 from echoagent.generator.local import random_engine
 
 SMALL = dict(dim=32, n_layers=1, n_heads=2, n_kv_heads=1, mlp_hidden=48, depth_hidden=32,

@@ -6,7 +6,7 @@ import json
 import subprocess
 import sys
 
-from echoagent.generator.bench import STAGE_ROWS, bench_audio, run_bench
+from echoagent.eval.latency import STAGE_ROWS, bench_audio, run_bench
 
 
 def test_bench_report_has_every_stage_and_session_count() -> None:

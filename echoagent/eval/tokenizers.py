@@ -1,6 +1,6 @@
 """Tokenizer evaluation: the Table 1-style comparison and the shipped tokenizers' numbers.
 
-    python -m echoagent.generator.eval_tokenizers --corpus corpus --steps 300 --out runs/table1
+    python -m echoagent.eval.tokenizers --corpus corpus --steps 300 --out runs/table1
 
 trains the motion tokenizer variants of Table 1 (causal conv; attention and its three
 ablations: no dual path, no FK losses, no look-back limit; attention + body parts) with
@@ -8,7 +8,7 @@ identical settings and step budgets (resuming whatever is already in
 ``--out``), evaluates them and the shipped tokenizers on the held-out corpus clips, and
 prints a markdown table (also written to ``OUT/table1.md`` and ``OUT/table1.json``).
 
-    python -m echoagent.generator.eval_tokenizers --action-roundtrip 10 [--weights DIR]
+    python -m echoagent.eval.tokenizers --action-roundtrip 10 [--weights DIR]
 
 instead runs the action detectors on the tokenizer round trip of fresh action episodes
 (``N`` seeds per action, never in a corpus): the ceiling of `send_action` adherence for
@@ -25,9 +25,9 @@ from typing import Any
 
 import torch
 
-from echoagent.generator.data import load_corpus_clips, split_clips
-from echoagent.generator.train import TrainOptions, run_stage
-from echoagent.generator.train_tokenizers import (
+from echoagent.training.data import load_corpus_clips, split_clips
+from echoagent.training.loop import TrainOptions, run_stage
+from echoagent.training.tokenizers import (
     evaluate_audio_tokenizer,
     evaluate_motion_tokenizer,
 )

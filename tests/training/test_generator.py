@@ -9,9 +9,9 @@ import numpy as np
 import pytest
 import torch
 
-from echoagent.generator.data import PairedClip
-from echoagent.generator.train import TrainOptions
-from echoagent.generator.train_lm import (
+from echoagent.training.data import PairedClip
+from echoagent.training.loop import TrainOptions
+from echoagent.training.generator import (
     EpisodeSampler,
     TokenClip,
     clip_actions,
@@ -131,7 +131,7 @@ def test_self_exemplar_episodes_show_the_performance_itself() -> None:
 def test_seed_exemplar_embeddings_adds_first_layer_motion_rows() -> None:
     from echoagent.generator.lm import MotionLM, preset
     from echoagent.generator.patterns import CodeLayout
-    from echoagent.generator.train_lm import seed_exemplar_embeddings
+    from echoagent.training.generator import seed_exemplar_embeddings
 
     torch.manual_seed(0)
     layout = CodeLayout(audio_codebook=16, motion_codebook=8, motion_layers=2, motion_parts=3)
@@ -231,7 +231,7 @@ def test_exemplar_only_training_leaves_unconditioned_generation_unchanged(
 
 
 def test_onset_mask_keeps_the_first_latents_of_the_span() -> None:
-    from echoagent.generator.train_lm import onset_mask
+    from echoagent.training.generator import onset_mask
 
     span = np.zeros((2, 10), bool)
     span[0, 3:9] = True
@@ -242,7 +242,7 @@ def test_onset_mask_keeps_the_first_latents_of_the_span() -> None:
 def test_span_corruption_only_touches_the_action_context() -> None:
     from echoagent.generator.lm import MotionLM, preset
     from echoagent.generator.patterns import CodeLayout
-    from echoagent.generator.train_lm import build_tensors
+    from echoagent.training.generator import build_tensors
 
     layout = CodeLayout(audio_codebook=16, motion_codebook=8, motion_layers=2, motion_parts=3)
     model = MotionLM(preset("tiny", pattern="parallel", layout=layout, **SMALL))

@@ -158,6 +158,10 @@ def make_engine(preset: str, pattern: str | None, device: str, weights: str | No
     return random_engine(preset, pattern=pattern or "parallel", device=device), "random init"
 
 
+# How several sessions are stepped: as one batch, or each on its own worker thread.
+BENCH_MODES = ("batched", "threads")
+
+
 def run_bench(
     preset: str = "tiny",
     *,
@@ -181,8 +185,8 @@ def run_bench(
         torch.set_num_threads(threads)
     if steps < 1:
         raise ValueError("steps must be >= 1")
-    if mode not in ("batched", "threads"):
-        raise ValueError(f"mode must be 'batched' or 'threads', got {mode!r}")
+    if mode not in BENCH_MODES:
+        raise ValueError(f"mode must be one of {', '.join(BENCH_MODES)}, got {mode!r}")
     engine, source = make_engine(preset, pattern, device, weights)
     audio = bench_audio(steps + warmup).reshape(-1, SAMPLES_PER_STEP)
     report = BenchReport(

@@ -1,6 +1,6 @@
 """Quality evaluation of the generator (the paper's Table 2, plus echoagent's own targets).
 
-    python -m echoagent.generator.evaluate --out docs/results.md --json runs/eval/generator.json
+    python -m echoagent.eval.generator --out docs/results.md --json runs/eval/generator.json
 
 Held-out episodes are fresh corpus clips (seeds far from the corpus's own, so none was
 trained on): speech (for BA_G), music (for BA_D) and idle. Every row is scored against the
@@ -384,7 +384,7 @@ def main(argv: list[str] | None = None) -> int:
     from echoagent.errors import WeightsError
     from echoagent.generator.local import build_engine
 
-    ap = argparse.ArgumentParser(prog="python -m echoagent.generator.evaluate")
+    ap = argparse.ArgumentParser(prog="python -m echoagent.eval.generator")
     ap.add_argument("--weights", default=None, help="weights dir (default: shipped)")
     ap.add_argument("--lm-dir", default=None, help="the main LM's dir (default: --weights)")
     ap.add_argument("--lm-name", default="generator",
@@ -405,7 +405,7 @@ def main(argv: list[str] | None = None) -> int:
     spec = replace(spec, temperature=args.temperature,
                    exemplar_strength=args.exemplar_strength,
                    exemplar_guidance=args.exemplar_guidance)
-    command = "python -m echoagent.generator.evaluate " + " ".join(argv or sys.argv[1:])
+    command = "python -m echoagent.eval.generator " + " ".join(argv or sys.argv[1:])
     models = {"ours (tiny, parallel pattern, hierarchical corruption)":
               build_engine(args.weights, lm_dir=args.lm_dir, lm_name=args.lm_name)}
     for file, label in (("generator_nocorrupt", "ours, no corruption"),

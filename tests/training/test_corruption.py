@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from echoagent.generator.corruption import hierarchical_corrupt, uniform_corrupt
+from echoagent.training.corruption import hierarchical_corrupt, uniform_corrupt
 
 K = 512
 

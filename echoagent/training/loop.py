@@ -1,13 +1,17 @@
 """Training framework: a registry of stages and one seeded, resumable training loop.
 
-    echoagent train audio-tokenizer  --corpus corpus --out echoagent/generator/weights
-    echoagent train motion-tokenizer --corpus corpus --out echoagent/generator/weights
-    echoagent train generator        --corpus corpus --out echoagent/generator/weights
+    echoagent train audio-tokenizer  --corpus corpus --out W
+    echoagent train motion-tokenizer --corpus corpus --out W
+    echoagent train generator        --corpus corpus --out W
+
+``--out`` is required: training writes where the user says, never into the installed
+package unless that is named (``--out echoagent/generator/weights`` re-creates the shipped
+files in a source checkout). ``LocalGenerator(weights="W")`` then runs the result.
 
 A *stage* is a function ``run(options: TrainOptions) -> TrainResult`` registered by name
 with a ``"module:function"`` target, imported only when the stage runs (so the CLI and
 this module stay light, and a stage living in another file, like the generator's in
-``train_lm.py``, needs no import here). A stage builds its model, data and optimizer and
+``echoagent/training/generator.py``, needs no import here). A stage builds its model, data and optimizer and
 hands a per-step function to `TrainLoop`, which owns what every stage needs the same:
 
 * seeding (torch and the numpy data generator both come from ``--seed``);
@@ -52,7 +56,7 @@ class TrainOptions:
     seed: int = 0
     batch_size: int | None = None
     lr: float | None = None
-    variant: str | None = None  # a stage preset (e.g. "tiny", "conv", "noparts")
+    variant: str | None = None  # a recipe of `echoagent.training.recipes` (None: the default)
     ckpt_dir: Path | None = None
     ckpt_every: int = 250
     log_every: int = 25
@@ -113,17 +117,17 @@ def register_stage(name: str, target: str, help: str) -> Stage:
 
 register_stage(
     "audio-tokenizer",
-    "echoagent.generator.train_tokenizers:train_audio_tokenizer",
+    "echoagent.training.tokenizers:train_audio_tokenizer",
     "causal 75 Hz audio tokenizer (log-mel VQ-VAE, 2 RVQ layers)",
 )
 register_stage(
     "motion-tokenizer",
-    "echoagent.generator.train_tokenizers:train_motion_tokenizer",
+    "echoagent.training.tokenizers:train_motion_tokenizer",
     "causal attention motion tokenizer (3 body parts x 6 RVQ layers, FK losses)",
 )
 register_stage(
     "generator",
-    "echoagent.generator.train_lm:train_generator",
+    "echoagent.training.generator:train_generator",
     "autoregressive audio-to-motion transformer on the tokenizers' codes",
 )
 
