@@ -100,7 +100,8 @@ class CausalConvBlock(nn.Module):
             h = F.pad(h, (self.kernel - 1, 0))
         h = self.proj(F.gelu(self.conv(h)))
         skip = x if not valid else x[..., self.kernel - 1 :]
-        return skip + h
+        result: torch.Tensor = skip + h
+        return result
 
 
 class AudioTokenizer(nn.Module):
@@ -156,7 +157,8 @@ class AudioTokenizer(nn.Module):
         h = self.enc_in(mel.transpose(1, 2))  # (B, C, T + ctx)
         for block in self.enc_blocks:
             h = block(h, valid=True)
-        return self.enc_out(h).transpose(1, 2)  # (B, T, latent)
+        result: torch.Tensor = self.enc_out(h).transpose(1, 2)  # (B, T, latent)
+        return result
 
     def encode_latent(self, audio: torch.Tensor) -> torch.Tensor:
         """audio (B, N), N a multiple of 320 -> pre-quantization latent (B, N/320, latent)."""
@@ -175,7 +177,8 @@ class AudioTokenizer(nn.Module):
         h = self.dec_in(latent.transpose(1, 2))
         for block in self.dec_blocks:
             h = block(h, valid=False)
-        return self.dec_out(h).transpose(1, 2)
+        result: torch.Tensor = self.dec_out(h).transpose(1, 2)
+        return result
 
     @torch.no_grad()
     def decode(self, codes: torch.Tensor) -> torch.Tensor:

@@ -24,8 +24,9 @@ from __future__ import annotations
 
 import time
 from collections import deque
+from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Any
+from typing import TYPE_CHECKING
 
 import numpy as np
 import numpy.typing as npt
@@ -40,6 +41,17 @@ from echoagent.constants import (
 )
 from echoagent.generator.base import Control, Exemplar, GeneratorConfig, MotionChunk
 from echoagent.generator.lm import KVCache, MotionLM, Sampler
+from echoagent.generator.motion_tokenizer import DecodeState
+
+PrefixKV = tuple[torch.Tensor, torch.Tensor, torch.Tensor, torch.Tensor]
+
+if TYPE_CHECKING:
+    from echoagent.generator.audio_tokenizer import AudioTokenizer
+    from echoagent.generator.motion_tokenizer import MotionTokenizer
+    from echoagent.motion.clip import MotionClip
+    from echoagent.motion.face import FaceAnimator, FaceState
+    from echoagent.motion.features import FeatureIntegrator, IntegratorState
+    from echoagent.motion.ik import PenetrationFix
 
 STAGES = ("audio_encoder", "model", "decoder", "ik", "face")
 
@@ -68,7 +80,7 @@ class _MixedSampler:
         return torch.cat([f(logits[i : i + 1]) for i, f in enumerate(self.samplers)])
 
 
-def _load_ik() -> Any | None:
+def _load_ik() -> PenetrationFix | None:
     try:
         from echoagent.motion.ik import PenetrationFix
     except ImportError:  # the IK module is optional at import time
@@ -76,7 +88,7 @@ def _load_ik() -> Any | None:
     return PenetrationFix()
 
 
-def _apply_ik(ik: Any, root_pos: np.ndarray, rotations: np.ndarray) -> np.ndarray:
+def _apply_ik(ik: PenetrationFix, root_pos: np.ndarray, rotations: np.ndarray) -> np.ndarray:
     """Run the penetration fix on one step; returns corrected local rotations."""
     return np.asarray(ik.apply(root_pos, rotations), dtype=np.float32)
 
@@ -89,9 +101,9 @@ class _Snapshot:
     pending: torch.Tensor | None
     rng: torch.Tensor
     audio_state: torch.Tensor
-    decode_state: Any
-    integrator: Any
-    face: Any
+    decode_state: DecodeState
+    integrator: IntegratorState
+    face: FaceState | None
     exemplar: Exemplar | None
     steps_done: int
     shadow: KVCache | None
@@ -104,17 +116,18 @@ class SessionState:
     cache: KVCache
     generator: torch.Generator
     audio_state: torch.Tensor
-    decode_state: Any
-    integrator: Any
-    face: Any | None
-    ik: Any | None
+    decode_state: DecodeState
+    integrator: FeatureIntegrator
+    face: FaceAnimator | None
+    ik: PenetrationFix | None
     pending: torch.Tensor | None = None
     exemplar: Exemplar | None = None
     # The unconditioned twin of `cache` while an exemplar is guided (exemplar_guidance != 1).
     shadow: KVCache | None = None
     steps_done: int = 0
     history: deque[_Snapshot] = field(default_factory=deque)
-    prefix_cache: dict[int, tuple[Exemplar, tuple[torch.Tensor, ...]]] = field(
+    # id(exemplar) -> (exemplar, its prefix K, V (L, P_cap, Hkv, D), mask (P_cap,), summary)
+    prefix_cache: dict[int, tuple[Exemplar, PrefixKV]] = field(
         default_factory=dict
     )
 
@@ -126,8 +139,8 @@ class StreamingEngine:
     def __init__(
         self,
         lm: MotionLM,
-        audio_tokenizer: Any,
-        motion_tokenizer: Any,
+        audio_tokenizer: AudioTokenizer,
+        motion_tokenizer: MotionTokenizer,
         device: str | torch.device = "cpu",
     ) -> None:
         self.device = torch.device(device)
@@ -195,7 +208,7 @@ class StreamingEngine:
         s.audio_state = snap.audio_state
         s.decode_state = snap.decode_state
         s.integrator.set_state(snap.integrator)
-        if s.face is not None:
+        if s.face is not None and snap.face is not None:
             s.face.set_state(snap.face)
         self._set_exemplar(s, snap.exemplar, fork_shadow=False)
         s.shadow = snap.shadow  # its ring, like the main one, only needs its length reset
@@ -203,7 +216,7 @@ class StreamingEngine:
             s.shadow.length[0] = snap.shadow_length
         s.steps_done = snap.steps_done
 
-    def _fresh_decode_state(self) -> Any:
+    def _fresh_decode_state(self) -> DecodeState:
         st = self.motion_tokenizer.init_decode_state()
         st.codes = st.codes.to(self.device)
         return st
@@ -241,8 +254,8 @@ class StreamingEngine:
                     s.prefix_cache.clear()
                 s.prefix_cache[id(ex)] = (ex, kvm)
             else:
-                kvm = cached[1]  # type: ignore[assignment]
-            self.lm.set_prefix(s.cache, 0, kvm)  # type: ignore[arg-type]
+                kvm = cached[1]
+            self.lm.set_prefix(s.cache, 0, kvm)
         s.exemplar = ex
 
     # --- stepping ---------------------------------------------------------------------
@@ -264,8 +277,8 @@ class StreamingEngine:
 
         # 1. audio encoder
         a = torch.from_numpy(np.asarray(audio, dtype=np.float32) + _DITHER).to(self.device)
-        audio_codes, s.audio_state = self.audio_tokenizer.encode_step(s.audio_state, a)
-        audio_codes = audio_codes.cpu().numpy().astype(np.int64)  # (20, 2)
+        codes_t, s.audio_state = self.audio_tokenizer.encode_step(s.audio_state, a)
+        audio_codes = codes_t.cpu().numpy().astype(np.int64)  # (20, 2)
         self._sync()
         t1 = time.perf_counter()
         timings["audio_encoder"] = (t1 - t0) * 1e3
@@ -340,9 +353,9 @@ class StreamingEngine:
         t1 = time.perf_counter()
 
         motion: list[np.ndarray | None] = [None] * n
-        groups: dict[tuple[Any, ...], list[int]] = {}
+        groups: dict[tuple[object, ...], list[int]] = {}
         for i, s in enumerate(states):  # caches stack only when their shapes agree
-            key: tuple[Any, ...] = (s.pending is None, s.cache.ring, s.cache.window)
+            key: tuple[object, ...] = (s.pending is None, s.cache.ring, s.cache.window)
             if s.shadow is not None:  # guided sessions step alone (two caches each)
                 key = ("guided", i)
             groups.setdefault(key, []).append(i)
@@ -358,8 +371,9 @@ class StreamingEngine:
         t3 = time.perf_counter()
         rots = [rot for _, rot in poses]
         with_ik = [i for i, s in enumerate(states) if s.ik is not None]
-        if with_ik:  # the fix is per frame: all sessions' frames in one vectorised call
-            fixed = _apply_ik(states[with_ik[0]].ik,
+        ik = states[with_ik[0]].ik if with_ik else None
+        if ik is not None:  # the fix is per frame: all sessions' frames in one vectorised call
+            fixed = _apply_ik(ik,
                               np.concatenate([poses[i][0] for i in with_ik]),
                               np.concatenate([poses[i][1] for i in with_ik]))
             for j, i in enumerate(with_ik):
@@ -397,7 +411,9 @@ class StreamingEngine:
             pmask=torch.cat([c.pmask for c in caches]), pcond=torch.cat([c.pcond for c in caches]),
             window=caches[0].window,
         )
-        pending = None if states[0].pending is None else torch.cat([s.pending for s in states])
+        pendings = [s.pending for s in states if s.pending is not None]
+        assert len(pendings) in (0, len(states)), "a batch's sessions are at the same phase"
+        pending = torch.cat(pendings) if pendings else None
         temps = {(s.config.temperature, s.config.top_k) for s in states}
         out = np.zeros((len(states), lay.latents_per_step, lay.motion_layers, lay.motion_parts),
                        dtype=np.int64)
@@ -405,6 +421,7 @@ class StreamingEngine:
             blocks = [self.pattern.audio_block(ac[li * lay.audio_frames:(li + 1) *
                                                   lay.audio_frames]) for ac in audio_codes]
             ids = torch.from_numpy(np.stack(blocks)).to(self.device)
+            sampler: Callable[[torch.Tensor], torch.Tensor]
             if len(temps) == 1:
                 t, k = next(iter(temps))
                 sampler = Sampler([s.generator for s in states], t, k)
@@ -457,7 +474,7 @@ class StreamingEngine:
         return np.stack(out)
 
     @torch.no_grad()
-    def encode_exemplar(self, name: str, clip: Any) -> Exemplar:
+    def encode_exemplar(self, name: str, clip: MotionClip) -> Exemplar:
         """First-RVQ-layer codes (T/4, P) of a reference clip (on the engine's device)."""
         from echoagent.motion.features import clip_to_features
 

@@ -132,7 +132,8 @@ class SwiGLU(nn.Module):
 
     def forward(self, x: torch.Tensor) -> torch.Tensor:
         gate, up = self.gate_up(x).chunk(2, dim=-1)
-        return self.down(F.silu(gate) * up)
+        result: torch.Tensor = self.down(F.silu(gate) * up)
+        return result
 
 
 @dataclass
@@ -183,9 +184,10 @@ class Attention(nn.Module):
         sizes = [s.shape[-1] for s in scores]
         p = torch.softmax(torch.cat(scores, dim=-1), dim=-1)
         out = q.new_zeros(b, self.hkv, g, c, self.d)
-        for pi, v in zip(p.split(sizes, dim=-1), values, strict=True):
+        for pi, v in zip(torch.split(p, sizes, dim=-1), values, strict=True):
             out = out + torch.einsum("bkgcr,brkd->bkgcd", pi, v)
-        return self.o(out.permute(0, 3, 1, 2, 4).reshape(b, c, self.h * self.d))
+        result: torch.Tensor = self.o(out.permute(0, 3, 1, 2, 4).reshape(b, c, self.h * self.d))
+        return result
 
 
 class Block(nn.Module):
@@ -208,7 +210,8 @@ class Block(nn.Module):
             pm = ctx.pre_mask if ctx.pre_mask.ndim == 3 else ctx.pre_mask[:, None, :]
             keys.append((Rope.apply(q, ctx.rope_pre), pkv[0], pkv[1], pm))
         x = x + self.drop(self.attn.attend(q, keys))
-        return x + self.drop(self.mlp(self.mlp_norm(x)))
+        result: torch.Tensor = x + self.drop(self.mlp(self.mlp_norm(x)))
+        return result
 
     def forward_prefix(
         self,
@@ -248,7 +251,8 @@ class DepthHead(nn.Module):
     offsets: torch.Tensor
 
     def _out(self, z: torch.Tensor) -> torch.Tensor:
-        return self.norm_out(z + self.drop(self.mlp(self.norm_in(z))))
+        result: torch.Tensor = self.norm_out(z + self.drop(self.mlp(self.norm_in(z))))
+        return result
 
     def teacher(self, h: torch.Tensor, codes: torch.Tensor) -> torch.Tensor:
         """h (B, T, dim), codes (B, T, Q, P) -> features (B, T, Q, dim)."""
@@ -262,7 +266,8 @@ class DepthHead(nn.Module):
 
     def embed_layer(self, codes: torch.Tensor, q: int) -> torch.Tensor:
         """codes (B, P) of layer q -> summed embedding (B, dim)."""
-        return self.code_emb(codes + self.offsets[q]).sum(-2)
+        result: torch.Tensor = self.code_emb(codes + self.offsets[q]).sum(-2)
+        return result
 
 
 # --- streaming state ------------------------------------------------------------------
@@ -361,6 +366,10 @@ class MotionLM(nn.Module):
 
     layer_weights: torch.Tensor
 
+    def _blocks(self) -> list[Block]:
+        """``self.blocks`` typed (torch's ModuleList is not generic)."""
+        return [b for b in self.blocks if isinstance(b, Block)]
+
     def _init_weights(self) -> None:
         std = 0.02
         for name, p in self.named_parameters():
@@ -385,7 +394,8 @@ class MotionLM(nn.Module):
 
     def embed_ids(self, ids: torch.Tensor) -> torch.Tensor:
         """ids (B, N, W) -> summed embeddings (B, N, dim)."""
-        return self.embed(ids).sum(-2)
+        result: torch.Tensor = self.embed(ids).sum(-2)
+        return result
 
     # --- prefix -----------------------------------------------------------------------
     def run_prefix(
@@ -401,7 +411,7 @@ class MotionLM(nn.Module):
         # Padded keys are hidden; every query keeps itself so no row is empty.
         m = causal[None] & (mask[:, None, :] | torch.eye(p, dtype=torch.bool, device=ids.device))
         out = []
-        for blk in self.blocks:
+        for blk in self._blocks():
             x, k, v = blk.forward_prefix(x, rope, m)
             out.append((k, v))
         w = mask.float()[..., None]
@@ -460,7 +470,7 @@ class MotionLM(nn.Module):
         if cond_add is not None:
             x = x + cond_add
         x = self.emb_drop(x)
-        for i, blk in enumerate(self.blocks):
+        for i, blk in enumerate(self._blocks()):
             x = blk(x, i, ctx)
         h = self.norm(x).view(b, t, ppl, -1)
         q_off = torch.from_numpy(self.pattern.query_offsets()).to(ids.device)
@@ -581,10 +591,11 @@ class MotionLM(nn.Module):
         x = self.embed_ids(ids)
         if has_prefix:
             x = x + cache.pcond[:, None, :]  # zero for rows without an exemplar
-        for i, blk in enumerate(self.blocks):
+        for i, blk in enumerate(self._blocks()):
             x = blk(x, i, ctx)
         cache.length += c
-        return self.norm(x)
+        result: torch.Tensor = self.norm(x)
+        return result
 
     @staticmethod
     def _write(

@@ -148,7 +148,8 @@ class AttentionBlock(nn.Module):
         mask = band_mask(t, self.window, x.device)
         y = F.scaled_dot_product_attention(q, k, v, attn_mask=mask)  # (B, H, T, Dh)
         x = x + self.out(y.transpose(1, 2).reshape(b, t, c))
-        return x + self.mlp(self.norm2(x))
+        result: torch.Tensor = x + self.mlp(self.norm2(x))
+        return result
 
 
 class ConvBlock(nn.Module):
@@ -164,7 +165,8 @@ class ConvBlock(nn.Module):
     def forward(self, x: torch.Tensor) -> torch.Tensor:
         h = F.pad(self.norm(x).transpose(1, 2), (self.pad, 0))  # (B, C, pad + T)
         h = F.gelu(self.conv(h)).transpose(1, 2)  # (B, T, mlp*C)
-        return x + self.proj(h)
+        result: torch.Tensor = x + self.proj(h)
+        return result
 
 
 def _blocks(cfg: MotionTokenizerConfig, n: int, window: int) -> nn.Sequential:
@@ -193,10 +195,10 @@ class DualPathDown(nn.Module):
     def forward(self, x: torch.Tensor) -> torch.Tensor:
         b, t, c = x.shape
         groups = x.reshape(b, t // self.factor, self.factor, c)  # (B, T/f, f, C)
-        pooled = self.pool_proj(groups.mean(dim=2))
+        pooled: torch.Tensor = self.pool_proj(groups.mean(dim=2))
         if self.concat_mlp is None:
             return pooled
-        concat = self.concat_mlp(groups.reshape(b, t // self.factor, self.factor * c))
+        concat: torch.Tensor = self.concat_mlp(groups.reshape(b, t // self.factor, self.factor * c))
         return pooled + concat
 
 
@@ -213,10 +215,10 @@ class DualPathUp(nn.Module):
 
     def forward(self, x: torch.Tensor) -> torch.Tensor:
         b, t, c = x.shape
-        rep = self.rep_proj(x).repeat_interleave(self.factor, dim=1)  # (B, T f, C)
+        rep: torch.Tensor = self.rep_proj(x).repeat_interleave(self.factor, dim=1)  # (B, T f, C)
         if self.expand_mlp is None:
             return rep
-        exp = self.expand_mlp(x).reshape(b, t * self.factor, c)
+        exp: torch.Tensor = self.expand_mlp(x).reshape(b, t * self.factor, c)
         return rep + exp
 
 
@@ -240,12 +242,14 @@ class PartCodec(nn.Module):
     def encode_latent(self, x: torch.Tensor) -> torch.Tensor:
         """(B, T, D_p) normalised part features -> (B, T/4, L)."""
         h = self.enc_frames(self.enc_in(x))
-        return self.enc_out(self.enc_latents(self.down(h)))
+        result: torch.Tensor = self.enc_out(self.enc_latents(self.down(h)))
+        return result
 
     def decode_latent(self, z: torch.Tensor) -> torch.Tensor:
         """(B, T/4, L) quantized latent -> (B, T, D_p) normalised part features."""
         h = self.up(self.dec_latents(self.dec_in(z)))
-        return self.dec_out(self.dec_frames(h))
+        result: torch.Tensor = self.dec_out(self.dec_frames(h))
+        return result
 
 
 def _tail(x: torch.Tensor, n: int) -> torch.Tensor:
@@ -318,20 +322,26 @@ class MotionTokenizer(nn.Module):
         if t % self.config.downsample:
             raise ValueError(f"frame count must be a multiple of {self.config.downsample}, got {t}")
 
+    def codec(self, part: str) -> PartCodec:
+        """The encoder, quantizer and decoder of one body part."""
+        codec = self.codecs[part]
+        assert isinstance(codec, PartCodec), part  # torch's ModuleDict is not generic
+        return codec
+
     # --- batch ------------------------------------------------------------------------
     def encode_latents(self, features: torch.Tensor) -> list[torch.Tensor]:
         """features (B, T, D) -> per part pre-quantization latents [(B, T/4, L)]."""
         self._check_frames(features.shape[1])
         x = self.normalize(features)
         return [
-            self.codecs[p].encode_latent(x[..., self.part_index(p)]) for p in self.config.parts
+            self.codec(p).encode_latent(x[..., self.part_index(p)]) for p in self.config.parts
         ]
 
     @torch.no_grad()
     def encode(self, features: torch.Tensor) -> torch.Tensor:
         """features (B, T, D) -> codes (B, T/4, P, Q) int64, parts in `config.parts` order."""
         latents = self.encode_latents(features)
-        codes = [self.codecs[p].rvq.encode(z) for p, z in zip(self.config.parts, latents, strict=True)]
+        codes = [self.codec(p).rvq.encode(z) for p, z in zip(self.config.parts, latents, strict=True)]
         return torch.stack(codes, dim=2)
 
     def decode_normalized(self, quantized: list[torch.Tensor]) -> torch.Tensor:
@@ -339,7 +349,7 @@ class MotionTokenizer(nn.Module):
         b, t = quantized[0].shape[:2]
         out = quantized[0].new_zeros(b, t * self.config.downsample, self.config.feature_dim)
         for p, z in zip(self.config.parts, quantized, strict=True):
-            out[..., self.part_index(p)] = self.codecs[p].decode_latent(z)
+            out[..., self.part_index(p)] = self.codec(p).decode_latent(z)
         return out
 
     @torch.no_grad()
@@ -347,7 +357,7 @@ class MotionTokenizer(nn.Module):
         """codes (B, T', P, q) with q <= Q -> features (B, 4 T', D)."""
         assert codes.shape[2] == self.num_parts, codes.shape
         quantized = [
-            self.codecs[p].rvq.decode(codes[:, :, i]) for i, p in enumerate(self.config.parts)
+            self.codec(p).rvq.decode(codes[:, :, i]) for i, p in enumerate(self.config.parts)
         ]
         return self.denormalize(self.decode_normalized(quantized))
 
@@ -357,7 +367,7 @@ class MotionTokenizer(nn.Module):
         quantized, codes = [], []
         commit = features.new_zeros(())
         for p, z in zip(self.config.parts, latents, strict=True):
-            q, c, loss = self.codecs[p].rvq(z)
+            q, c, loss = self.codec(p).rvq(z)
             quantized.append(q)
             codes.append(c)
             commit = commit + loss

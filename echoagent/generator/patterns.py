@@ -39,7 +39,7 @@ Ids are in one unified vocabulary (see `Vocab`); ``vocab.pad`` marks empty slots
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Literal
+from typing import Literal, get_args
 
 import numpy as np
 import numpy.typing as npt
@@ -212,6 +212,7 @@ class Pattern:
 
 
 def get_pattern(name: str, layout: CodeLayout | None = None) -> Pattern:
-    if name not in ("flattened", "parallel"):
-        raise ValueError(f"unknown codebook pattern {name!r}; use 'flattened' or 'parallel'")
-    return Pattern(name, layout or CodeLayout())  # type: ignore[arg-type]
+    for known in get_args(PatternName):
+        if name == known:
+            return Pattern(known, layout or CodeLayout())
+    raise ValueError(f"unknown codebook pattern {name!r}; use 'flattened' or 'parallel'")

@@ -119,6 +119,12 @@ class ResidualVQ(nn.Module):
             for _ in range(num_quantizers)
         )
 
+    @property
+    def quantizers(self) -> list[VectorQuantizer]:
+        """The codebooks, first layer first (``self.layers`` typed: torch's ModuleList is
+        not generic)."""
+        return [q for q in self.layers if isinstance(q, VectorQuantizer)]
+
     def forward(self, x: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
         """x (..., dim) -> (quantized (..., dim), codes (..., Q) int64, commit_loss scalar).
 
@@ -143,7 +149,7 @@ class ResidualVQ(nn.Module):
         """(..., dim) -> (..., Q) int64."""
         residual = x
         codes = []
-        for layer in self.layers:
+        for layer in self.quantizers:
             c = layer.encode(residual)
             residual = residual - layer.decode(c).to(residual.dtype)
             codes.append(c)
@@ -153,7 +159,8 @@ class ResidualVQ(nn.Module):
         """(..., q) int64 with q <= Q (the first q layers) -> (..., dim)."""
         q = codes.shape[-1]
         assert 1 <= q <= self.num_quantizers, f"got {q} code layers, have {self.num_quantizers}"
-        out = self.layers[0].decode(codes[..., 0])
+        layers = self.quantizers
+        out = layers[0].decode(codes[..., 0])
         for i in range(1, q):
-            out = out + self.layers[i].decode(codes[..., i])
+            out = out + layers[i].decode(codes[..., i])
         return out

@@ -175,10 +175,12 @@ def load_state_into(module: torch.nn.Module, state: dict[str, torch.Tensor], nam
         )
     if not any(k.endswith(".ema_sum") for k in result.missing_keys):
         return
+    from echoagent.generator.rvq import VectorQuantizer
+
     with torch.no_grad():
         # Shipped codebooks carry no EMA statistics: restart them from the codes.
         for sub in module.modules():
-            if hasattr(sub, "ema_sum") and hasattr(sub, "embed"):
+            if isinstance(sub, VectorQuantizer):
                 sub.ema_sum.copy_(sub.embed)
                 sub.ema_count.fill_(1.0)
 

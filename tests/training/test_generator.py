@@ -12,6 +12,7 @@ import torch
 from echoagent.training.data import PairedClip
 from echoagent.training.loop import TrainOptions
 from echoagent.training.generator import (
+    EpisodeBatch,
     EpisodeSampler,
     TokenClip,
     clip_actions,
@@ -66,15 +67,15 @@ def test_episode_sampler_shows_the_exemplar_from_the_action_onset() -> None:
                        np.full((40, 6, 3), i, np.int16), [("sad", 20, 30)]) for i in range(3)]
     s = EpisodeSampler(clips, window=24, max_exemplar=8)
     b = s.sample(rng, 4, exemplar_fraction=0.5)
-    assert b["prefix_len"][:2].min() > 0 and b["prefix_len"][2:].max() == 0
+    assert b.prefix_len[:2].min() > 0 and b.prefix_len[2:].max() == 0
     for r in range(2):
-        vis = b["visible"][r]
+        vis = b.visible[r]
         assert vis.any() and not vis[0]  # the action starts inside the window, not at 0
         assert np.all(vis[np.argmax(vis):])  # visible from the onset on
         # the exemplar comes from another performance (another clip's codes)
-        own = b["motion"][r, 0, 0, 0]
-        assert b["prefix"][r, 0, 0] != own
-    assert not b["visible"][2:].any()
+        own = b.motion[r, 0, 0, 0]
+        assert b.prefix[r, 0, 0] != own
+    assert not b.visible[2:].any()
 
 
 def test_episode_sampler_marks_the_action_span() -> None:
@@ -84,14 +85,14 @@ def test_episode_sampler_marks_the_action_span() -> None:
     s = EpisodeSampler(clips, window=24, max_exemplar=8)
     for _ in range(5):
         b = s.sample(rng, 3, exemplar_fraction=0.67)
-        assert not b["span"][2].any()  # plain windows have no action span
+        assert not b.span[2].any()  # plain windows have no action span
         for r in range(2):
-            span = b["span"][r]
+            span = b.span[r]
             idx = np.flatnonzero(span)
             # the action (latents 20-30 of the clip) lies in the window, contiguous
             assert len(idx) > 0 and np.all(np.diff(idx) == 1)
             assert len(idx) <= 10
-            vis = b["visible"][r]
+            vis = b.visible[r]
             assert vis[idx].all()  # the exemplar is visible wherever the action is
 
 
@@ -103,56 +104,18 @@ def test_plain_windows_skip_the_excluded_kinds() -> None:
                        np.full((40, 6, 3), 1, np.int16), [])]
     both = EpisodeSampler(clips, window=24, max_exemplar=8)
     calm = EpisodeSampler(clips, window=24, max_exemplar=8, plain_exclude=("exemplar",))
-    firsts = {int(both.sample(rng, 1, 0.0)["motion"][0, 0, 0, 0]) for _ in range(30)}
+    firsts = {int(both.sample(rng, 1, 0.0).motion[0, 0, 0, 0]) for _ in range(30)}
     assert firsts == {1, 7}
-    firsts = {int(calm.sample(rng, 1, 0.0)["motion"][0, 0, 0, 0]) for _ in range(30)}
+    firsts = {int(calm.sample(rng, 1, 0.0).motion[0, 0, 0, 0]) for _ in range(30)}
     assert firsts == {1}  # the exemplar clip never appears without its exemplar
     # ... but it is still an exemplar episode's source
-    assert calm.sample(rng, 1, 1.0)["prefix_len"][0] > 0
-
-
-def test_self_exemplar_episodes_show_the_performance_itself() -> None:
-    rng = np.random.default_rng(3)
-    clips = [TokenClip(f"c{i}", "action", np.zeros((40, 10, 2), np.int16),
-                       np.full((40, 6, 3), i, np.int16), [("sad", 20, 30)]) for i in range(3)]
-    copy = EpisodeSampler(clips, window=24, max_exemplar=8, self_exemplar=1.0)
-    for _ in range(5):
-        b = copy.sample(rng, 2, exemplar_fraction=1.0)
-        for r in range(2):
-            own = b["motion"][r, np.flatnonzero(b["span"][r])[0], 0]  # the span's codes
-            assert b["prefix_len"][r] == 8  # the action's first 8 latents
-            np.testing.assert_array_equal(b["prefix"][r, :8], np.tile(own, (8, 1)))
-    # without it the exemplar is always another performance (see the onset test above)
-    other = EpisodeSampler(clips, window=24, max_exemplar=8)
-    b = other.sample(rng, 2, exemplar_fraction=1.0)
-    assert all(b["prefix"][r, 0, 0] != b["motion"][r, 0, 0, 0] for r in range(2))
-
-
-def test_seed_exemplar_embeddings_adds_first_layer_motion_rows() -> None:
-    from echoagent.generator.lm import MotionLM, preset
-    from echoagent.generator.patterns import CodeLayout
-    from echoagent.training.generator import seed_exemplar_embeddings
-
-    torch.manual_seed(0)
-    layout = CodeLayout(audio_codebook=16, motion_codebook=8, motion_layers=2, motion_parts=3)
-    model = MotionLM(preset("tiny", pattern="parallel", layout=layout, **SMALL))
-    vocab = model.pattern.vocab
-    before = model.embed.weight.detach().clone()
-    seed_exemplar_embeddings(model)
-    after = model.embed.weight.detach()
-    codes = np.array([[1, 5, 7]])
-    ex = vocab.exemplar_ids(codes)[0]
-    mo = vocab.motion_ids(np.stack([codes, codes], axis=1))[0, 0]  # layer 0, parts 0-2
-    torch.testing.assert_close(after[ex], before[ex] + before[mo])
-    layer1 = vocab.motion_ids(np.stack([codes, codes], axis=1))[0, 1]
-    torch.testing.assert_close(after[layer1], before[layer1])  # motion rows untouched
-    torch.testing.assert_close(after[vocab.pad], before[vocab.pad])
+    assert calm.sample(rng, 1, 1.0).prefix_len[0] > 0
 
 
 def test_action_weighted_training_runs(tokenizers: Path, tmp_path: Path) -> None:
     extra = {"clips": synthetic_clips(), "tokenizers": str(tokenizers), "overrides": SMALL,
              "window_latents": 8, "exemplar_phase": 0.0, "exemplar_fraction": 1.0,
-             "action_weight": 3.0, "seed_exemplar_embed": True}
+             "action_weight": 3.0}
     res = train_generator(TrainOptions(out=tmp_path / "w", steps=2, batch_size=2,
                                        progress=False, ckpt_every=10, log_every=1,
                                        ckpt_dir=tmp_path / "ck", extra=extra))
@@ -203,33 +166,6 @@ def test_fine_tuning_starts_from_existing_weights(tokenizers: Path, tmp_path: Pa
         torch.testing.assert_close(after[k], v, atol=1e-6, rtol=0.0)
 
 
-def test_exemplar_only_training_leaves_unconditioned_generation_unchanged(
-        tokenizers: Path, tmp_path: Path) -> None:
-    from echoagent.generator.local import load_lm
-
-    out = tmp_path / "w"
-    extra = {"clips": synthetic_clips(), "tokenizers": str(tokenizers), "overrides": SMALL,
-             "window_latents": 8, "exemplar_phase": 0.0}
-    common = dict(out=out, batch_size=2, progress=False, ckpt_every=10, log_every=1)
-    train_generator(TrainOptions(steps=1, ckpt_dir=tmp_path / "a", extra=extra, **common))
-    before = load_lm(out).state_dict()
-    tuned = dict(extra, init="generator", weights_name="generator_ex", exemplar_fraction=1.0,
-                 exemplar_only=True, seed_exemplar_embed=True)
-    train_generator(TrainOptions(steps=3, ckpt_dir=tmp_path / "b", extra=tuned, lr=0.05,
-                                 **common))
-    lm = load_lm(out, "generator_ex")
-    after = lm.state_dict()
-    vocab, lay = lm.pattern.vocab, lm.cfg.layout
-    lo = vocab.exemplar_offset
-    hi = lo + lay.motion_parts * lay.motion_codebook
-    changed = [k for k, v in before.items() if not torch.equal(after[k], v)]
-    assert set(changed) <= {"embed.weight", "cond_proj.weight"} and "cond_proj.weight" in changed
-    # only the exemplar rows of the embedding moved
-    torch.testing.assert_close(after["embed.weight"][:lo], before["embed.weight"][:lo])
-    torch.testing.assert_close(after["embed.weight"][hi:], before["embed.weight"][hi:])
-    assert not torch.equal(after["embed.weight"][lo:hi], before["embed.weight"][lo:hi])
-
-
 def test_onset_mask_keeps_the_first_latents_of_the_span() -> None:
     from echoagent.training.generator import onset_mask
 
@@ -250,17 +186,17 @@ def test_span_corruption_only_touches_the_action_context() -> None:
     t = 6
     span = np.zeros((1, t), bool)
     span[0, 2:5] = True
-    batch = {"audio": rng.integers(0, 16, (1, t, 10, 2)), "valid": np.ones((1, t), bool),
-             "motion": rng.integers(0, 8, (1, t, 2, 3)), "prefix": np.zeros((1, 4, 3), np.int64),
-             "prefix_len": np.zeros(1, np.int64), "visible": np.zeros((1, t), bool),
-             "span": span}
+    batch = EpisodeBatch(audio=rng.integers(0, 16, (1, t, 10, 2)), valid=np.ones((1, t), bool),
+                         motion=rng.integers(0, 8, (1, t, 2, 3)),
+                         prefix=np.zeros((1, 4, 3), np.int64), prefix_len=np.zeros(1, np.int64),
+                         visible=np.zeros((1, t), bool), span=span)
     clean = build_tensors(model, batch, "none", 0.0, np.random.default_rng(1), "cpu")
     dirty = build_tensors(model, batch, "none", 0.0, np.random.default_rng(1), "cpu",
                           span_corruption=1.0)
     ppl = model.pattern.positions_per_latent
-    diff = (clean["ids"] != dirty["ids"]).any(-1)[0].numpy().reshape(t, ppl).any(-1)
+    diff = (clean.ids != dirty.ids).any(-1)[0].numpy().reshape(t, ppl).any(-1)
     assert diff[2:5].any() and not diff[:2].any()  # only latents at/after the span's codes
-    torch.testing.assert_close(clean["targets"], dirty["targets"])  # targets stay clean
+    torch.testing.assert_close(clean.targets, dirty.targets)  # targets stay clean
 
 
 def test_recreate_command_rebuilds_the_corpus_as_it_was(tmp_path) -> None:

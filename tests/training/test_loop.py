@@ -11,7 +11,7 @@ import torch
 
 from echoagent.audio.wav import write_wav
 from echoagent.errors import ConfigurationError
-from echoagent.generator import train_tokenizers
+from echoagent.training import tokenizers as tokenizer_stages
 from echoagent.training.data import (
     AudioWindows,
     MotionWindows,
@@ -41,7 +41,7 @@ def _clips(n: int = 4, frames: int = 96) -> list[PairedClip]:
 @pytest.fixture
 def clips(monkeypatch: pytest.MonkeyPatch) -> list[PairedClip]:
     data = _clips()
-    monkeypatch.setattr(train_tokenizers, "load_training_clips", lambda *a, **k: data)
+    monkeypatch.setattr(tokenizer_stages, "load_training_clips", lambda *a, **k: data)
     return data
 
 
@@ -108,12 +108,12 @@ def test_audio_stage_exports_loadable_weights(tmp_path: Path, clips: list[Paired
 
 def test_fk_losses_are_zero_for_a_perfect_reconstruction() -> None:
     x = torch.from_numpy(clip_to_features(random_walk_clip(20, seed=1)))[None]
-    terms = train_tokenizers.fk_losses(x, x)
+    terms = tokenizer_stages.fk_losses(x, x)
     assert set(terms) == {"pos", "vel", "acc", "foot_vel", "foot_pos", "head"}
     assert all(float(v) == 0.0 for v in terms.values())
     moved = x.clone()
     moved[..., 4:10] += 0.3  # bend the hips: every joint moves
-    assert float(train_tokenizers.fk_losses(moved, x)["pos"]) > 1.0  # centimetres
+    assert float(tokenizer_stages.fk_losses(moved, x)["pos"]) > 1.0  # centimetres
 
 
 def test_head_term_sees_a_head_turn_that_moves_no_joint() -> None:
@@ -125,7 +125,7 @@ def test_head_term_sees_a_head_turn_that_moves_no_joint() -> None:
     cols = joint_feature_columns(JOINT_INDEX["head"])
     c, s = np.cos(0.8), np.sin(0.8)  # the head's local rotation: 46 degrees about +Y
     turned[..., cols] = torch.tensor([c, 0.0, -s, 0.0, 1.0, 0.0], dtype=x.dtype)
-    terms = train_tokenizers.fk_losses(turned, x)
+    terms = tokenizer_stages.fk_losses(turned, x)
     assert float(terms["pos"]) < 1e-4  # no joint moved
     assert float(terms["head"]) > 1.0  # centimetres of the head-sized lever
 
@@ -170,10 +170,10 @@ def test_action_roundtrip_counts_only_detectable_actions() -> None:
     start = int(c.meta["action_start_frame"])
     still = clip.features.copy()
     still[start:] = still[start]  # the action never happens in the "reconstruction"
-    assert train_tokenizers.action_roundtrip([clip], [clip.features], [clip.features]) == 1.0
-    assert train_tokenizers.action_roundtrip([clip], [clip.features], [still]) == 0.0
+    assert tokenizer_stages.action_roundtrip([clip], [clip.features], [clip.features]) == 1.0
+    assert tokenizer_stages.action_roundtrip([clip], [clip.features], [still]) == 0.0
     no_action = _clips(1)[0]
-    assert train_tokenizers.action_roundtrip([no_action], [no_action.features],
+    assert tokenizer_stages.action_roundtrip([no_action], [no_action.features],
                                              [no_action.features]) is None
 
 
