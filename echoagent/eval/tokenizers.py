@@ -25,17 +25,17 @@ from typing import Any
 
 import torch
 
-from echoagent.training.data import load_corpus_clips, split_clips
-from echoagent.training.loop import TrainOptions, run_stage
-from echoagent.training.tokenizers import (
-    evaluate_audio_tokenizer,
-    evaluate_motion_tokenizer,
-)
 from echoagent.generator.weights import (
     load_audio_tokenizer,
     load_motion_tokenizer,
     read_manifest,
     weights_size,
+)
+from echoagent.training.data import load_corpus_clips, split_clips
+from echoagent.training.loop import TrainOptions, run_stage
+from echoagent.training.tokenizers import (
+    evaluate_audio_tokenizer,
+    evaluate_motion_tokenizer,
 )
 
 # (output dir, label, --variant, stage extras)

@@ -372,8 +372,8 @@ class PreparedData:
 
 def prepare_data(opts: TrainOptions, tokenizer_dir: Path | None, ckpt_dir: Path) -> PreparedData:
     """Load the clips and tokenize them once (cached in ``ckpt_dir/../tokens-<key>.npz``)."""
-    from echoagent.training.data import load_training_clips, split_clips
     from echoagent.generator.weights import load_audio_tokenizer, load_motion_tokenizer
+    from echoagent.training.data import load_training_clips, split_clips
 
     audio_tok = load_audio_tokenizer(tokenizer_dir)
     motion_tok = load_motion_tokenizer(tokenizer_dir)

@@ -17,13 +17,14 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from typing import Any
 
 import numpy as np
 import torch
 import torch.nn.functional as F
 
 from echoagent.generator.audio_tokenizer import AudioTokenizer, AudioTokenizerConfig
+from echoagent.generator.motion_tokenizer import MotionTokenizer, MotionTokenizerConfig
+from echoagent.generator.weights import save_weights
 from echoagent.training.data import (
     AudioWindows,
     MotionWindows,
@@ -33,8 +34,6 @@ from echoagent.training.data import (
     load_training_clips,
     split_clips,
 )
-from echoagent.generator.motion_tokenizer import MotionTokenizer, MotionTokenizerConfig
-from echoagent.training.recipes import recipe
 from echoagent.training.loop import (
     TrainLoop,
     TrainOptions,
@@ -43,7 +42,7 @@ from echoagent.training.loop import (
     step_decay,
     write_eval,
 )
-from echoagent.generator.weights import save_weights
+from echoagent.training.recipes import recipe
 
 # share of the motion tokenizer's training windows drawn over an action (see MotionWindows)
 ACTION_SHARE = 0.5

@@ -10,7 +10,6 @@ import pytest
 import torch
 
 from echoagent.training.data import PairedClip
-from echoagent.training.loop import TrainOptions
 from echoagent.training.generator import (
     EpisodeBatch,
     EpisodeSampler,
@@ -19,6 +18,7 @@ from echoagent.training.generator import (
     recreate_command,
     train_generator,
 )
+from echoagent.training.loop import TrainOptions
 
 SMALL = {"dim": 32, "n_layers": 1, "n_heads": 2, "n_kv_heads": 1, "mlp_hidden": 48,
          "depth_hidden": 32, "context_latents": 4, "max_exemplar_latents": 4}

@@ -11,6 +11,11 @@ import torch
 
 from echoagent.audio.wav import write_wav
 from echoagent.errors import ConfigurationError
+from echoagent.generator.weights import load_audio_tokenizer, load_motion_tokenizer
+from echoagent.motion.bvh import write_bvh
+from echoagent.motion.features import clip_to_features
+from echoagent.motion.skeleton import JOINT_NAMES
+from echoagent.motion.testing import random_walk_clip
 from echoagent.training import tokenizers as tokenizer_stages
 from echoagent.training.data import (
     AudioWindows,
@@ -21,11 +26,6 @@ from echoagent.training.data import (
     split_clips,
 )
 from echoagent.training.loop import STAGES, TrainOptions, run_stage
-from echoagent.generator.weights import load_audio_tokenizer, load_motion_tokenizer
-from echoagent.motion.bvh import write_bvh
-from echoagent.motion.features import clip_to_features
-from echoagent.motion.skeleton import JOINT_NAMES
-from echoagent.motion.testing import random_walk_clip
 
 
 def _clips(n: int = 4, frames: int = 96) -> list[PairedClip]:
