@@ -126,6 +126,24 @@ async def test_rollback_and_exemplar(generator: LocalGenerator) -> None:
         np.testing.assert_array_equal(x.rotations, y.rotations)
 
 
+def test_threads_are_opt_in_because_they_are_process_wide() -> None:
+    import torch
+
+    before = torch.get_num_threads()
+    other = 1 if before != 1 else 2
+    try:
+        gen = LocalGenerator.random_init("tiny", seed=0, **SMALL)  # default: leave torch alone
+        engine = gen.load()
+        assert torch.get_num_threads() == before
+        assert gen.load() is engine  # loads once
+        LocalGenerator(engine=engine, threads=other).load()
+        assert torch.get_num_threads() == other
+    finally:
+        torch.set_num_threads(before)
+    with pytest.raises(ValueError, match="threads"):
+        LocalGenerator(threads=0)
+
+
 def test_missing_weights_raise_weights_error(tmp_path) -> None:
     gen = LocalGenerator(tmp_path)
     with pytest.raises(WeightsError):
