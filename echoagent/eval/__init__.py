@@ -1,7 +1,11 @@
 """echoagent.eval: motion-quality metrics (FID_k/FID_g, BA_D, BA_G, diversity, idleness)
 and action-adherence detectors, plus `evaluate` behind `echoagent eval`.
 
-Light: numpy only (no torch)."""
+Light: importing it (and `metrics`, `actions`, `report`) is numpy only (no torch). The
+reference generator's measurements live here too and load torch when they run:
+`echoagent.eval.generator` (quality, the paper's Table 2), `echoagent.eval.tokenizers`
+(Table 1) and `echoagent.eval.latency` (`echoagent bench`, Table 6). The runtime imports
+none of this package."""
 
 from echoagent.eval.actions import ACTION_DETECTORS, action_score, detect_action
 from echoagent.eval.metrics import (

@@ -16,7 +16,7 @@ ground-truth motion of the same clips with `echoagent.eval`:
   `echoagent.eval.actions`, next to the detection rate of the same streams without it.
 
 Rows: ground truth, the tokenizer's reconstruction (the LM's ceiling), the shipped model,
-its variants when their weights exist (no corruption, flattened pattern), and two
+its ablation when its weights exist (``tiny-nocorrupt``: no corruption), and two
 trivial baselines: the static mean pose, and a real clip of the same kind paired with the
 wrong audio (realistic motion that ignores the audio).
 """
@@ -390,7 +390,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--lm-name", default="generator",
                     help="the main LM's file name without .pt (e.g. generator_onset)")
     ap.add_argument("--variants", default="runs/generator-variants",
-                    help="dir with generator_nocorrupt.pt / generator_flattened.pt")
+                    help="dir with generator_nocorrupt.pt (--variant tiny-nocorrupt)")
     ap.add_argument("--out", default=None, help="markdown file to update (docs/results.md)")
     ap.add_argument("--json", default=None)
     ap.add_argument("--quick", action="store_true", help="fewer clips and seeds")
@@ -408,9 +408,7 @@ def main(argv: list[str] | None = None) -> int:
     command = "python -m echoagent.eval.generator " + " ".join(argv or sys.argv[1:])
     models = {"ours (tiny, parallel pattern, hierarchical corruption)":
               build_engine(args.weights, lm_dir=args.lm_dir, lm_name=args.lm_name)}
-    for file, label in (("generator_nocorrupt", "ours, no corruption"),
-                        ("generator_uniform", "ours, uniform corruption"),
-                        ("generator_flattened", "ours, flattened pattern")):
+    for file, label in (("generator_nocorrupt", "ours, no corruption"),):
         try:
             models[label] = build_engine(args.weights, lm_dir=args.variants, lm_name=file)
         except WeightsError:
