@@ -35,7 +35,7 @@ from typing import Any
 
 import numpy as np
 
-from echoagent.constants import SAMPLES_PER_STEP
+from echoagent.constants import SAMPLE_RATE, SAMPLES_PER_FRAME, SAMPLES_PER_STEP
 from echoagent.generator.base import Control, GeneratorConfig
 from echoagent.motion.clip import MotionClip
 
@@ -185,7 +185,7 @@ def score_row(gen: list[MotionClip], held: list[HeldOut], gt_pos: list[np.ndarra
         if h.kind == "speech":
             ba_g.append(beat_align_gesture(p, h.meta.get("onset_times", [])))
             speech_speed.append(idleness(p))
-            quiet = silent_frames(h.audio, 24_000, p.shape[0])
+            quiet = silent_frames(h.audio, SAMPLE_RATE, p.shape[0])
             if quiet.any() and (~quiet).any():
                 pauses.append(idleness(p, mask=quiet) / max(idleness(p, mask=~quiet), 1e-9))
         elif h.kind == "music":
@@ -355,7 +355,7 @@ def run_quality(
         src = gt[same[0]] if same else gt[i]
         n = min(src.num_frames, h.motion.num_frames)
         shuffled.append(src.slice(0, n))
-    held_cut = [HeldOut(h.kind, h.audio[: c.num_frames * 800], c, h.meta) for h, c in
+    held_cut = [HeldOut(h.kind, h.audio[: c.num_frames * SAMPLES_PER_FRAME], c, h.meta) for h, c in
                 zip(held, shuffled, strict=True)]
     rows["baseline: real clip, wrong audio"] = score_row(shuffled, held_cut, gt_pos)
     acts = {}

@@ -24,7 +24,7 @@ from typing import Any
 
 import numpy as np
 
-from echoagent.constants import SAMPLES_PER_STEP, STEP_SECONDS
+from echoagent.constants import SAMPLE_RATE, SAMPLES_PER_STEP, STEP_SECONDS
 
 STAGE_ROWS = (
     ("audio_encoder", "audio encoder"),
@@ -40,7 +40,7 @@ def bench_audio(n_steps: int, seed: int = 0) -> np.ndarray:
     """Speech-like test audio: noise bursts under a syllable-rate envelope, with pauses."""
     rng = np.random.default_rng(seed)
     n = n_steps * SAMPLES_PER_STEP
-    t = np.arange(n) / 24_000
+    t = np.arange(n) / SAMPLE_RATE
     syll = 0.5 + 0.5 * np.sin(2 * np.pi * 4.0 * t)
     phrase = (np.sin(2 * np.pi * 0.25 * t) > -0.3).astype(np.float64)
     carrier = np.sin(2 * np.pi * 140 * t) + 0.3 * rng.standard_normal(n)

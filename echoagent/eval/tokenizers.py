@@ -25,6 +25,7 @@ from typing import Any
 
 import torch
 
+from echoagent.constants import SAMPLES_PER_STEP
 from echoagent.generator.weights import (
     load_audio_tokenizer,
     load_motion_tokenizer,
@@ -64,7 +65,7 @@ def _decode_step_ms(model: Any, reps: int = 30) -> float:
 
 def _encode_step_ms(model: Any, reps: int = 30) -> float:
     state = model.init_state()
-    audio = torch.zeros(6400)
+    audio = torch.zeros(SAMPLES_PER_STEP)
     model.encode_step(state, audio)
     t = time.perf_counter()
     for _ in range(reps):

@@ -248,7 +248,8 @@ class MotionWindows:
 class AudioWindows:
     """Random windows of audio, aligned to the 320-sample token hop: ``(B, samples)``."""
 
-    def __init__(self, clips: Sequence[PairedClip], samples: int = 24_000, hop: int = 320) -> None:
+    def __init__(self, clips: Sequence[PairedClip], samples: int = SAMPLE_RATE,
+                 hop: int = 320) -> None:
         assert samples % hop == 0
         self.clips = list(clips)
         self.hop = hop

@@ -22,6 +22,7 @@ import numpy as np
 import torch
 import torch.nn.functional as F
 
+from echoagent.constants import FPS, SAMPLE_RATE
 from echoagent.generator.audio_tokenizer import AudioTokenizer, AudioTokenizerConfig
 from echoagent.generator.motion_tokenizer import MotionTokenizer, MotionTokenizerConfig
 from echoagent.generator.weights import save_weights
@@ -100,7 +101,7 @@ def _perplexity(codes: torch.Tensor, k: int) -> float:
 def fit_audio_normalization(model: AudioTokenizer, clips: Sequence[PairedClip],
                             seed: int, windows: int = 64) -> None:
     rng = np.random.default_rng(seed + 1)
-    sampler = AudioWindows(clips, samples=24_000, hop=model.config.hop)
+    sampler = AudioWindows(clips, samples=SAMPLE_RATE, hop=model.config.hop)  # 1 s windows
     x = torch.from_numpy(sampler.sample(rng, windows))
     with torch.no_grad():
         mel = model.log_mel(F.pad(x, (model.config.n_fft - model.config.hop, 0)))
@@ -143,7 +144,7 @@ def train_audio_tokenizer(opts: TrainOptions) -> TrainResult:
     fit_audio_normalization(model, train_clips, opts.seed)
     steps = opts.steps if opts.steps is not None else 3000
     batch = opts.batch_size or 16
-    window = int(opts.extra.get("window_samples", 24_000))
+    window = int(opts.extra.get("window_samples", SAMPLE_RATE))
     sampler = AudioWindows(train_clips, samples=window, hop=cfg.hop)
     optimizer = torch.optim.AdamW(model.parameters(), lr=opts.lr or 2e-3, weight_decay=0.0)
     scheduler = torch.optim.lr_scheduler.LambdaLR(optimizer, step_decay(steps, warmup=50))
@@ -308,7 +309,7 @@ def action_roundtrip(clips: Sequence[PairedClip], real: list[np.ndarray],
         action = c.meta.get("action")
         if span is None or action not in ACTION_DETECTORS:
             continue
-        if span[0] + DEFAULT_WINDOWS.get(action, 2.5) * 30 > x.shape[0]:
+        if span[0] + DEFAULT_WINDOWS.get(action, 2.5) * FPS > x.shape[0]:
             continue  # the eval window cut the action off
         if not detect_action(action, features_to_clip(x), start_frame=span[0]):
             continue
