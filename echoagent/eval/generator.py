@@ -1,6 +1,6 @@
 """Quality evaluation of the generator (the paper's Table 2, plus echoagent's own targets).
 
-    python -m echoagent.generator.evaluate --out docs/results.md --json runs/eval/generator.json
+    python -m echoagent.eval.generator --out docs/results.md --json runs/eval/generator.json
 
 Held-out episodes are fresh corpus clips (seeds far from the corpus's own, so none was
 trained on): speech (for BA_G), music (for BA_D) and idle. Every row is scored against the
@@ -16,7 +16,7 @@ ground-truth motion of the same clips with `echoagent.eval`:
   `echoagent.eval.actions`, next to the detection rate of the same streams without it.
 
 Rows: ground truth, the tokenizer's reconstruction (the LM's ceiling), the shipped model,
-its variants when their weights exist (no corruption, flattened pattern), and two
+its ablation when its weights exist (``tiny-nocorrupt``: no corruption), and two
 trivial baselines: the static mean pose, and a real clip of the same kind paired with the
 wrong audio (realistic motion that ignores the audio).
 """
@@ -35,7 +35,7 @@ from typing import Any
 
 import numpy as np
 
-from echoagent.constants import SAMPLES_PER_STEP
+from echoagent.constants import SAMPLE_RATE, SAMPLES_PER_FRAME, SAMPLES_PER_STEP
 from echoagent.generator.base import Control, GeneratorConfig
 from echoagent.motion.clip import MotionClip
 
@@ -185,7 +185,7 @@ def score_row(gen: list[MotionClip], held: list[HeldOut], gt_pos: list[np.ndarra
         if h.kind == "speech":
             ba_g.append(beat_align_gesture(p, h.meta.get("onset_times", [])))
             speech_speed.append(idleness(p))
-            quiet = silent_frames(h.audio, 24_000, p.shape[0])
+            quiet = silent_frames(h.audio, SAMPLE_RATE, p.shape[0])
             if quiet.any() and (~quiet).any():
                 pauses.append(idleness(p, mask=quiet) / max(idleness(p, mask=~quiet), 1e-9))
         elif h.kind == "music":
@@ -355,7 +355,7 @@ def run_quality(
         src = gt[same[0]] if same else gt[i]
         n = min(src.num_frames, h.motion.num_frames)
         shuffled.append(src.slice(0, n))
-    held_cut = [HeldOut(h.kind, h.audio[: c.num_frames * 800], c, h.meta) for h, c in
+    held_cut = [HeldOut(h.kind, h.audio[: c.num_frames * SAMPLES_PER_FRAME], c, h.meta) for h, c in
                 zip(held, shuffled, strict=True)]
     rows["baseline: real clip, wrong audio"] = score_row(shuffled, held_cut, gt_pos)
     acts = {}
@@ -384,13 +384,13 @@ def main(argv: list[str] | None = None) -> int:
     from echoagent.errors import WeightsError
     from echoagent.generator.local import build_engine
 
-    ap = argparse.ArgumentParser(prog="python -m echoagent.generator.evaluate")
+    ap = argparse.ArgumentParser(prog="python -m echoagent.eval.generator")
     ap.add_argument("--weights", default=None, help="weights dir (default: shipped)")
     ap.add_argument("--lm-dir", default=None, help="the main LM's dir (default: --weights)")
     ap.add_argument("--lm-name", default="generator",
                     help="the main LM's file name without .pt (e.g. generator_onset)")
     ap.add_argument("--variants", default="runs/generator-variants",
-                    help="dir with generator_nocorrupt.pt / generator_flattened.pt")
+                    help="dir with generator_nocorrupt.pt (--variant tiny-nocorrupt)")
     ap.add_argument("--out", default=None, help="markdown file to update (docs/results.md)")
     ap.add_argument("--json", default=None)
     ap.add_argument("--quick", action="store_true", help="fewer clips and seeds")
@@ -405,12 +405,10 @@ def main(argv: list[str] | None = None) -> int:
     spec = replace(spec, temperature=args.temperature,
                    exemplar_strength=args.exemplar_strength,
                    exemplar_guidance=args.exemplar_guidance)
-    command = "python -m echoagent.generator.evaluate " + " ".join(argv or sys.argv[1:])
+    command = "python -m echoagent.eval.generator " + " ".join(argv or sys.argv[1:])
     models = {"ours (tiny, parallel pattern, hierarchical corruption)":
               build_engine(args.weights, lm_dir=args.lm_dir, lm_name=args.lm_name)}
-    for file, label in (("generator_nocorrupt", "ours, no corruption"),
-                        ("generator_uniform", "ours, uniform corruption"),
-                        ("generator_flattened", "ours, flattened pattern")):
+    for file, label in (("generator_nocorrupt", "ours, no corruption"),):
         try:
             models[label] = build_engine(args.weights, lm_dir=args.variants, lm_name=file)
         except WeightsError:
