@@ -5,7 +5,6 @@ from __future__ import annotations
 import base64
 import binascii
 import json
-import logging
 import os
 from typing import Any
 
@@ -98,7 +97,3 @@ def require(value: str | None, var: str, what: str) -> str:
 
 def _clip(frame: str | bytes, limit: int = 200) -> str | bytes:
     return frame[:limit]
-
-
-def log_skip(log: logging.Logger, what: str, *args: Any) -> None:
-    log.debug("skipped " + what, *args)

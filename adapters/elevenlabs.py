@@ -569,12 +569,6 @@ class ElevenLabsTranslator:
         """ElevenLabs has no truncate: the server tracks interruptions itself."""
         return []
 
-    def interrupt_locally(self) -> list[Event]:
-        """A client-side stop (tap to interrupt): drop the rest of the current turn's audio
-        (maintainer advice on packages PR #18). The server keeps generating."""
-        cut = self.last_audio_event_id or 0
-        return self._on_interruption({"event_id": cut, "reason": "client"})
-
 
 def _dumps_keep_null(obj: dict[str, Any]) -> str:
     import json

@@ -14,8 +14,7 @@ echoagent uses; the trio backend is not supported by this transport.
 from __future__ import annotations
 
 import logging
-import random
-from collections.abc import Awaitable, Callable, Iterator, Mapping
+from collections.abc import Awaitable, Callable, Mapping
 from dataclasses import dataclass, field
 from typing import Literal
 
@@ -38,6 +37,7 @@ from echoagent.errors import (
     ConnectionError_,
     LocalProtocolError,
 )
+from echoagent.reconnect import ReconnectPolicy, retry
 
 log = logging.getLogger(__name__)
 
@@ -51,26 +51,6 @@ class ConnectTarget:
 
     url: str
     headers: Mapping[str, str] = field(default_factory=dict)
-
-
-@dataclass(frozen=True, slots=True)
-class ReconnectPolicy:
-    """Exponential backoff with full jitter: attempt n waits a random time in
-    ``[0, min(max_delay, initial_delay * factor**n)]``, at least ``min_delay``."""
-
-    max_attempts: int = 5
-    initial_delay: float = 0.5
-    factor: float = 2.0
-    max_delay: float = 10.0
-    min_delay: float = 0.05
-    jitter: bool = True
-
-    def delays(self, rng: random.Random | None = None) -> Iterator[float]:
-        rng = rng or random.Random()
-        for attempt in range(self.max_attempts):
-            cap = min(self.max_delay, self.initial_delay * self.factor**attempt)
-            delay = rng.uniform(0.0, cap) if self.jitter else cap
-            yield max(self.min_delay, delay)
 
 
 @dataclass(frozen=True, slots=True)
@@ -166,23 +146,9 @@ class WebSocketTransport:
         if policy is None:
             raise ConnectionError_("reconnect is not configured")
         await self._drop_socket()
-        last: ConnectionError_ | None = None
-        for attempt, delay in enumerate(policy.delays(), start=1):
-            await anyio.sleep(delay)
-            if self._closing:
-                raise ConnectionError_("transport closed while reconnecting")
-            try:
-                await self.connect()
-            except AuthenticationError:
-                raise
-            except ConnectionError_ as exc:
-                log.info("reconnect attempt %d failed: %s", attempt, exc)
-                last = exc
-                continue
-            return attempt
-        raise ConnectionError_(
-            f"gave up reconnecting after {policy.max_attempts} attempts"
-        ) from last
+        _, attempt = await retry(policy, self.connect, retry_on=(ConnectionError_,),
+                                 what="voice agent", cancelled=lambda: self._closing)
+        return attempt
 
     async def send(self, frame: str) -> None:
         ws = self._ws

@@ -32,7 +32,7 @@ import anyio.abc
 from echoagent.agent import VoiceAgent
 from echoagent.client import ClientStats, MotionClient
 from echoagent.embed import Avatar, BargeIn
-from echoagent.errors import EchoAgentError
+from echoagent.errors import ConnectionError_, EchoAgentError
 from echoagent.events import (
     AgentAudio,
     AgentError,
@@ -57,6 +57,7 @@ from echoagent.packets import (
     ToolCalled,
     UserSaid,
 )
+from echoagent.reconnect import ReconnectPolicy, retry
 from echoagent.sinks.base import Sink
 
 if TYPE_CHECKING:
@@ -229,17 +230,15 @@ class AvatarSession:
     async def _try_reconnect(self) -> VoiceAgent | None:
         if self._reconnect is None:
             return None
-        for attempt in range(1, self.reconnect_attempts + 1):
-            await anyio.sleep(self.reconnect_backoff * (2 ** (attempt - 1)))
-            try:
-                agent = await self._reconnect()
-            except (EchoAgentError, OSError) as err:
-                log.warning("reconnect attempt %d failed: %s", attempt, err)
-                continue
-            self.avatar.add_event(AgentReconnected(attempt))
-            return agent
-        log.error("gave up reconnecting after %d attempts; idling", self.reconnect_attempts)
-        return None
+        policy = ReconnectPolicy.doubling(self.reconnect_attempts, self.reconnect_backoff)
+        try:
+            agent, attempt = await retry(policy, self._reconnect, what="voice agent",
+                                         retry_on=(EchoAgentError, OSError), never_retry=())
+        except ConnectionError_ as err:
+            log.error("%s; idling", err)
+            return None
+        self.avatar.add_event(AgentReconnected(attempt))
+        return agent
 
     async def _handle(self, event: Event) -> None:
         avatar = self.avatar

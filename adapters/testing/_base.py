@@ -95,13 +95,6 @@ class FakeServerBase:
     def base_url(self) -> str:
         return f"http://127.0.0.1:{self.port}"
 
-    @property
-    def direct_base_url(self) -> str:
-        """The websocket server without the HTTP front (no REST endpoints): for latency
-        measurements that should not include the front's extra hop."""
-        assert self._server is not None
-        return f"http://127.0.0.1:{self._server.inner_port}"
-
     def check(self) -> None:
         if self.violations:
             raise ProtocolViolation(

@@ -43,6 +43,7 @@ from echoagent.generator.base import (
     check_step_audio,
 )
 from echoagent.motion.clip import MotionClip
+from echoagent.reconnect import ReconnectPolicy, retry
 
 log = logging.getLogger("echoagent.remote")
 TOKEN_ENV = "ECHOAGENT_TOKEN"
@@ -144,24 +145,15 @@ class RemoteGeneratorSession:
         if self._channel is not None:
             await self._channel.close()
             self._channel = None
-        delay = self._gen.reconnect_backoff
-        last: BaseException = why
-        for attempt in range(1, self._gen.reconnect_attempts + 1):
-            try:
-                await self._open()
-            except AuthenticationError:
-                raise
-            except (ConnectionError_, OSError) as err:
-                last = err
-                log.info("reconnect attempt %d failed: %s", attempt, err)
-                await anyio.sleep(delay)
-                delay = min(delay * 2, 5.0)
-                continue
-            self.reconnects += 1
-            log.info("reconnected to the motion server; motion resumes from idle")
-            return
-        raise GeneratorError(f"motion server unreachable after {self._gen.reconnect_attempts} "
-                             f"attempts: {last}") from last
+        try:
+            await retry(self._gen.reconnect_policy, self._open, what="motion server",
+                        retry_on=(ConnectionError_, OSError))
+        except AuthenticationError:
+            raise
+        except ConnectionError_ as err:
+            raise GeneratorError(f"motion server unreachable: {err}") from err.__cause__
+        self.reconnects += 1
+        log.info("reconnected to the motion server; motion resumes from idle")
 
     async def _roundtrip(self, message: str | bytes) -> str | bytes:
         if self._closed:
@@ -251,6 +243,9 @@ class RemoteGenerator:
         self.step_timeout = step_timeout
         self.reconnect_attempts = reconnect_attempts
         self.reconnect_backoff = reconnect_backoff
+        # A dropped socket is retried at once, then with doubling waits up to 5 s.
+        self.reconnect_policy = ReconnectPolicy.doubling(
+            reconnect_attempts, reconnect_backoff, max_delay=5.0, first_at_once=True)
         self._info: GeneratorInfo | None = None
         self._control: _Channel | None = None
         self._lock = anyio.Lock()
