@@ -385,3 +385,14 @@ async def test_builtin_and_plugin_exemplars_through_the_default_loader(tmp_path)
         with pytest.raises(ToolError, match="nope.bvh"):
             await c.send_action("broken")
     assert gen.exemplars_encoded == ["raise_up_right_hand", "wave", "nod"]
+
+
+async def test_deprecated_start_still_runs_the_client_and_warns() -> None:
+    c = client()
+    with pytest.warns(DeprecationWarning, match="async with MotionClient"):
+        await c.start()
+    c.push_audio(tone(0.5))
+    c.finish()
+    packets = [p async for p in c.packets()]
+    await c.aclose()
+    assert packets and sum(p.audio.size for p in packets) >= tone(0.5).size

@@ -35,6 +35,7 @@ from __future__ import annotations
 import logging
 import math
 import time
+import warnings
 from collections import deque
 from collections.abc import AsyncIterator, Callable
 from contextlib import AsyncExitStack
@@ -211,6 +212,12 @@ class MotionClient:
 
     async def __aexit__(self, *exc: object) -> None:
         await self.aclose()
+
+    async def start(self) -> None:
+        """Deprecated: use ``async with MotionClient(...)`` (then `aclose` in the same task)."""
+        warnings.warn("MotionClient.start() is deprecated; use `async with MotionClient(...)`",
+                      DeprecationWarning, stacklevel=2)
+        await self.__aenter__()
 
     async def run(self, *, task_status: anyio.abc.TaskStatus[None] = anyio.TASK_STATUS_IGNORED) -> None:
         """Open the generator session and run the step loop until `aclose` (or `finish`)."""
