@@ -275,3 +275,14 @@ async def test_prefetched_exemplars_are_tokenized_once_at_start() -> None:
         packets = [p async for p in s]
     assert sorted(gen.exemplars_encoded) == sorted(s.tools.actions.names())
     assert events(packets, "action_started")[0][1]["action"] == "sad"
+
+
+async def test_deprecated_start_still_runs_the_session_and_warns() -> None:
+    agent = FakeVoiceAgent([AgentAudio(tone(0.5), 24_000, response_id="r1"), TurnEnded("r1")])
+    s = session(agent)
+    with pytest.warns(DeprecationWarning, match="async with AvatarSession"):
+        await s.start()
+    packets = [p async for p in s]
+    await s.close()
+    assert [p.seq for p in packets] == list(range(len(packets))) and len(packets) >= 2
+    assert agent.closed
