@@ -58,6 +58,9 @@ def test_elevenlabs_cassette() -> None:
     assert transcripts[0].text == "Hello! How can I help?"  # stripped like the SDKs do
     assert transcripts[1].corrected and transcripts[1].text == "Hello!"
     assert tr.dropped_audio_events == 1  # the stale chunk with the interrupted event id
+    (timing,) = [e for e in events if e.type == "agent_alignment"]
+    assert timing.chars == ("H", "i") and timing.start_ms == (0.0, 90.0)
+    assert timing.duration_ms == (90.0, 120.0)
     (call,) = [e for e in events if e.type == "tool_call"]
     assert call.arguments == {"action": "raise_up_left_hand"}
     err = events[-1]
@@ -146,7 +149,7 @@ def test_openai_arguments_from_deltas_when_done_is_empty() -> None:
     assert call.arguments == {"action": "sad"}
 
 
-def test_openai_truncate_skipped_when_nothing_played_or_unknown() -> None:
+def test_openai_unheard_item_is_deleted_and_unknown_items_are_skipped() -> None:
     tr = OpenAIRealtimeTranslator(OpenAIRealtimeConfig())
     assert tr.played(None, 500) == []
     tr.receive(
@@ -159,7 +162,13 @@ def test_openai_truncate_skipped_when_nothing_played_or_unknown() -> None:
             }
         )
     )
-    assert tr.played("i", 0) == []
+    (frame,) = tr.played("i", 0)  # nothing heard: a 0 ms truncate is refused
+    assert json.loads(frame) | {"event_id": None} == {
+        "type": "conversation.item.delete",
+        "item_id": "i",
+        "event_id": None,
+    }
+    assert tr.played("i", 0) == []  # once
     assert tr.played("other", 100) == []
 
 
