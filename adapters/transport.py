@@ -25,10 +25,10 @@ import inspect
 import logging
 from collections.abc import Awaitable, Callable, Mapping
 from dataclasses import dataclass, field
+from importlib.metadata import version
 from typing import Any, Literal
 
 import anyio
-import websockets
 from websockets.asyncio.client import ClientConnection
 from websockets.asyncio.client import connect as ws_connect
 from websockets.exceptions import (
@@ -139,7 +139,7 @@ class WebSocketTransport:
             extra["proxy"] = opts.proxy  # None must be explicit: websockets 15 defaults to True
         elif opts.proxy is not None:
             raise ConfigurationError(
-                f"TransportOptions.proxy needs websockets >= 15 (installed: {websockets.__version__})"
+                f"TransportOptions.proxy needs websockets >= 15 (installed: {version('websockets')})"
             )
         try:
             with anyio.fail_after(opts.open_timeout + 1.0):

@@ -34,6 +34,7 @@ from echoagent.client import ClientStats, MotionClient
 from echoagent.embed import Avatar, BargeIn
 from echoagent.errors import ConnectionError_, EchoAgentError
 from echoagent.events import (
+    AgentAlignment,
     AgentAudio,
     AgentError,
     AgentTranscript,
@@ -270,8 +271,8 @@ class AvatarSession:
                 avatar.add_event(AgentFailed(event.message, event.code))
             case SessionStarted():
                 log.info("voice agent session started (%s)", event.provider or "?")
-            case RawEvent():
-                pass
+            case AgentAlignment() | RawEvent():
+                pass  # character timings and raw provider events are for the app's own handlers
             case _:
                 assert_never(event)
 

@@ -10,9 +10,9 @@ import pytest
 
 from adapters.openai_realtime import (
     DEFAULT_MODEL,
-    OpenAIRealtimeTranslator,
     OpenAIRealtimeAgent,
     OpenAIRealtimeConfig,
+    OpenAIRealtimeTranslator,
     build_session,
     create_client_secret,
     tools_from_registry,
