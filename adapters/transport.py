@@ -23,13 +23,12 @@ import asyncio
 import contextlib
 import inspect
 import logging
-import random
-from collections.abc import Awaitable, Callable, Iterator, Mapping
+from collections.abc import Awaitable, Callable, Mapping
 from dataclasses import dataclass, field
+from importlib.metadata import version
 from typing import Any, Literal
 
 import anyio
-import websockets
 from websockets.asyncio.client import ClientConnection
 from websockets.asyncio.client import connect as ws_connect
 from websockets.exceptions import (
@@ -47,6 +46,7 @@ from echoagent.errors import (
     ConnectionError_,
     LocalProtocolError,
 )
+from echoagent.reconnect import ReconnectPolicy, retry
 
 log = logging.getLogger(__name__)
 
@@ -68,26 +68,6 @@ class ConnectTarget:
 
     url: str
     headers: Mapping[str, str] = field(default_factory=dict)
-
-
-@dataclass(frozen=True, slots=True)
-class ReconnectPolicy:
-    """Exponential backoff with full jitter: attempt n waits a random time in
-    ``[0, min(max_delay, initial_delay * factor**n)]``, at least ``min_delay``."""
-
-    max_attempts: int = 5
-    initial_delay: float = 0.5
-    factor: float = 2.0
-    max_delay: float = 10.0
-    min_delay: float = 0.05
-    jitter: bool = True
-
-    def delays(self, rng: random.Random | None = None) -> Iterator[float]:
-        rng = rng or random.Random()
-        for attempt in range(self.max_attempts):
-            cap = min(self.max_delay, self.initial_delay * self.factor**attempt)
-            delay = rng.uniform(0.0, cap) if self.jitter else cap
-            yield max(self.min_delay, delay)
 
 
 @dataclass(frozen=True, slots=True)
@@ -159,7 +139,7 @@ class WebSocketTransport:
             extra["proxy"] = opts.proxy  # None must be explicit: websockets 15 defaults to True
         elif opts.proxy is not None:
             raise ConfigurationError(
-                f"TransportOptions.proxy needs websockets >= 15 (installed: {websockets.__version__})"
+                f"TransportOptions.proxy needs websockets >= 15 (installed: {version('websockets')})"
             )
         try:
             with anyio.fail_after(opts.open_timeout + 1.0):
@@ -236,23 +216,9 @@ class WebSocketTransport:
         if policy is None:
             raise ConnectionError_("reconnect is not configured")
         await self._drop_socket()
-        last: ConnectionError_ | None = None
-        for attempt, delay in enumerate(policy.delays(), start=1):
-            await anyio.sleep(delay)
-            if self._closing:
-                raise ConnectionError_("transport closed while reconnecting")
-            try:
-                await self.connect()
-            except AuthenticationError:
-                raise
-            except ConnectionError_ as exc:
-                log.info("reconnect attempt %d failed: %s", attempt, exc)
-                last = exc
-                continue
-            return attempt
-        raise ConnectionError_(
-            f"gave up reconnecting after {policy.max_attempts} attempts"
-        ) from last
+        _, attempt = await retry(policy, self.connect, retry_on=(ConnectionError_,),
+                                 what="voice agent", cancelled=lambda: self._closing)
+        return attempt
 
     async def send(self, frame: str) -> None:
         ws = self._ws

@@ -39,10 +39,12 @@ Ids are in one unified vocabulary (see `Vocab`); ``vocab.pad`` marks empty slots
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Literal
+from typing import Literal, get_args
 
 import numpy as np
 import numpy.typing as npt
+
+from echoagent.constants import LATENTS_PER_STEP
 
 PatternName = Literal["flattened", "parallel"]
 
@@ -57,7 +59,7 @@ class CodeLayout:
     motion_layers: int = 6
     motion_parts: int = 3  # upper, lower, hands (skeleton.PART_NAMES order)
     motion_codebook: int = 512
-    latents_per_step: int = 2  # 8 frames per generator step = 2 latents of 4 frames
+    latents_per_step: int = LATENTS_PER_STEP  # 8 frames per step = 2 latents of 4 frames
 
     @property
     def audio_streams(self) -> int:
@@ -210,6 +212,7 @@ class Pattern:
 
 
 def get_pattern(name: str, layout: CodeLayout | None = None) -> Pattern:
-    if name not in ("flattened", "parallel"):
-        raise ValueError(f"unknown codebook pattern {name!r}; use 'flattened' or 'parallel'")
-    return Pattern(name, layout or CodeLayout())  # type: ignore[arg-type]
+    for known in get_args(PatternName):
+        if name == known:
+            return Pattern(known, layout or CodeLayout())
+    raise ValueError(f"unknown codebook pattern {name!r}; use 'flattened' or 'parallel'")
