@@ -26,3 +26,36 @@ def test_cli_version():
     )
     assert out.returncode == 0
     assert out.stdout.strip() == f"echoagent {echoagent.__version__}"
+
+
+def test_ci_minimum_constraints_pin_the_declared_lower_bounds():
+    """.ci/run tests on .ci/constraints-min.txt: it must pin exactly the lower bound of
+    every runtime dependency in pyproject.toml (torch: the one CPU build we install)."""
+    import re
+    import tomllib
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parents[1]
+    deps = tomllib.loads((root / "pyproject.toml").read_text())["project"]["dependencies"]
+    lower: dict[str, str] = {}
+    for dep in deps:
+        m = re.fullmatch(r"([A-Za-z0-9_.-]+)\s*>=\s*([0-9.]+)(,.*)?", dep.split(";")[0].strip())
+        assert m, f"{dep!r} has no plain '>=' lower bound"
+        lower[m.group(1).lower()] = m.group(2)
+    pins: dict[str, str] = {}
+    for line in (root / ".ci" / "constraints-min.txt").read_text().splitlines():
+        line = line.split("#")[0].strip()
+        if line:
+            name, _, ver = line.partition("==")
+            pins[name.strip().lower()] = ver.strip()
+    assert pins.keys() == lower.keys()
+
+    def padded(v: str) -> tuple[int, ...]:
+        parts = tuple(int(p) for p in v.split("."))
+        return parts + (0,) * (3 - len(parts))
+
+    for name, bound in lower.items():
+        if name == "torch":
+            assert padded(pins[name]) >= padded(bound)
+        else:
+            assert padded(pins[name]) == padded(bound), name
