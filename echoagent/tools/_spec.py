@@ -134,6 +134,16 @@ def inline_refs(schema: Mapping[str, Any]) -> dict[str, Any]:
     defs: Mapping[str, Any] = schema.get("$defs", {})
 
     def resolve(node: Any, seen: tuple[str, ...]) -> Any:
+        all_of = node.get("allOf") if isinstance(node, Mapping) else None
+        if (
+            isinstance(all_of, list)
+            and len(all_of) == 1
+            and isinstance(all_of[0], Mapping)
+            and set(all_of[0]) == {"$ref"}
+        ):
+            # Older pydantic (2.5) wraps a $ref that has siblings (a default, a
+            # description) in a one-item allOf; newer releases put the siblings next to it.
+            node = {**{k: v for k, v in node.items() if k != "allOf"}, **all_of[0]}
         if isinstance(node, Mapping) and isinstance(node.get("$ref"), str):
             ref: str = node["$ref"]
             prefix = "#/$defs/"

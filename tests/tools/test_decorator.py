@@ -141,3 +141,18 @@ def test_untyped_or_undocumented_functions_are_refused(source, message):
     exec(source, namespace)
     with pytest.raises(ToolDefinitionError, match=message):
         tool(namespace["f"])
+
+
+def test_a_ref_wrapped_in_a_one_item_all_of_is_inlined_like_a_plain_ref():
+    """pydantic 2.5 (our lower bound) writes ``{"allOf": [{"$ref": ...}], "default": ...}``
+    for an enum parameter with a default; newer releases ``{"$ref": ..., "default": ...}``."""
+    from echoagent.tools._spec import inline_refs
+
+    defs = {"Speed": {"enum": ["slow", "fast"], "type": "string"}}
+    old = {"$defs": defs, "properties": {"s": {"allOf": [{"$ref": "#/$defs/Speed"}], "default": "slow"}}}
+    new = {"$defs": defs, "properties": {"s": {"$ref": "#/$defs/Speed", "default": "slow"}}}
+    expected = {"properties": {"s": {"enum": ["slow", "fast"], "type": "string", "default": "slow"}}}
+    assert inline_refs(old) == inline_refs(new) == expected
+    # a real allOf (several parts, or more than a $ref) is left alone
+    two = {"properties": {"s": {"allOf": [{"type": "string"}, {"minLength": 1}]}}}
+    assert inline_refs(two) == two
