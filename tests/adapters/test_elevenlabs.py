@@ -10,6 +10,7 @@ from typing import Any
 import anyio
 import numpy as np
 import pytest
+from websockets.exceptions import ConnectionClosed
 
 from adapters.elevenlabs import (
     ElevenLabsAgent,
@@ -351,6 +352,37 @@ async def test_initiation_sends_no_source_outside_the_servers_enum() -> None:
     # Our own convention (the service accepts nulls for its optional fields): omit what we
     # do not override.
     assert "null" not in json.dumps(fake.initiations[0])
+
+
+async def test_the_fake_takes_nulls_and_its_own_source_and_refuses_a_foreign_one() -> None:
+    """The real server's initiation fields are optional (null is allowed) and
+    ``source_info.source`` is a closed enum: the fake flags only what the server rejects."""
+    from websockets.asyncio.client import connect
+
+    async with FakeElevenLabsServer(Script()) as fake:
+        url = f"ws://127.0.0.1:{fake.port}/v1/convai/conversation?agent_id={fake.agent_id}"
+        async with connect(url) as ws:
+            initiation = {
+                "type": "conversation_initiation_client_data",
+                "conversation_config_override": None,
+                "dynamic_variables": {"user_name": "Ana"},
+                "user_id": None,
+                "source_info": {"source": "js_sdk", "version": None},
+            }
+            await ws.send(json.dumps(initiation))
+            first = json.loads(await ws.recv())
+        assert first["type"] == "conversation_initiation_metadata"
+        assert not fake.violations
+    fake = FakeElevenLabsServer(Script())
+    with pytest.raises(ProtocolViolation, match="not a ConversationInitiationSource"):
+        async with fake:
+            url = f"ws://127.0.0.1:{fake.port}/v1/convai/conversation?agent_id={fake.agent_id}"
+            async with connect(url) as ws:
+                await ws.send(json.dumps({**initiation, "source_info": {"source": "echoagent"}}))
+                with pytest.raises(ConnectionClosed) as closed:
+                    await ws.recv()
+    assert closed.value.rcvd is not None and closed.value.rcvd.code == 1008
+    assert fake.violations == ["source_info.source 'echoagent' is not a ConversationInitiationSource"]
 
 
 async def test_mic_audio_before_the_metadata_is_held_and_sent_in_the_negotiated_format() -> None:
