@@ -6,9 +6,13 @@ nulls only where the API gives them a meaning (``audio.input.turn_detection``,
 are strings for known calls; ``response.create`` only when no response is active;
 truncates that stay within the audio sent for that assistant item; no ``OpenAI-Beta``
 header. Violations are recorded, and answered with an ``error`` event like the real
-server. Like the real service it sends input transcription events only when the session
-configured ``audio.input.transcription``, and without server VAD (``turn_detection:
-null``) a user turn ends only with ``input_audio_buffer.commit``.
+server; only what the real service rejects is a violation (a ``turn_detection`` without
+``create_response`` / ``interrupt_response`` is fine: both default to true). Like the
+real service it sends input transcription events only when the session configured
+``audio.input.transcription``, without server VAD (``turn_detection: null``) a user turn
+ends only with ``input_audio_buffer.commit``, and it keeps the conversation's items:
+``conversation.item.added`` / ``.done`` for what the client creates or commits,
+``conversation.item.retrieve`` and ``conversation.item.delete`` of any item.
 """
 
 from __future__ import annotations
