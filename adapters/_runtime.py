@@ -21,9 +21,10 @@ from typing import Any, Protocol, Self
 import numpy as np
 import numpy.typing as npt
 
-from adapters.transport import Closed, WebSocketTransport
+from adapters.transport import Closed, Transport, TransportOptions
 from echoagent.errors import ConnectionError_, EchoAgentError
 from echoagent.events import AgentError, Disconnected, Event, Reconnected
+from echoagent.reconnect import ReconnectPolicy
 
 log = logging.getLogger(__name__)
 
@@ -65,10 +66,19 @@ class Translator(Protocol):
     def keepalive_reply(self, frame: str | bytes) -> str | None: ...
 
 
+def transport_options(options: TransportOptions | None,
+                      reconnect: ReconnectPolicy | None) -> TransportOptions:
+    """An adapter config's transport options, with its reconnect policy folded in."""
+    options = options or TransportOptions()
+    if reconnect is not None:
+        options.reconnect = reconnect
+    return options
+
+
 class AgentRuntime:
     """Translator + transport; implements `echoagent.agent.VoiceAgent`."""
 
-    def __init__(self, translator: Translator, transport: WebSocketTransport) -> None:
+    def __init__(self, translator: Translator, transport: Transport) -> None:
         self._translator = translator
         self.transport = transport
         if transport.keepalive is None:

@@ -40,16 +40,18 @@ from adapters._common import (
     opt_str,
     require,
 )
-from adapters._runtime import AgentRuntime, payload_to_text
+from adapters._http import fetch_json
+from adapters._runtime import AgentRuntime, payload_to_text, transport_options
+from adapters._translator import AudioStreamDecoder, ToolCallLedger, safe_receive, summary
 from adapters.transport import (
     ConnectTarget,
     ReconnectPolicy,
+    TransportFactory,
     TransportOptions,
     WebSocketTransport,
     http_to_ws,
 )
 from echoagent.audio.pcm import (
-    PcmStreamDecoder,
     float32_to_pcm16_bytes,
     parse_format_name,
     ulaw_encode,
@@ -58,7 +60,6 @@ from echoagent.audio.resample import StreamingResampler
 from echoagent.errors import (
     AudioFormatError,
     AuthenticationError,
-    ConnectionError_,
     LocalProtocolError,
     RemoteProtocolError,
 )
@@ -234,27 +235,10 @@ async def get_signed_url(
         params["include_conversation_id"] = "true" if include_conversation_id else "false"
     if environment:
         params["environment"] = environment
-    url = base + SIGNED_URL_PATH
-    own = client is None
-    http = client or httpx.AsyncClient(timeout=timeout)
-    try:
-        resp = await http.get(url, params=params, headers={"xi-api-key": key})
-    except httpx.HTTPError as exc:
-        raise ConnectionError_(f"signed-URL request to {url} failed: {exc}") from exc
-    finally:
-        if own:
-            await http.aclose()
-    if resp.status_code in (401, 403):
-        raise AuthenticationError(f"ElevenLabs refused the API key (HTTP {resp.status_code})")
-    if resp.status_code != 200:
-        raise ConnectionError_(
-            f"signed-URL request failed: HTTP {resp.status_code} {resp.text[:200]}"
-        )
-    try:
-        body = resp.json()
-        signed = body["signed_url"]
-    except (ValueError, KeyError, TypeError) as exc:
-        raise RemoteProtocolError("signed-URL response has no 'signed_url'") from exc
+    body = await fetch_json("GET", base + SIGNED_URL_PATH, provider="ElevenLabs", what="signed-URL",
+                            headers={"xi-api-key": key}, client=client, timeout=timeout,
+                            params=params)
+    signed = body.get("signed_url")
     if not isinstance(signed, str) or not signed.startswith(("ws://", "wss://")):
         raise RemoteProtocolError(f"signed_url is not a websocket URL: {signed!r}")
     return signed
@@ -312,11 +296,11 @@ class ElevenLabsTranslator:
 
     provider = PROVIDER
 
-    def __init__(self, config: ElevenLabsConfig | None = None) -> None:
+    def __init__(self, config: ElevenLabsConfig | None = None, *,
+                 transport: TransportFactory = WebSocketTransport) -> None:
         self.config = config or ElevenLabsConfig()
         self._outbox: list[str] = []
-        self._answered: set[str] = set()
-        self._stale_calls: set[str] = set()
+        self.calls = ToolCallLedger()
         self._warned_types: set[str] = set()
         self._reset_connection()
 
@@ -329,11 +313,9 @@ class ElevenLabsTranslator:
         self.metadata_received = False
         self.last_interrupt_id = 0
         self.last_audio_event_id: int | None = None
-        self.pending_calls: dict[str, ToolCall] = {}
         self.dropped_audio_events = 0
         self.held_audio_dropped_s = 0.0  # mic audio lost because the hold was full
-        self._decoder: PcmStreamDecoder | None = None
-        self._decoder_event: int | None = None
+        self._stream: AudioStreamDecoder[int | None] = AudioStreamDecoder()
         self._input_resampler: StreamingResampler | None = None
         self._input_key: tuple[int, int] | None = None
         self._held_audio: list[tuple[npt.NDArray[np.float32], int]] = []
@@ -342,7 +324,7 @@ class ElevenLabsTranslator:
     def start(self) -> list[str]:
         """Frames to send right after the socket opens (also after a reconnect, which is
         a new ElevenLabs conversation: event ids restart and old tool calls are void)."""
-        self._stale_calls.update(self.pending_calls)
+        self.calls.new_connection()
         self._reset_connection()
         self._outbox.clear()
         return [dumps(build_initiation(self.config))]
@@ -353,33 +335,13 @@ class ElevenLabsTranslator:
 
     # --- incoming ---------------------------------------------------------------------
 
+    @property
+    def pending_calls(self) -> dict[str, ToolCall]:
+        return self.calls.pending
+
     def receive(self, frame: str | bytes) -> list[Event]:
         """Translate one frame. Never raises: malformed input becomes an AgentError."""
-        msg = loads_object(frame)
-        if isinstance(msg, AgentError):
-            return [msg]
-        try:
-            return self._dispatch(msg)
-        except Malformed as exc:
-            mtype = msg.get("type")
-            return [
-                AgentError(
-                    f"malformed {mtype!r} message: {exc}",
-                    code="malformed_message",
-                    raw=_summary(msg),
-                )
-            ]
-        except AudioFormatError as exc:
-            return [AgentError(f"undecodable audio: {exc}", code="audio_format", raw=_summary(msg))]
-        except Exception as exc:  # the safety net: a translator bug must not kill the session
-            log.exception("ElevenLabs translator failed on a %r message", msg.get("type"))
-            return [
-                AgentError(
-                    f"internal translator error: {exc!r}",
-                    code="translator_error",
-                    raw=_summary(msg),
-                )
-            ]
+        return safe_receive(frame, self._dispatch, "ElevenLabs")
 
     def _dispatch(self, msg: dict[str, Any]) -> list[Event]:
         mtype = msg.get("type")
@@ -415,7 +377,7 @@ class ElevenLabsTranslator:
             return [UserTranscript(get_str(ev, "user_transcript").strip(), final=False)]
         if mtype == "agent_response_complete":
             # Payload UNVERIFIED; not guaranteed to fire, so it only flushes and reports.
-            return [*self._flush_decoder(), TurnEnded()]
+            return [*self._finish_stream(), TurnEnded()]
         if mtype == "error":
             return [self._on_error(msg)]
         if mtype in _PASSTHROUGH:
@@ -445,7 +407,7 @@ class ElevenLabsTranslator:
                     )
                 )
         self.metadata_received = True
-        self._decoder = None
+        self._stream.new_format()
         self._release_held_audio()
         events.insert(
             0,
@@ -465,37 +427,30 @@ class ElevenLabsTranslator:
             return []
         data = b64decode(ev.get("audio_base_64", ""), "audio_base_64")
         events: list[Event] = []
-        if event_id != self._decoder_event:
-            # A new turn: hand over the previous turn's resampler tail under its own id.
-            events.extend(self._flush_decoder())
-            self._decoder_event = event_id
+        # A new turn hands over the previous turn's resampler tail under its own id.
+        if (tail := self._stream.switch(event_id)) is not None:
+            events.append(AgentAudio(tail[1], event_id=tail[0]))
         if event_id is not None:
             self.last_audio_event_id = event_id
         alignment = ev.get("alignment")
         timing = [_alignment(alignment, event_id)] if isinstance(alignment, dict) else []
         if not data:
             return events + timing  # WebRTC-style alignment-only message
-        if self._decoder is None:
-            self._decoder = PcmStreamDecoder(self.agent_output_format)
-        pcm = self._decoder.push(data)
+        pcm = self._stream.push(data, self.agent_output_format)
         if pcm.size:
             events.append(AgentAudio(pcm, event_id=event_id))
         return events + timing
 
-    def _flush_decoder(self) -> list[Event]:
-        dec, self._decoder = self._decoder, None
-        if dec is None:
-            return []
-        tail = dec.flush()
-        return [AgentAudio(tail, event_id=self._decoder_event)] if tail.size else []
+    def _finish_stream(self) -> list[Event]:
+        tail = self._stream.finish()
+        return [AgentAudio(tail[1], event_id=tail[0])] if tail is not None else []
 
     def _on_interruption(self, ev: dict[str, Any]) -> list[Event]:
         cut = _event_id(ev.get("event_id"))
         if cut is None:  # no id: everything received so far is stale
             cut = self.last_audio_event_id or 0
         self.last_interrupt_id = max(self.last_interrupt_id, cut)
-        self._decoder = None  # discard the resampler's tail of the cut speech
-        self._decoder_event = None
+        self._stream.drop()  # the resampler's tail of the cut speech is never heard
         reason = opt_str(ev, "reason") or "user_speech"
         return [Interruption(reason=reason, last_event_id=cut)]
 
@@ -529,7 +484,7 @@ class ElevenLabsTranslator:
         name = get_str(ev, "tool_name")
         if not call_id or not name:
             raise Malformed("client_tool_call needs a tool_call_id and a tool_name")
-        if call_id in self.pending_calls or call_id in self._answered:
+        if self.calls.seen(call_id):
             log.info("duplicate client_tool_call %s ignored", call_id)
             return []
         params = ev.get("parameters", {})
@@ -541,7 +496,7 @@ class ElevenLabsTranslator:
         else:
             arguments = str(params)  # dispatch answers this with an error
         call = ToolCall(call_id=call_id, name=name, arguments=arguments)
-        self.pending_calls[call_id] = call
+        self.calls.add(call)
         return [call]
 
     def _on_error(self, msg: dict[str, Any]) -> AgentError:
@@ -559,7 +514,7 @@ class ElevenLabsTranslator:
             str(message),
             code=str(etype) if etype else (str(code) if code is not None else None),
             fatal=fatal,
-            raw=_summary(msg),
+            raw=summary(msg),
         )
 
     # --- outgoing ---------------------------------------------------------------------
@@ -568,15 +523,8 @@ class ElevenLabsTranslator:
         """``client_tool_result``: ``result`` always a string, ``is_error = not ok``.
         Raises LocalProtocolError for a second answer or a call never received; a call
         from a previous connection is skipped (that conversation is gone)."""
-        if call_id in self._answered:
-            raise LocalProtocolError(f"tool call {call_id!r} was already answered")
-        if call_id in self._stale_calls:
-            log.warning("not answering tool call %s: it belongs to a previous connection", call_id)
+        if self.calls.take(call_id) is None:
             return []
-        if call_id not in self.pending_calls:
-            raise LocalProtocolError(f"unknown tool call id {call_id!r}")
-        del self.pending_calls[call_id]
-        self._answered.add(call_id)
         msg = {
             "type": "client_tool_result",
             "tool_call_id": call_id,
@@ -672,16 +620,6 @@ def _dumps_keep_null(obj: dict[str, Any]) -> str:
     return json.dumps(obj, separators=(",", ":"))
 
 
-def _summary(msg: dict[str, Any]) -> dict[str, Any]:
-    """The message without bulky audio, for AgentError.raw."""
-    out: dict[str, Any] = {}
-    for key, val in msg.items():
-        if isinstance(val, dict) and "audio_base_64" in val:
-            val = {k: v for k, v in val.items() if k != "audio_base_64"}
-        out[key] = val if not isinstance(val, str) or len(val) < 500 else val[:500] + "..."
-    return out
-
-
 class ElevenLabsAgent(AgentRuntime):
     """An ElevenLabs conversation as a `echoagent.agent.VoiceAgent`.
 
@@ -692,15 +630,14 @@ class ElevenLabsAgent(AgentRuntime):
                 ...
     """
 
-    def __init__(self, config: ElevenLabsConfig | None = None) -> None:
+    def __init__(self, config: ElevenLabsConfig | None = None, *,
+                 transport: TransportFactory = WebSocketTransport) -> None:
         self.config = config or ElevenLabsConfig()
         self.resolved = resolve_config(self.config)
         self.translator: ElevenLabsTranslator = ElevenLabsTranslator(self.config)
-        options = self.config.transport or TransportOptions()
-        if self.config.reconnect is not None:
-            options.reconnect = self.config.reconnect
+        options = transport_options(self.config.transport, self.config.reconnect)
         self._signed_url_used = False
-        super().__init__(self.translator, WebSocketTransport(self._target, options))
+        super().__init__(self.translator, transport(self._target, options))
 
     def _retry_close_code(self, code: int | None) -> bool:
         if code == 1002:  # mostly transient; the preceding error event says which

@@ -45,25 +45,23 @@ from adapters._common import (
     explicit_nulls,
     get_obj,
     get_str,
-    loads_object,
     opt_str,
     require,
 )
-from adapters._runtime import AgentRuntime, payload_to_text
+from adapters._http import fetch_json
+from adapters._runtime import AgentRuntime, payload_to_text, transport_options
+from adapters._translator import AudioStreamDecoder, ToolCallLedger, safe_receive, summary
 from adapters.transport import (
     ConnectTarget,
     ReconnectPolicy,
+    TransportFactory,
     TransportOptions,
     WebSocketTransport,
     http_to_ws,
 )
-from echoagent.audio.pcm import PcmStreamDecoder, float32_to_pcm16_bytes
+from echoagent.audio.pcm import float32_to_pcm16_bytes
 from echoagent.audio.resample import StreamingResampler
 from echoagent.errors import (
-    AudioFormatError,
-    AuthenticationError,
-    ConnectionError_,
-    LocalProtocolError,
     RemoteProtocolError,
 )
 from echoagent.events import (
@@ -269,30 +267,12 @@ async def create_client_secret(
     body: dict[str, Any] = {"session": session or {"type": "realtime"}}
     if expires_after_seconds is not None:
         body["expires_after"] = {"anchor": "created_at", "seconds": expires_after_seconds}
-    url = base + "/realtime/client_secrets"
-    own = client is None
-    http = client or httpx.AsyncClient(timeout=timeout)
-    try:
-        headers = ResolvedOpenAI(base, key, "", organization, project).headers()
-        resp = await http.post(
-            url, content=dumps(body), headers={**headers, "Content-Type": "application/json"}
-        )
-    except httpx.HTTPError as exc:
-        raise ConnectionError_(f"client-secret request to {url} failed: {exc}") from exc
-    finally:
-        if own:
-            await http.aclose()
-    if resp.status_code in (401, 403):
-        raise AuthenticationError(f"OpenAI refused the API key (HTTP {resp.status_code})")
-    if resp.status_code != 200:
-        raise ConnectionError_(
-            f"client-secret request failed: HTTP {resp.status_code} {resp.text[:200]}"
-        )
-    try:
-        data = resp.json()
-        value = data["value"]
-    except (ValueError, KeyError, TypeError) as exc:
-        raise RemoteProtocolError("client-secret response has no 'value'") from exc
+    headers = ResolvedOpenAI(base, key, "", organization, project).headers()
+    data = await fetch_json("POST", base + "/realtime/client_secrets", provider="OpenAI",
+                            what="client-secret", client=client, timeout=timeout,
+                            headers={**headers, "Content-Type": "application/json"},
+                            content=dumps(body))
+    value = data.get("value")
     if not isinstance(value, str) or not value:
         raise RemoteProtocolError("client-secret 'value' is not a string")
     expires = data.get("expires_at")
@@ -351,8 +331,7 @@ class OpenAIRealtimeTranslator:
         self.config = config or OpenAIRealtimeConfig()
         self.model = model
         self._outbox: list[str] = []
-        self._answered: set[str] = set()
-        self._stale_calls: set[str] = set()
+        self.calls = ToolCallLedger()
         self._warned_types: set[str] = set()
         self._counter = 0
         self._reset_connection()
@@ -370,12 +349,10 @@ class OpenAIRealtimeTranslator:
         self.items: dict[str, _Item] = {}
         self.last_audio_item: str | None = None
         self.last_audio_event: str | None = None
-        self.pending_calls: dict[str, ToolCall] = {}
         self._call_names: dict[str, tuple[str, str | None]] = {}  # item_id -> (call_id, name)
         self._arg_parts: dict[str, list[str]] = {}  # call_id -> argument deltas
         self.dropped_audio_events = 0
-        self._decoder: PcmStreamDecoder | None = None
-        self._decoder_item: tuple[str | None, str | None] | None = None
+        self._stream: AudioStreamDecoder[tuple[str | None, str | None]] = AudioStreamDecoder()
         self._input_resampler: StreamingResampler | None = None
         self._input_rate: int | None = None
 
@@ -388,7 +365,7 @@ class OpenAIRealtimeTranslator:
         return dumps(msg)
 
     def start(self) -> list[str]:
-        self._stale_calls.update(self.pending_calls)
+        self.calls.new_connection()
         self._reset_connection()
         self._outbox.clear()
         return self.session_update(build_session(self.config, self.model))
@@ -403,32 +380,13 @@ class OpenAIRealtimeTranslator:
 
     # --- incoming ---------------------------------------------------------------------
 
+    @property
+    def pending_calls(self) -> dict[str, ToolCall]:
+        return self.calls.pending
+
     def receive(self, frame: str | bytes) -> list[Event]:
         """Translate one frame. Never raises: malformed input becomes an AgentError."""
-        msg = loads_object(frame)
-        if isinstance(msg, AgentError):
-            return [msg]
-        try:
-            return self._dispatch(msg)
-        except Malformed as exc:
-            return [
-                AgentError(
-                    f"malformed {msg.get('type')!r} event: {exc}",
-                    code="malformed_message",
-                    raw=_summary(msg),
-                )
-            ]
-        except AudioFormatError as exc:
-            return [AgentError(f"undecodable audio: {exc}", code="audio_format", raw=_summary(msg))]
-        except Exception as exc:  # safety net
-            log.exception("OpenAI translator failed on a %r event", msg.get("type"))
-            return [
-                AgentError(
-                    f"internal translator error: {exc!r}",
-                    code="translator_error",
-                    raw=_summary(msg),
-                )
-            ]
+        return safe_receive(frame, self._dispatch, "OpenAI", noun="event")
 
     def _dispatch(self, msg: dict[str, Any]) -> list[Event]:
         mtype = msg.get("type")
@@ -536,10 +494,7 @@ class OpenAIRealtimeTranslator:
             self.dropped_audio_events += 1  # deltas keep coming until the cancel lands
             return []
         events: list[Event] = []
-        key = (rid, item_id)
-        if key != self._decoder_item:
-            events.extend(self._flush_decoder())
-            self._decoder_item = key
+        events.extend(self._audio_tail(self._stream.switch((rid, item_id))))
         if not data:
             return events
         fmt = self.output_format
@@ -550,31 +505,27 @@ class OpenAIRealtimeTranslator:
             item.samples += len(data) // (2 if fmt.encoding == "pcm16" else 1)
             self.last_audio_item = item_id
         self.last_audio_event = opt_str(msg, "event_id")
-        if self._decoder is None:
-            self._decoder = PcmStreamDecoder(fmt)
-        pcm = self._decoder.push(data)
+        pcm = self._stream.push(data, fmt)
         if pcm.size:
             events.append(
                 AgentAudio(pcm, event_id=self.last_audio_event, response_id=rid, item_id=item_id)
             )
         return events
 
-    def _flush_decoder(self) -> list[Event]:
-        dec, self._decoder = self._decoder, None
-        if dec is None or self._decoder_item is None:
+    @staticmethod
+    def _audio_tail(tail: tuple[tuple[str | None, str | None], npt.NDArray[np.float32]] | None,
+                    ) -> list[Event]:
+        if tail is None:
             return []
-        tail = dec.flush()
-        rid, item_id = self._decoder_item
-        return [AgentAudio(tail, response_id=rid, item_id=item_id)] if tail.size else []
+        (rid, item_id), pcm = tail
+        return [AgentAudio(pcm, response_id=rid, item_id=item_id)]
 
     def _on_audio_done(self, msg: dict[str, Any]) -> list[Event]:
         item_id = opt_str(msg, "item_id")
         if item_id and item_id in self.items:
             self.items[item_id].done = True
-        if self._decoder_item == (opt_str(msg, "response_id"), item_id):
-            events = self._flush_decoder()
-            self._decoder_item = None
-            return events
+        if self._stream.is_current((opt_str(msg, "response_id"), item_id)):
+            return self._audio_tail(self._stream.finish())
         return []
 
     def _on_transcript_delta(self, msg: dict[str, Any]) -> list[Event]:
@@ -612,7 +563,7 @@ class OpenAIRealtimeTranslator:
             self._arg_parts.pop(call_id, None)
             log.info("not running tool call %s: item status %r", call_id, status)
             return []
-        if call_id in self.pending_calls or call_id in self._answered:
+        if self.calls.seen(call_id):
             return []  # dedupe by call_id
         raw_args = opt_str(item, "arguments") or "".join(self._arg_parts.pop(call_id, []))
         self._arg_parts.pop(call_id, None)
@@ -626,7 +577,7 @@ class OpenAIRealtimeTranslator:
                 parsed = None
             arguments = parsed if isinstance(parsed, dict) else raw_args
         call = ToolCall(call_id=call_id, name=name, arguments=arguments, response_id=rid)
-        self.pending_calls[call_id] = call
+        self.calls.add(call)
         if rid:
             self.responses.setdefault(rid, _Response()).calls.add(call_id)
         return [call]
@@ -639,8 +590,7 @@ class OpenAIRealtimeTranslator:
         if self.active_response == rid or rid is None:
             self.active_response = None
         self.create_in_flight = False
-        events = self._flush_decoder()
-        self._decoder_item = None
+        events = self._audio_tail(self._stream.finish())
         events.append(TurnEnded(response_id=rid))
         status = response.get("status")
         if status == "failed":
@@ -652,7 +602,7 @@ class OpenAIRealtimeTranslator:
                 AgentError(
                     str(message or "response failed"),
                     code=_str_or_none(code) or "response_failed",
-                    raw=_summary({"response": response}),
+                    raw=summary({"response": response}),
                 )
             )
         self._maybe_followup(rid)
@@ -668,8 +618,7 @@ class OpenAIRealtimeTranslator:
                 self._outbox.append(self._frame({"type": "response.cancel", "response_id": rid}))
         elif self.last_audio_item and self.last_audio_item in self.items:
             target = self.items[self.last_audio_item].response_id
-        self._decoder = None  # discard the unplayed resampler tail
-        self._decoder_item = None
+        self._stream.drop()  # the unplayed resampler tail is never heard
         return [
             Interruption(
                 reason="user_speech", last_event_id=self.last_audio_event, response_id=target
@@ -763,15 +712,9 @@ class OpenAIRealtimeTranslator:
         return [self._frame({"type": "input_audio_buffer.clear"})]
 
     def tool_result(self, call_id: str, ok: bool, payload: str | Mapping[str, Any]) -> list[str]:
-        if call_id in self._answered:
-            raise LocalProtocolError(f"tool call {call_id!r} was already answered")
-        if call_id in self._stale_calls:
-            log.warning("not answering tool call %s: it belongs to a previous connection", call_id)
-            return []
-        call = self.pending_calls.pop(call_id, None)
+        call = self.calls.take(call_id)
         if call is None:
-            raise LocalProtocolError(f"unknown tool call id {call_id!r}")
-        self._answered.add(call_id)
+            return []
         text = payload_to_text(payload)
         if not ok:  # Realtime has no is_error flag: say it in the output the LLM reads
             text = json.dumps({"ok": False, "error": text}, ensure_ascii=False)
@@ -873,26 +816,18 @@ def _str_or_none(value: Any) -> str | None:
     return None if value is None else str(value)
 
 
-def _summary(msg: dict[str, Any]) -> dict[str, Any]:
-    out = dict(msg)
-    if isinstance(out.get("delta"), str) and len(out["delta"]) > 200:
-        out["delta"] = out["delta"][:200] + "..."
-    return out
-
-
 class OpenAIRealtimeAgent(AgentRuntime):
     """An OpenAI Realtime session as a `echoagent.agent.VoiceAgent`."""
 
-    def __init__(self, config: OpenAIRealtimeConfig | None = None) -> None:
+    def __init__(self, config: OpenAIRealtimeConfig | None = None, *,
+                 transport: TransportFactory = WebSocketTransport) -> None:
         self.config = config or OpenAIRealtimeConfig()
         self.resolved = resolve_config(self.config)
         self.translator: OpenAIRealtimeTranslator = OpenAIRealtimeTranslator(
             self.config, self.resolved.model
         )
-        options = self.config.transport or TransportOptions()
-        if self.config.reconnect is not None:
-            options.reconnect = self.config.reconnect
-        super().__init__(self.translator, WebSocketTransport(self._target, options))
+        options = transport_options(self.config.transport, self.config.reconnect)
+        super().__init__(self.translator, transport(self._target, options))
 
     async def _target(self) -> ConnectTarget:
         res = self.resolved

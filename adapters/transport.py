@@ -21,41 +21,31 @@ from __future__ import annotations
 
 import asyncio
 import contextlib
-import inspect
 import logging
 from collections.abc import Awaitable, Callable, Mapping
 from dataclasses import dataclass, field
-from importlib.metadata import version
-from typing import Any, Literal
+from typing import Literal, Protocol
 
 import anyio
 from websockets.asyncio.client import ClientConnection
-from websockets.asyncio.client import connect as ws_connect
 from websockets.exceptions import (
     ConnectionClosed,
     ConnectionClosedOK,
-    InvalidHandshake,
-    InvalidStatus,
-    InvalidURI,
     WebSocketException,
 )
 
 from echoagent.errors import (
-    AuthenticationError,
     ConfigurationError,
     ConnectionError_,
     LocalProtocolError,
 )
 from echoagent.reconnect import ReconnectPolicy, retry
+from echoagent.websocket import SUPPORTS_PROXY, open_websocket, redact_url
 
 log = logging.getLogger(__name__)
 
 MAX_MESSAGE_BYTES = 16 * 1024 * 1024
 """Both official SDKs raise websockets' 1 MiB default to 16 MiB (ElevenLabs PR #482)."""
-
-# ``proxy=`` exists from websockets 15 on; older releases hand unknown keywords to
-# ``loop.create_connection`` and fail with a TypeError, and never read proxy variables.
-SUPPORTS_PROXY = "proxy" in inspect.signature(ws_connect).parameters
 
 KeepaliveHook = Callable[[str | bytes], str | None]
 """A frame in; the reply to send at once if it is an application keepalive, else None.
@@ -97,6 +87,32 @@ class TransportOptions:
 TargetFactory = Callable[[], Awaitable[ConnectTarget]]
 
 
+class Transport(Protocol):
+    """What an adapter needs from its connection; `WebSocketTransport` is the shipped one.
+    Inject another (an in-memory pipe in tests, a socket through your own proxy stack) with
+    the adapter's ``transport=`` factory."""
+
+    options: TransportOptions
+    keepalive: KeepaliveHook | None
+
+    @property
+    def connected(self) -> bool: ...
+
+    async def connect(self) -> None: ...
+
+    async def reconnect(self) -> int: ...
+
+    async def send(self, frame: str) -> None: ...
+
+    async def recv(self) -> str | bytes | Closed: ...
+
+    async def close(self, code: int = 1000, reason: str = "") -> None: ...
+
+
+TransportFactory = Callable[[TargetFactory, TransportOptions], Transport]
+"""Builds an adapter's transport from its per-attempt target callback and its options."""
+
+
 class WebSocketTransport:
     """One logical connection to a voice agent, possibly over several sockets."""
 
@@ -134,50 +150,16 @@ class WebSocketTransport:
             raise LocalProtocolError("transport is closed")
         target = await self._target()
         opts = self.options
-        extra: dict[str, Any] = {}
-        if SUPPORTS_PROXY:
-            extra["proxy"] = opts.proxy  # None must be explicit: websockets 15 defaults to True
-        elif opts.proxy is not None:
-            raise ConfigurationError(
-                f"TransportOptions.proxy needs websockets >= 15 (installed: {version('websockets')})"
-            )
-        try:
-            with anyio.fail_after(opts.open_timeout + 1.0):
-                ws = await ws_connect(
-                    target.url,
-                    additional_headers=dict(target.headers),
-                    compression=None,  # base64 PCM does not compress; SDKs turn it off too
-                    max_size=opts.max_size,
-                    open_timeout=opts.open_timeout,
-                    ping_interval=opts.ping_interval,
-                    ping_timeout=opts.ping_timeout,
-                    close_timeout=opts.close_timeout,
-                    user_agent_header="echoagent",
-                    **extra,
-                )
-        except InvalidStatus as exc:
-            status = exc.response.status_code
-            if status in (401, 403):
-                raise AuthenticationError(
-                    f"{_redact(target.url)} refused the credentials (HTTP {status})"
-                ) from exc
-            raise ConnectionError_(
-                f"{_redact(target.url)} rejected the websocket (HTTP {status})"
-            ) from exc
-        except InvalidURI as exc:
-            raise ConfigurationError(f"invalid websocket URL {_redact(target.url)!r}") from exc
-        except (InvalidHandshake, WebSocketException) as exc:
-            raise ConnectionError_(
-                f"websocket handshake with {_redact(target.url)} failed: {exc}"
-            ) from exc
-        except (OSError, TimeoutError) as exc:
-            raise ConnectionError_(f"could not connect to {_redact(target.url)}: {exc}") from exc
+        ws = await open_websocket(
+            target.url, headers=target.headers, open_timeout=opts.open_timeout,
+            ping_interval=opts.ping_interval, ping_timeout=opts.ping_timeout,
+            close_timeout=opts.close_timeout, max_size=opts.max_size, proxy=opts.proxy)
         self._ws = ws
         inbox: asyncio.Queue[str | bytes | Closed] = asyncio.Queue(max(1, opts.receive_buffer))
         self._inbox = inbox
         self._reader = asyncio.create_task(self._read(ws, inbox), name="echoagent-ws-reader")
         self.connects += 1
-        log.debug("connected to %s", _redact(target.url))
+        log.debug("connected to %s", redact_url(target.url))
 
     async def _read(self, ws: ClientConnection, inbox: asyncio.Queue[str | bytes | Closed]) -> None:
         """The socket's reader task: frames into ``inbox``, keepalives answered here, and
@@ -286,11 +268,6 @@ class WebSocketTransport:
             inbox.put_nowait(Closed(None, "closed", clean=True, by_us=True))
 
 
-def _redact(url: str) -> str:
-    """Hide query strings (signed URLs carry credentials) in messages and logs."""
-    return url.split("?", 1)[0]
-
-
 def http_to_ws(base_url: str) -> str:
     """``http`` -> ``ws`` and ``https`` -> ``wss``, as the official SDKs derive it."""
     if base_url.startswith("https://"):
@@ -310,6 +287,8 @@ __all__ = [
     "KeepaliveHook",
     "ReconnectPolicy",
     "TargetFactory",
+    "Transport",
+    "TransportFactory",
     "TransportOptions",
     "WebSocketTransport",
     "http_to_ws",

@@ -23,8 +23,8 @@ from typing import Any
 import anyio
 import numpy as np
 import numpy.typing as npt
-from websockets.asyncio.client import ClientConnection, connect
-from websockets.exceptions import ConnectionClosed, InvalidHandshake, InvalidStatus, InvalidURI
+from websockets.asyncio.client import ClientConnection
+from websockets.exceptions import ConnectionClosed
 
 from echoagent import protocol as p
 from echoagent.errors import (
@@ -44,6 +44,7 @@ from echoagent.generator.base import (
 )
 from echoagent.motion.clip import MotionClip
 from echoagent.reconnect import ReconnectPolicy, retry
+from echoagent.websocket import open_websocket
 
 log = logging.getLogger("echoagent.remote")
 TOKEN_ENV = "ECHOAGENT_TOKEN"
@@ -69,22 +70,9 @@ class _Channel:
 
 async def _connect(url: str, token: str | None, timeout: float) -> _Channel:
     headers = {"Authorization": f"Bearer {token}"} if token else None
-    try:
-        ws = await connect(url, additional_headers=headers, open_timeout=timeout,
-                           compression=None, max_size=None, proxy=None)
-    except InvalidStatus as err:
-        status = err.response.status_code
-        if status in (401, 403):
-            why = "no token was sent" if not token else "the token was refused"
-            raise AuthenticationError(
-                f"motion server {url} refused the connection ({status}): {why}; pass token= "
-                f"or set {TOKEN_ENV}"
-            ) from err
-        raise ConnectionError_(f"motion server {url} answered HTTP {status}") from err
-    except InvalidURI as err:
-        raise ConfigurationError(f"not a websocket URL: {url!r}") from err
-    except (OSError, InvalidHandshake, TimeoutError) as err:
-        raise ConnectionError_(f"cannot connect to motion server {url}: {err}") from err
+    why = "no token was sent" if not token else "the token was refused"
+    ws = await open_websocket(url, headers=headers, open_timeout=timeout, peer="motion server",
+                              auth_hint=f"{why}; pass token= or set {TOKEN_ENV}")
     try:
         with anyio.fail_after(timeout):
             first = await ws.recv()
