@@ -539,7 +539,8 @@ def simulate(
     ] = None,
     llm_model: Annotated[str, typer.Option("--llm-model", help="Model name for --llm.")] = "gpt-4o-mini",
     generator: Annotated[
-        str, typer.Option("--generator", help="local (reference model), fake, or ws://host:port.")
+        str, typer.Option("--generator", help="local (reference model), fake, random (untrained "
+                          "model: timing only), or ws://host:port / wss://host:port.")
     ] = "local",
     realtime: Annotated[
         bool | None,

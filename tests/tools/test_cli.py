@@ -85,3 +85,16 @@ def test_console_script_in_a_subprocess_without_torch():
     )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.splitlines() == ['{"status": "not_playing"}', "False"]
+
+
+def test_help_texts_list_exactly_the_values_the_commands_take():
+    from echoagent.sim.run import AGENTS
+    from echoagent.tools import EXPORT_FORMATS
+
+    wide = {"COLUMNS": "400"}
+    export_help = runner.invoke(app, ["tools", "export", "--help"], env=wide).output
+    assert all(name in export_help for name in EXPORT_FORMATS)
+    simulate_help = " ".join(runner.invoke(app, ["simulate", "--help"], env=wide).output.split())
+    assert all(agent in simulate_help for agent in AGENTS)
+    for generator in ("local", "fake", "random", "ws://host:port"):
+        assert generator in simulate_help
