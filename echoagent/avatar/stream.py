@@ -35,7 +35,7 @@ import numpy.typing as npt
 from echoagent.constants import FPS, FRAMES_PER_STEP, SAMPLE_RATE, SAMPLES_PER_STEP
 from echoagent.motion.face import ARKIT_BLENDSHAPES
 from echoagent.motion.skeleton import HIPS_HEIGHT, JOINT_NAMES, OFFSETS, PARENTS
-from echoagent.packets import Packet, PacketEvent
+from echoagent.packets import AnyPacketEvent, Packet, describe_event, event_to_dict
 
 STREAM_VERSION = 1
 STREAM_FORMAT = "echoagent-avatar-stream"
@@ -78,10 +78,11 @@ def _jsonable(value: Any) -> Any:
     return str(value)
 
 
-def encode_event(event: PacketEvent) -> dict[str, Any]:
-    from echoagent.sinks.recorder import describe_event
-
-    return {"kind": event.kind, "data": _jsonable(event.data), "text": describe_event(event)}
+def encode_event(event: AnyPacketEvent) -> dict[str, Any]:
+    """``{"kind", "data", "text"}``: the event's type, its fields and one human line."""
+    record = event_to_dict(event)
+    kind = record.pop("kind")
+    return {"kind": kind, "data": _jsonable(record), "text": describe_event(event)}
 
 
 def _dumps(message: dict[str, Any]) -> str:

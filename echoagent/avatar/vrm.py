@@ -30,8 +30,21 @@ from echoagent.avatar.bones import MIXAMO_BONES, VRM0_BONES
 from echoagent.avatar.gltf import ARRAY_BUFFER, ELEMENT_ARRAY_BUFFER, GlbBuilder
 from echoagent.motion.face import ARKIT_BLENDSHAPES
 from echoagent.motion.fk import forward_kinematics_with_rotations
-from echoagent.motion.rotations import quat_between, quat_conj, quat_mul, quat_rotate, quat_to_matrix
-from echoagent.motion.skeleton import FINGER_JOINTS, HIPS_HEIGHT, JOINT_INDEX, JOINT_NAMES, OFFSETS, PARENTS
+from echoagent.motion.rotations import (
+    quat_between,
+    quat_conj,
+    quat_mul,
+    quat_rotate,
+    quat_to_matrix,
+)
+from echoagent.motion.skeleton import (
+    FINGER_JOINTS,
+    HIPS_HEIGHT,
+    JOINT_INDEX,
+    JOINT_NAMES,
+    OFFSETS,
+    PARENTS,
+)
 
 Flavour = Literal["vrm1", "vrm0", "glb", "mixamo"]
 F64 = npt.NDArray[np.float64]

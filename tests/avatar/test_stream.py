@@ -31,7 +31,7 @@ from echoagent.constants import FRAMES_PER_STEP, SAMPLES_PER_STEP
 from echoagent.motion.face import ARKIT_BLENDSHAPES
 from echoagent.motion.fk import forward_kinematics
 from echoagent.motion.skeleton import JOINT_NAMES, NUM_JOINTS, OFFSETS, PARENTS, Skeleton
-from echoagent.packets import Packet, PacketEvent
+from echoagent.packets import ActionStarted, AnyPacketEvent, LateStep, Packet
 from echoagent.sim import ScriptLine, SimulationOptions, run_simulation
 from echoagent.testing import FakeGenerator
 
@@ -145,7 +145,7 @@ def test_streamed_rotations_reproduce_our_fk(simulated_run: _Streams, encoding: 
     np.testing.assert_allclose(got_audio, want_audio, atol=1.0 / 32767)
 
 
-def _packet(seq: int = 0, events: tuple[PacketEvent, ...] = ()) -> Packet:
+def _packet(seq: int = 0, events: tuple[AnyPacketEvent, ...] = ()) -> Packet:
     gen = FakeGenerator()
 
     async def one() -> Any:
@@ -168,7 +168,8 @@ def test_hello_describes_the_skeleton_and_the_face() -> None:
 
 
 def test_packet_layout_and_quaternion_order() -> None:
-    ev = (PacketEvent("action_started", {"action": "wave", "kind": "gesture", "t": float("nan")}),)
+    ev = (ActionStarted(action="wave", action_kind="gesture", seq=3, until_seq=40),
+          LateStep(seq=3, late_ms=float("nan")))
     p = _packet(3, ev)
     msg = packet_message(p)
     validate_message(msg)
@@ -176,8 +177,12 @@ def test_packet_layout_and_quaternion_order() -> None:
     q = np.asarray(msg["rot"])[0, JOINT_NAMES.index("leftUpperArm")]
     w, x, y, z = p.motion.rotations[0, JOINT_NAMES.index("leftUpperArm")]
     np.testing.assert_allclose(q, [x, y, z, w], atol=5e-6)  # w last
-    assert msg["events"] == [{"kind": "action_started", "text": "action started: wave",
-                              "data": {"action": "wave", "kind": "gesture", "t": None}}]
+    assert msg["events"] == [
+        {"kind": "action_started", "text": "action started: wave",
+         "data": {"action": "wave", "action_kind": "gesture", "seq": 3, "until_seq": 40}},
+        {"kind": "late_step", "text": "late step 3: nan ms",
+         "data": {"seq": 3, "late_ms": None}},  # non-finite floats are not JSON
+    ]
     pcm = np.frombuffer(base64.b64decode(msg["audio"]), "<i2")
     assert pcm.min() == -32767 and pcm.max() == 32767 and pcm.size == SAMPLES_PER_STEP
     frame = packet_frame(p)
