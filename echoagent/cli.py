@@ -238,6 +238,108 @@ def corpus_export_clip(
     typer.echo(json.dumps(dict(summary, seconds=round(clip.seconds, 3))))
 
 
+# --- avatar and exports (echoagent.avatar) --------------------------------------------
+avatar_app = typer.Typer(help="The default 3D avatar (VRM 1.0) and the test models.")
+app.add_typer(avatar_app, name="avatar")
+
+
+@avatar_app.command("export")
+def avatar_export(
+    out: Annotated[
+        str | None, typer.Argument(help="Where to write it, e.g. default.vrm.")
+    ] = None,
+    flavour: Annotated[
+        str, typer.Option("--flavour", help="vrm1 (VRM 1.0), vrm0 (VRM 0.x), glb (plain glTF) "
+                                            "or mixamo (a Mixamo-named A-pose rig).")
+    ] = "vrm1",
+    force: Annotated[bool, typer.Option("--force", help="Overwrite an existing file.")] = False,
+    rebuild: Annotated[
+        bool, typer.Option("--rebuild", help="Rebuild the package's shipped default.vrm from "
+                                             "the code (developers; needs pygltflib).")
+    ] = False,
+) -> None:
+    """Write the default avatar: a skinned body with 52 ARKit face morphs, made by
+    echoagent's own code (licence: see docs/avatar.md). VRM 1.0 is the shipped file."""
+    from pathlib import Path
+
+    from echoagent.avatar.vrm import FLAVOURS, ModelOptions, build_model, default_vrm_path
+
+    if flavour not in FLAVOURS:
+        raise _fail(f"unknown flavour {flavour!r}; choose one of: {', '.join(FLAVOURS)}")
+    if rebuild:
+        if out is not None or flavour != "vrm1":
+            raise _fail("--rebuild rewrites the shipped default.vrm; give no path or --flavour")
+        target = default_vrm_path()
+    elif out is None:
+        raise _fail("give the file to write, e.g. `echoagent avatar export default.vrm`")
+    else:
+        target = Path(out)
+        if target.exists() and not force:
+            raise _fail(f"{target} exists; pass --force to overwrite it")
+    try:
+        if flavour == "vrm1" and not rebuild:
+            data = default_vrm_path().read_bytes()  # what build_model() makes (a test checks)
+        else:
+            data = build_model(ModelOptions(flavour=flavour))  # type: ignore[arg-type]
+    except ModuleNotFoundError as err:
+        if err.name != "pygltflib":
+            raise
+        raise _fail("building models needs pygltflib: pip install 'echoagent[avatar]'") from None
+    try:
+        target.parent.mkdir(parents=True, exist_ok=True)
+        target.write_bytes(data)
+    except OSError as err:
+        raise _fail(f"cannot write {target}: {err}", code=1) from None
+    typer.echo(f"wrote {target} ({len(data) / 1e6:.1f} MB, {flavour})")
+
+
+@app.command("export")
+def export(
+    recording: Annotated[str, typer.Argument(help="A recording directory (what simulate wrote).")],
+    format: Annotated[
+        str, typer.Option("--format", "-f", help="vrma (VRM Animation), glb (the default avatar "
+                                                 "animated) or bvh (the recording's motion.bvh).")
+    ],
+    out: Annotated[
+        str | None, typer.Option("--out", "-o", help="Output file (default: motion.vrma / "
+                                                     "motion.glb in the recording).")
+    ] = None,
+    expressions: Annotated[
+        str, typer.Option("--expressions", help="vrma: arkit (the 52 ARKit names, for models "
+                                                "with perfect-sync expressions) or presets "
+                                                "(VRM presets aa/ih/ou/ee/oh, blink, happy...).")
+    ] = "arkit",
+    force: Annotated[bool, typer.Option("--force", help="Overwrite an existing file.")] = False,
+) -> None:
+    """Export a recording for other tools: VRM Animation, glTF binary, or BVH.
+
+    The audio stays in the recording's audio.wav; the exports' key n is at n/30 s, so
+    they line up with it from sample 0."""
+    from pathlib import Path
+
+    from echoagent.avatar.export import EXPORT_FORMATS, EXPRESSION_SETS, export_recording
+    from echoagent.errors import ConfigurationError
+
+    if format not in EXPORT_FORMATS:
+        raise _fail(f"unknown format {format!r}; choose one of: {', '.join(EXPORT_FORMATS)}")
+    if expressions not in EXPRESSION_SETS:
+        raise _fail(f"unknown expressions {expressions!r}; choose one of: "
+                    f"{', '.join(EXPRESSION_SETS)}")
+    if out is None:
+        if format == "bvh":
+            raise _fail("the recording's motion.bvh is the BVH export; give --out to copy it")
+        base = Path(recording)
+        out = str((base.parent if base.is_file() else base) / f"motion.{format}")
+    try:
+        path = export_recording(recording, format, out, expressions=expressions,  # type: ignore[arg-type]
+                                overwrite=force)
+    except ConfigurationError as err:
+        raise _fail(str(err)) from None
+    except OSError as err:
+        raise _fail(f"export: {err}", code=1) from None
+    typer.echo(f"wrote {path} ({path.stat().st_size / 1e6:.2f} MB)")
+
+
 # --- eval (echoagent.eval) ------------------------------------------------------------
 @app.command("eval")
 def eval_motion(

@@ -225,7 +225,7 @@ def _outward(positions: F64, tris: npt.NDArray[np.int64], axis_points: F64) -> n
     return out
 
 
-def _ellipsoid(centre: Sequence[float], radii: Sequence[float], rings: int, per_ring: int
+def _ellipsoid(centre: npt.ArrayLike, radii: npt.ArrayLike, rings: int, per_ring: int
                ) -> tuple[F64, npt.NDArray[np.int64], F64]:
     """UV ellipsoid, poles on +-Y. Returns positions, triangles, unit directions."""
     theta = np.linspace(0.0, math.pi, rings + 1)[1:-1]
@@ -385,14 +385,14 @@ EYE_RADIUS = 0.0125
 
 
 def _head_centre() -> F64:
-    return _p("head") + HEAD_OFFSET
+    return np.asarray(_p("head") + HEAD_OFFSET, dtype=np.float64)
 
 
 def _on_head(x: float, y: float, out: float = 0.0) -> F64:
     """The front surface point of the head ellipsoid at local (x, y), pushed out."""
     rx, ry, rz = HEAD_RADII
     z = rz * math.sqrt(max(0.0, 1.0 - (x / rx) ** 2 - (y / ry) ** 2))
-    return _head_centre() + np.array([x, y, z + out])
+    return np.asarray(_head_centre() + np.array([x, y, z + out]), dtype=np.float64)
 
 
 def _eye_centre(sign: float) -> F64:
@@ -646,8 +646,8 @@ class _Face:
         m["tongueOut"] = self.of("tongue")[:, None] * (ez * 0.024 - ey * 0.004)
         # eyes
         for name, sign in (("Left", 1.0), ("Right", -1.0)):
-            side = "l" if sign > 0 else "r"
-            eye = self.of(f"eye_{side}")
+            which = "l" if sign > 0 else "r"
+            eye = self.of(f"eye_{which}")
             c = _eye_centre(sign)
             for look, (ax_x, ax_y) in EYE_LOOK.items():
                 yaw = ax_y * sign  # "out" is +X for the left eye, -X for the right
@@ -656,7 +656,7 @@ class _Face:
             m[f"eyeBlink{name}"] = self.lid(sign, True, UPPER_CLOSED)
             m[f"eyeWide{name}"] = self.lid(sign, True, UPPER_WIDE)
             m[f"eyeSquint{name}"] = self.lid(sign, False, LOWER_SQUINT) + self.lid(sign, True, UPPER_OPEN + 0.15)
-            brow = self.of(f"brow_{side}")
+            brow = self.of(f"brow_{which}")
             t = self.param[:, 0]
             m[f"browDown{name}"] = brow[:, None] * (-ey * 0.0055 - ex * sign * 0.0015)
             m[f"browOuterUp{name}"] = (brow * _smooth(t, 0.2, 1.0))[:, None] * ey * 0.0075

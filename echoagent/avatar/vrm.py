@@ -47,6 +47,7 @@ from echoagent.motion.skeleton import (
 )
 
 Flavour = Literal["vrm1", "vrm0", "glb", "mixamo"]
+FLAVOURS: tuple[str, ...] = ("vrm1", "vrm0", "glb", "mixamo")
 F64 = npt.NDArray[np.float64]
 
 MODEL_NAME = "echoagent default avatar"
@@ -170,14 +171,15 @@ def _rig(options: ModelOptions) -> _Rig:
                 inv = quat_conj(bone[p])
                 t[k] = quat_rotate(inv, pos[j] - pos[p]) * 100.0
                 r[k] = quat_mul(inv, bone[j])
-        return _Rig(joints, names, t, r, 0.01, "Armature", glob, pos, flip=False)
+        return _Rig(joints, names, t, r, 0.01, "Armature", np.asarray(glob, dtype=np.float64),
+                    np.asarray(pos, dtype=np.float64), flip=False)
     pos, _ = forward_kinematics_with_rotations(rest_root, ident)
     flip = options.flavour == "vrm0"
     turn = np.array([-1.0, 1.0, -1.0]) if flip else np.ones(3)
     names = [VRM0_BONES[JOINT_NAMES[j]] if flip else JOINT_NAMES[j] for j in joints]
     t = np.array([(rest_root if PARENTS[j] < 0 else OFFSETS[j]) * turn for j in joints])
     return _Rig(joints, names, t, np.tile([1.0, 0.0, 0.0, 0.0], (len(joints), 1)), 1.0, "Root",
-                ident, pos * turn, flip)
+                np.asarray(ident, dtype=np.float64), np.asarray(pos * turn, dtype=np.float64), flip)
 
 
 def _bind(mesh: MeshData, rig: _Rig) -> tuple[F64, F64, dict[str, F64]]:
@@ -444,6 +446,7 @@ def write_default_vrm(path: str | Path | None = None) -> Path:
 
 
 __all__ = [
+    "FLAVOURS",
     "PRESETS",
     "Animation",
     "Flavour",
