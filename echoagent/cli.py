@@ -293,6 +293,31 @@ def avatar_export(
     typer.echo(f"wrote {target} ({len(data) / 1e6:.1f} MB, {flavour})")
 
 
+@avatar_app.command("fixtures")
+def avatar_fixtures(
+    out_dir: Annotated[str, typer.Argument(help="Directory to write the test models into.")],
+) -> None:
+    """Write the test models our code builds (VRM 1.0 and 0.x, Mixamo-named and plain GLB,
+    no fingers/expressions, and the broken ones: no humanoid, truncated) for trying a
+    loader or renderer. Needs pygltflib."""
+    from pathlib import Path
+
+    from echoagent.avatar.fixtures import FIXTURES
+
+    target = Path(out_dir)
+    try:
+        target.mkdir(parents=True, exist_ok=True)
+        for name, build in FIXTURES.items():
+            (target / name).write_bytes(build())
+            typer.echo(f"wrote {target / name}")
+    except ModuleNotFoundError as err:
+        if err.name != "pygltflib":
+            raise
+        raise _fail("building models needs pygltflib: pip install 'echoagent[avatar]'") from None
+    except OSError as err:
+        raise _fail(f"cannot write to {target}: {err}", code=1) from None
+
+
 @app.command("export")
 def export(
     recording: Annotated[str, typer.Argument(help="A recording directory (what simulate wrote).")],

@@ -309,6 +309,12 @@ def test_cli_export_and_avatar_export(recording, tmp_path: Path, gltf_validate) 
     res = runner.invoke(app, ["avatar", "export", str(tmp_path / "m.glb"), "--flavour", "mixamo"])
     assert res.exit_code == 0, res.output
     assert "mixamorig:Hips" in json.dumps(read_glb((tmp_path / "m.glb").read_bytes())[0]["nodes"])
+    res = runner.invoke(app, ["avatar", "fixtures", str(tmp_path / "models")])
+    assert res.exit_code == 0, res.output
+    from echoagent.avatar.fixtures import FIXTURES
+
+    assert sorted(p.name for p in (tmp_path / "models").iterdir()) == sorted(FIXTURES)
+    assert (tmp_path / "models" / "default.vrm").read_bytes() == default_vrm_path().read_bytes()
 
 
 def test_without_pygltflib_the_default_avatar_reads_and_glTF_exports_say_what_to_install(
