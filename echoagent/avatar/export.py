@@ -139,6 +139,8 @@ def load_recording(path: str | Path) -> Recording:
         root, rot = np.asarray(c.root_pos, np.float64), np.asarray(c.rotations, np.float64)
     if root.shape[0] == 0:
         raise ConfigurationError(f"{rec_dir / 'motion.bvh'} has no frames")
+    if not (np.all(np.isfinite(root)) and np.all(np.isfinite(rot))):
+        raise ConfigurationError(f"{rec_dir / 'motion.bvh'} has non-finite values")
     if face is None:
         face = np.zeros((root.shape[0], len(ARKIT_BLENDSHAPES)))
     elif face.shape[0] != root.shape[0]:

@@ -265,6 +265,12 @@ def test_bad_recordings_and_targets_get_clear_errors(recording, tmp_path: Path) 
     with pytest.raises(ConfigurationError, match="no frames"):
         load_recording(broken)
     whole = (path / "motion.bvh").read_bytes()
+    lines = whole.decode().splitlines()
+    motion_at = lines.index("MOTION") + 3
+    lines[motion_at + 5] = " ".join(["nan"] * len(lines[motion_at + 5].split()))
+    (broken / "motion.bvh").write_text("\n".join(lines) + "\n")
+    with pytest.raises(ConfigurationError, match="non-finite"):
+        load_recording(broken)
     (broken / "motion.bvh").write_bytes(whole[: len(whole) * 3 // 4])  # cut off mid-motion
     with pytest.raises(ConfigurationError, match="motion.bvh"):
         load_recording(broken)
