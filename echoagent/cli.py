@@ -607,7 +607,8 @@ def serve(
             gen.load()  # type: ignore[attr-defined]  # load now: fail before listening
         live = None
         if viewer is not None:
-            from echoagent.sinks.viewer import LiveViewer, ViewerTap
+            from echoagent.sinks.viewer import LiveViewer
+            from echoagent.tap import ViewerTap
             from echoagent.tools import default_registry
 
             actions = default_registry().actions

@@ -55,13 +55,13 @@ from echoagent.client.rollback import InterruptResult, RollbackLog, StepRecord, 
 from echoagent.client.timeline import (
     EndGesture,
     Request,
-    RunningAction,
-    StartAction,
     StartMusic,
     StepState,
     StopMusic,
+    action_result,
     apply_requests,
     music_title_after,
+    start_action,
 )
 from echoagent.constants import (
     FRAMES_PER_STEP,
@@ -317,16 +317,8 @@ class MotionClient:
     async def send_action(self, name: str) -> dict[str, Any]:
         """Start action ``name`` at the next step; returns its kind, seq and pts."""
         action = self.exemplars.action(name)
-        exemplar = await self.exemplars.get(name)
-        steps = max(1, math.ceil(action.duration_s / STEP_SECONDS - 1e-9))
-        seq = self._request(StartAction(RunningAction(name, action.kind, exemplar, steps)))
-        return {
-            "action": name,
-            "kind": action.kind,
-            "seq": seq,
-            "starts_at_pts": round(step_pts(seq), 6),
-            "duration_s": round(steps * STEP_SECONDS, 6) if action.kind == "gesture" else None,
-        }
+        request = start_action(name, action.kind, action.duration_s, await self.exemplars.get(name))
+        return action_result(request, self._request(request))
 
     def _request(self, request: Request) -> int:
         self._requests.append(request)

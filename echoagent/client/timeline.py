@@ -9,11 +9,13 @@ the state per step, so a rollback rewinds it exactly.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from dataclasses import dataclass, replace
-from typing import TYPE_CHECKING, Literal, assert_never
+from typing import TYPE_CHECKING, Any, Literal, assert_never
 
 from echoagent.audio.player import MusicPlayer, MusicState
+from echoagent.constants import STEP_SECONDS, step_pts
 from echoagent.generator.base import Exemplar
 from echoagent.packets import ActionEnded, ActionStarted, AnyPacketEvent, MusicStarted, MusicStopped
 
@@ -70,6 +72,26 @@ class StepState:
     def running(self) -> RunningAction | None:
         """The action whose exemplar drives this step: the gesture, else the posture."""
         return self.gesture or self.posture
+
+
+def start_action(name: str, kind: Literal["gesture", "posture"], duration_s: float,
+                 exemplar: Exemplar) -> StartAction:
+    """The request that starts action ``name``; a gesture lasts whole steps covering its
+    ``duration_s``, a posture until it is replaced."""
+    steps = max(1, math.ceil(duration_s / STEP_SECONDS - 1e-9))
+    return StartAction(RunningAction(name, kind, exemplar, steps))
+
+
+def action_result(request: StartAction, seq: int) -> dict[str, Any]:
+    """What `send_action` answers (the LLM reads it): the action, when it starts, how long."""
+    action = request.action
+    return {
+        "action": action.name,
+        "kind": action.kind,
+        "seq": seq,
+        "starts_at_pts": round(step_pts(seq), 6),
+        "duration_s": round(action.steps * STEP_SECONDS, 6) if action.kind == "gesture" else None,
+    }
 
 
 def gesture_ended(gesture: RunningAction, posture: RunningAction | None,

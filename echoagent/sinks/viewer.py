@@ -32,9 +32,9 @@ from websockets.datastructures import Headers
 from websockets.exceptions import ConnectionClosed
 from websockets.http11 import Request, Response
 
-from echoagent.constants import FPS, SAMPLE_RATE, step_pts
+from echoagent.constants import FPS, SAMPLE_RATE
 from echoagent.errors import ToolError
-from echoagent.packets import ActionStarted, Packet, describe_event
+from echoagent.packets import Packet, describe_event
 from echoagent.sinks.replay import web_asset
 
 log = logging.getLogger(__name__)
@@ -190,123 +190,16 @@ class LiveViewer:
             self._server = None
 
 
-class _TapSession:
-    def __init__(self, tap: ViewerTap, inner: Any) -> None:
-        self.tap, self.inner, self.seq = tap, inner, 0
+def __getattr__(name: str) -> Any:
+    if name == "ViewerTap":  # moved: it wraps a generator, it is not a sink
+        import warnings
 
-    @property
-    def steps_done(self) -> int:
-        return int(self.inner.steps_done)
+        from echoagent.tap import ViewerTap
 
-    async def step(self, audio: Any, control: Any = None) -> Any:
-        if self.tap.current is self:
-            control = self.tap._inject(control)
-        chunk = await self.inner.step(audio, control)
-        if self.tap.current is self:
-            events = (self.tap.started_event(control.exemplar.name, self.seq)
-                      if control is not None and control.exemplar is not None
-                      and control.exemplar.name != self.tap.last_action else None)
-            if control is not None and control.exemplar is not None:
-                self.tap.last_action = control.exemplar.name
-            packet = Packet(self.seq, step_pts(self.seq), np.asarray(audio, np.float32), chunk,
-                            (events,) if events else ())
-            await self.tap.viewer.on_packet(packet)
-        self.seq += 1
-        return chunk
-
-    async def rollback(self, n_steps: int) -> None:
-        await self.inner.rollback(n_steps)
-        self.seq -= n_steps
-        if self.tap.current is self:
-            await self.tap.viewer.on_flush(self.seq)
-
-    async def close(self) -> None:
-        await self.inner.close()
+        warnings.warn("echoagent.sinks.viewer.ViewerTap moved to echoagent.tap.ViewerTap",
+                      DeprecationWarning, stacklevel=2)
+        return ViewerTap
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
-class ViewerTap:
-    """A `MotionGenerator` that shows what it generates in a `LiveViewer`.
-
-    For ``echoagent serve --viewer``: the server's generator is wrapped, and the newest
-    client session plays in the page (its input audio and the motion made from it).
-
-        viewer = await LiveViewer(port=8780).start()
-        server = MotionServer(ViewerTap(LocalGenerator(), viewer), port=8765)
-    """
-
-    def __init__(self, inner: Any, viewer: LiveViewer, actions: Any = None) -> None:
-        self.inner = inner
-        self.viewer = viewer
-        self.current: _TapSession | None = None
-        self.last_action: str | None = None
-        self.actions = actions  # an echoagent.tools.ActionLibrary (default: the registry's)
-        self._exemplars: dict[str, Any] = {}
-        self._injected: tuple[Any, int | None] | None = None  # (exemplar, steps left or None)
-
-    # -- AvatarControl, for the viewer's buttons ------------------------------------
-    # The page's action buttons inject an exemplar into the newest session's next steps
-    # (when its client sends no action of its own); a gesture for its duration, a posture
-    # until replaced. Music is mixed by the client session, which the server never sees.
-
-    async def send_action(self, action: str) -> dict[str, Any]:
-        import math
-
-        from echoagent.constants import STEP_SECONDS
-        from echoagent.errors import ToolError
-        from echoagent.motion.exemplars import load_exemplar
-
-        if self.actions is None:
-            from echoagent.tools import default_registry
-
-            self.actions = default_registry().actions
-        spec = self.actions.get(action)
-        if spec is None:
-            raise ToolError(f"unknown action {action!r}; known: {', '.join(self.actions.names())}")
-        if action not in self._exemplars:
-            self._exemplars[action] = await self.inner.encode_exemplar(action, load_exemplar(spec.exemplar))
-        steps = None if spec.kind == "posture" else max(1, math.ceil(spec.duration_s / STEP_SECONDS))
-        self._injected = (self._exemplars[action], steps)
-        return {"status": "started", "action": action, "kind": spec.kind}
-
-    async def play_music(self, title: str | None = None) -> dict[str, Any]:
-        from echoagent.errors import ToolError
-
-        raise ToolError("music is mixed by the client session; the motion server only hears its audio")
-
-    async def stop_music(self) -> dict[str, Any]:
-        return await self.play_music()
-
-    def started_event(self, action: str, seq: int) -> ActionStarted:
-        spec = self.actions.get(action) if self.actions is not None else None
-        kind = spec.kind if spec is not None else "gesture"
-        return ActionStarted(action, kind, seq)
-
-    def _inject(self, control: Any) -> Any:
-        from echoagent.generator.base import Control
-
-        if self._injected is None or (control is not None and control.exemplar is not None):
-            return control
-        exemplar, left = self._injected
-        if left is not None:
-            self._injected = (exemplar, left - 1) if left > 1 else None
-        return Control(exemplar=exemplar, reset=bool(control is not None and control.reset))
-
-    @property
-    def info(self) -> Any:
-        return self.inner.info
-
-    async def open(self, config: Any = None) -> _TapSession:
-        session = _TapSession(self, await self.inner.open(config))
-        self.current = session
-        self.last_action = None
-        await self.viewer.reset()
-        return session
-
-    async def encode_exemplar(self, name: str, clip: Any) -> Any:
-        return await self.inner.encode_exemplar(name, clip)
-
-    async def aclose(self) -> None:
-        await self.inner.aclose()
-
-
-__all__ = ["LiveViewer", "ViewerTap", "encode_packet_frame"]
+__all__ = ["LiveViewer", "encode_packet_frame"]

@@ -149,7 +149,7 @@ def test_viewer_tap_shows_a_motion_server_session():
     """`echoagent serve --viewer`: the server's generator is tapped into a LiveViewer."""
     from echoagent.generator.remote import RemoteGenerator
     from echoagent.server import MotionServer
-    from echoagent.sinks.viewer import ViewerTap
+    from echoagent.tap import ViewerTap
     from echoagent.testing import FakeGenerator
 
     received: list[object] = []
@@ -186,7 +186,7 @@ def test_viewer_tap_buttons_inject_actions_into_the_newest_session():
     import pytest
 
     from echoagent.errors import ToolError
-    from echoagent.sinks.viewer import ViewerTap
+    from echoagent.tap import ViewerTap
     from echoagent.testing import FakeGenerator
 
     async def go():
@@ -211,9 +211,13 @@ def test_viewer_tap_buttons_inject_actions_into_the_newest_session():
         return result, shown
 
     result, shown = anyio.run(go)
-    assert result == {"status": "started", "action": "raise_up_both_hands", "kind": "gesture"}
-    started = [p.seq for p in shown for e in p.events if e.type == "action_started"]
-    assert started == [1]
+    # the same answer and events as MotionClient.send_action (one timeline, no drift)
+    assert result == {"action": "raise_up_both_hands", "kind": "gesture", "seq": 1,
+                      "starts_at_pts": 0.266667, "duration_s": 2.133333}
+    started = [(p.seq, e.until_seq) for p in shown for e in p.events if e.type == "action_started"]
+    assert started == [(1, 9)]
+    ended = [(p.seq, e.action) for p in shown for e in p.events if e.type == "action_ended"]
+    assert ended == [(9, "raise_up_both_hands")]
     # the gesture runs for its duration (2 s = 8 steps), then the arms come back down
     from echoagent.motion.skeleton import JOINT_INDEX
 
