@@ -13,7 +13,7 @@ from typing import Annotated, Any, get_args
 import typer
 
 import echoagent
-from echoagent.generator.patterns import PatternName
+from echoagent.constants import PatternName
 from echoagent.training.recipes import STAGE_RECIPES, variants_help  # plain data, no torch
 
 app = typer.Typer(

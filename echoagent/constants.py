@@ -6,6 +6,8 @@ exactly 6400 samples of 24 kHz audio (266.67 ms).
 
 from __future__ import annotations
 
+from typing import Literal
+
 SAMPLE_RATE = 24_000  # internal audio: mono float32 in [-1, 1]
 FPS = 30  # native motion frame rate
 RENDER_FPS = 60  # frame rate after interpolation, for BVH files and viewers
@@ -22,3 +24,7 @@ LATENT_HZ = FPS / FRAMES_PER_LATENT  # 7.5
 def step_pts(seq: int) -> float:
     """Presentation time (seconds) of step `seq`; computed, never accumulated."""
     return seq * SAMPLES_PER_STEP / SAMPLE_RATE
+
+# The generator's codebook patterns (echoagent.generator.patterns); here so the CLI can
+# list them without importing numpy.
+PatternName = Literal["flattened", "parallel"]

@@ -26,3 +26,14 @@ def test_cli_version():
     )
     assert out.returncode == 0
     assert out.stdout.strip() == f"echoagent {echoagent.__version__}"
+
+
+def test_the_command_line_starts_without_the_numeric_stack():
+    # `echoagent --help` must load nothing heavy: each public name loads on first use.
+    code = (
+        "import sys, echoagent, echoagent.cli;"
+        "print(sorted(m for m in ('numpy', 'torch', 'websockets', 'jsonschema') if m in sys.modules))"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "[]"
+    assert echoagent.Avatar.__module__ == "echoagent.embed"  # a lazy name resolves

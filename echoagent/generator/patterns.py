@@ -39,14 +39,12 @@ Ids are in one unified vocabulary (see `Vocab`); ``vocab.pad`` marks empty slots
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Literal, get_args
+from typing import get_args
 
 import numpy as np
 import numpy.typing as npt
 
-from echoagent.constants import LATENTS_PER_STEP
-
-PatternName = Literal["flattened", "parallel"]
+from echoagent.constants import LATENTS_PER_STEP, PatternName
 
 
 @dataclass(frozen=True)
