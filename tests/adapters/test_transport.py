@@ -10,7 +10,7 @@ from websockets.asyncio.server import ServerConnection, serve
 from websockets.http11 import Request, Response
 
 import adapters
-import adapters.transport as transport_module
+import echoagent.websocket as websocket_module
 from adapters.transport import (
     ConnectTarget,
     ReconnectPolicy,
@@ -136,7 +136,7 @@ def test_proxy_support_follows_the_installed_websockets() -> None:
     import websockets
 
     major = int(websockets.__version__.split(".")[0])
-    assert transport_module.SUPPORTS_PROXY is (major >= 15)
+    assert websocket_module.SUPPORTS_PROXY is (major >= 15)
 
 
 async def test_a_proxy_on_websockets_before_15_is_a_clear_error(
@@ -145,7 +145,7 @@ async def test_a_proxy_on_websockets_before_15_is_a_clear_error(
     """websockets 13/14 have no ``proxy=``: a set proxy is refused up front (not a raw
     TypeError from inside the library); an unset one connects as usual (the run on the
     minimum versions in .ci/run exercises that path for real)."""
-    monkeypatch.setattr(transport_module, "SUPPORTS_PROXY", False)
+    monkeypatch.setattr(websocket_module, "SUPPORTS_PROXY", False)
     t = WebSocketTransport(
         _target("ws://127.0.0.1:9/"), TransportOptions(proxy="http://proxy.invalid:3128")
     )
