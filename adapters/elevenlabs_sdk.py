@@ -184,7 +184,7 @@ class AvatarAudioInterface(AudioInterface):
 
     def stop(self) -> None:
         try:
-            self.inner.stop()
+            self.inner.stop()  # type: ignore[no-untyped-call]
         finally:
             self._core.thread.stop()
 
@@ -197,7 +197,7 @@ class AvatarAudioInterface(AudioInterface):
         except EchoAgentError as err:
             log.warning("avatar barge-in failed: %s", err)
         finally:
-            self.inner.interrupt()
+            self.inner.interrupt()  # type: ignore[no-untyped-call]
 
 
 class AsyncAvatarAudioInterface(AsyncAudioInterface):
@@ -245,7 +245,7 @@ class AsyncAvatarAudioInterface(AsyncAudioInterface):
 
     async def stop(self) -> None:
         try:
-            await self.inner.stop()
+            await self.inner.stop()  # type: ignore[no-untyped-call]
         finally:
             with anyio.CancelScope(shield=True):
                 await anyio.to_thread.run_sync(self._core.thread.stop)
@@ -259,7 +259,7 @@ class AsyncAvatarAudioInterface(AsyncAudioInterface):
         except EchoAgentError as err:
             log.warning("avatar barge-in failed: %s", err)
         finally:
-            await self.inner.interrupt()
+            await self.inner.interrupt()  # type: ignore[no-untyped-call]
         await anyio.lowlevel.checkpoint()
 
 

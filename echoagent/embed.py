@@ -273,6 +273,11 @@ class Avatar:
         async for _ in self.packets():
             pass
 
+    def played_position(self, response_id: str | None = None) -> tuple[str | None, int | None]:
+        """(item, ms heard) of the latest agent audio played so far (see
+        `MotionClient.played_position`): what an SDK's playback tracker wants to know."""
+        return self.client.played_position(response_id)
+
     @property
     def stats(self) -> ClientStats:
         """The client's counters: steps, late steps, rollbacks, timings."""

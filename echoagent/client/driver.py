@@ -296,6 +296,13 @@ class MotionClient:
         """Playout position in seconds on the session clock."""
         return self.clock.played_seconds()
 
+    def played_position(self, response_id: str | None = None) -> tuple[str | None, int | None]:
+        """(item, ms of it heard) of the latest agent audio the user has heard so far (of
+        ``response_id``; None: of any response), or (None, None) before any. What a
+        playback tracker reports; `interrupt` reports the same at a barge-in."""
+        playing = self.clock.playing_seq()
+        return self._log.played_position(response_id, playing, self.clock.fraction_played(playing))
+
     # --- actions ----------------------------------------------------------------------
 
     async def exemplar_for(self, name: str) -> Exemplar:

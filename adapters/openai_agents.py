@@ -1,0 +1,222 @@
+"""An avatar for a realtime agent run by the OpenAI Agents SDK (``openai-agents``,
+`agents.realtime`).
+
+    avatar = AgentsAvatar(generator, sinks=[LiveViewer()])
+    agent = RealtimeAgent(name="guide", instructions="...", tools=[*my_tools, *avatar.function_tools()])
+    session = await RealtimeRunner(agent).run(model_config=avatar.model_config({"api_key": key}))
+    async with avatar, session:
+        async for event in avatar.watch(session):   # every event, after the avatar saw it
+            ...                                      # your own handling, unchanged
+
+* ``audio`` events (pcm16 at 24 kHz with ``item_id`` and ``response_id``; G.711 when the
+  session says so) feed the avatar; ``audio_end`` ends that response's audio;
+  ``audio_interrupted`` is a barge-in: the avatar flushes and settles.
+* The avatar's playout clock drives the SDK's playback tracker (`AvatarPlaybackTracker`,
+  put in the model config by `model_config`): when the user barges in, the SDK truncates
+  the assistant's item at what the avatar actually played, not at what was received.
+* `function_tools` offers the avatar's tools (``play_music``, ``stop_music``,
+  ``send_action`` and plugin tools) as the SDK's `FunctionTool`s, run through the avatar's
+  dispatch (schema validation; an invalid call gets the error text back, as with our own
+  adapters). They are not in the SDK's strict mode, which would make every property
+  required (``play_music.title`` is optional).
+* An event the bridge does not know is skipped (logged once per type); audio it cannot
+  decode is skipped with a warning. The conversation goes on.
+
+The avatar runs on the loop of the code that enters it (the SDK's session runs there too).
+"""
+
+from __future__ import annotations
+
+import logging
+from collections.abc import AsyncIterator, Awaitable, Callable, Mapping, Sequence
+from typing import TYPE_CHECKING, Any
+
+from agents.realtime import RealtimePlaybackTracker
+from agents.tool import FunctionTool
+
+from echoagent.audio.pcm import decode_audio
+from echoagent.embed import Avatar, BargeIn
+from echoagent.errors import AudioFormatError
+from echoagent.events import AudioFormat
+from echoagent.packets import AgentFailed
+
+if TYPE_CHECKING:
+    from agents.realtime import RealtimePlaybackState, RealtimeSession
+
+    from echoagent.generator.base import MotionGenerator
+    from echoagent.sinks.base import Sink
+    from echoagent.tools import ToolRegistry
+
+log = logging.getLogger("echoagent.openai_agents")
+
+PCM16_24K = AudioFormat("pcm16", 24_000)
+# session events that carry nothing for the avatar (tools run through `function_tools`)
+_IGNORED = frozenset({
+    "agent_start", "agent_end", "handoff", "tool_start", "tool_end", "tool_approval_required",
+    "raw_model_event", "history_updated", "history_added", "guardrail_tripped",
+    "input_audio_timeout_triggered",
+})
+
+
+def wire_format(fmt: Any) -> AudioFormat:
+    """The SDK's audio format (a legacy name, a GA mapping or a typed object) as ours;
+    None is the SDK's default, pcm16 at 24 kHz. AudioFormatError for anything else."""
+    if fmt is None:
+        return PCM16_24K
+    if isinstance(fmt, str):
+        kind, rate = fmt.lower(), None
+    elif isinstance(fmt, Mapping):
+        kind, rate = str(fmt.get("type", "")).lower(), fmt.get("rate")
+    else:
+        kind, rate = str(getattr(fmt, "type", "")).lower(), getattr(fmt, "rate", None)
+    if kind in ("pcm16", "pcm", "audio/pcm"):
+        return AudioFormat("pcm16", int(rate or 24_000))
+    if kind in ("g711_ulaw", "audio/pcmu", "pcmu"):
+        return AudioFormat("ulaw", 8_000)
+    if kind in ("g711_alaw", "audio/pcma", "pcma"):
+        return AudioFormat("alaw", 8_000)
+    raise AudioFormatError(f"unknown realtime audio format {fmt!r}")
+
+
+class AvatarPlaybackTracker(RealtimePlaybackTracker):
+    """The SDK's playback tracker, answered from the avatar's playout clock: the item
+    playing and how many ms of it the user has heard. (``on_play_ms`` / ``on_play_bytes``
+    are not needed: the avatar knows what it played.)"""
+
+    def __init__(self, avatar: Avatar) -> None:
+        super().__init__()
+        self.avatar = avatar
+        self.format = PCM16_24K
+        self._content_index: dict[str, int] = {}
+        self._cleared: str | None = None  # the SDK handled a barge-in of this item
+
+    def set_audio_format(self, format: Any) -> None:
+        super().set_audio_format(format)
+        try:
+            self.format = wire_format(format)
+        except AudioFormatError as err:
+            log.warning("%s; treating the audio as pcm16 at 24 kHz, as the SDK does", err)
+            self.format = PCM16_24K
+
+    def seen(self, item_id: str, content_index: int) -> None:
+        self._content_index[item_id] = content_index
+
+    def on_interrupted(self) -> None:
+        super().on_interrupted()
+        self._cleared, _ = self.avatar.played_position()
+
+    def get_state(self) -> RealtimePlaybackState:
+        item, ms = self.avatar.played_position()
+        if item is None or ms is None or ms <= 0 or item == self._cleared:
+            return {"current_item_id": None, "current_item_content_index": None, "elapsed_ms": None}
+        return {
+            "current_item_id": item,
+            "current_item_content_index": self._content_index.get(item, 0),
+            "elapsed_ms": float(ms),
+        }
+
+
+class AgentsAvatar:
+    """An `echoagent.Avatar` attached to a `RealtimeSession` (see the module docstring).
+
+    generator: the `MotionGenerator` (default: the bundled reference model).
+    drive:     feed the packets to the sinks in the background (False: you iterate
+               ``avatar.avatar.packets()`` yourself).
+    The other keywords go to `echoagent.Avatar` (sinks, tools, realtime, ...).
+    """
+
+    def __init__(self, generator: MotionGenerator | None = None, *, sinks: Sequence[Sink] = (),
+                 tools: ToolRegistry | None = None, drive: bool = True,
+                 **avatar_options: Any) -> None:
+        self.drive = drive
+        if generator is None:
+            from echoagent.generator.local import LocalGenerator
+
+            generator = LocalGenerator()
+        self.avatar = Avatar(generator, sinks=sinks, tools=tools, **avatar_options)
+        self.playback_tracker = AvatarPlaybackTracker(self.avatar)
+        self.barge_ins: list[BargeIn] = []
+        self.audio_skipped = 0
+        self.events_skipped: dict[str, int] = {}
+        self._responses: dict[str, str | None] = {}  # item id -> response id
+
+    async def __aenter__(self) -> AgentsAvatar:
+        await self.avatar.__aenter__()
+        if self.drive:
+            self.avatar.start_soon(self.avatar.run)
+        return self
+
+    async def __aexit__(self, *exc: object) -> None:
+        await self.avatar.aclose()
+
+    # --- what the SDK is given ----------------------------------------------------------
+
+    def model_config(self, config: Mapping[str, Any] | None = None) -> dict[str, Any]:
+        """``config`` (the runner's model config: api_key, url, ...) with the avatar's
+        playback tracker."""
+        return {**(config or {}), "playback_tracker": self.playback_tracker}
+
+    def function_tools(self) -> list[FunctionTool]:
+        """The avatar's tools as the SDK's function tools (not strict: see the module)."""
+        from echoagent.tools import to_openai_realtime
+
+        return [
+            FunctionTool(
+                name=t["name"], description=t["description"], params_json_schema=t["parameters"],
+                on_invoke_tool=self._invoker(t["name"]), strict_json_schema=False,
+            )
+            for t in to_openai_realtime(self.avatar.tools)
+        ]
+
+    def _invoker(self, name: str) -> Callable[[Any, str], Awaitable[str]]:
+        async def invoke(context: Any, arguments: str) -> str:
+            call_id = getattr(context, "tool_call_id", None)
+            result = await self.avatar.call_tool(name, arguments, call_id)
+            return result.content  # an error's text goes back to the model, as dispatch says
+
+        return invoke
+
+    # --- session events in ----------------------------------------------------------------
+
+    async def watch(self, session: RealtimeSession) -> AsyncIterator[Any]:
+        """Every event of ``session``, each after the avatar handled it."""
+        async for event in session:
+            await self.handle(event)
+            yield event
+
+    async def handle(self, event: Any) -> None:
+        """Feed one session event to the avatar (unknown ones are skipped and logged)."""
+        kind = getattr(event, "type", None)
+        if kind == "audio":
+            self._on_audio(event)
+        elif kind == "audio_end":
+            self.avatar.end_response(self._responses.get(event.item_id))
+        elif kind == "audio_interrupted":
+            rid = self._responses.get(event.item_id)
+            self.barge_ins.append(await self.avatar.interrupt(rid))
+        elif kind == "error":
+            log.warning("realtime session error: %s", event.error)
+            self.avatar.add_event(AgentFailed(str(event.error)))
+        elif kind not in _IGNORED:
+            key = str(kind)
+            if key not in self.events_skipped:
+                log.info("skipped a session event the avatar does not know: %r", kind)
+            self.events_skipped[key] = self.events_skipped.get(key, 0) + 1
+
+    def _on_audio(self, event: Any) -> None:
+        audio = event.audio
+        fmt = self.playback_tracker.format
+        try:
+            pcm = decode_audio(audio.data, fmt)
+        except (AudioFormatError, TypeError) as err:
+            self.audio_skipped += 1
+            log.warning("skipped an audio event that is not %s: %s", fmt.name, err)
+            return
+        item = event.item_id
+        rid = getattr(audio, "response_id", None)
+        self._responses[item] = rid
+        self.playback_tracker.seen(item, event.content_index)
+        self.avatar.push_audio(pcm, fmt.sample_rate, response_id=rid, item_id=item)
+
+
+__all__ = ["AgentsAvatar", "AvatarPlaybackTracker", "wire_format"]

@@ -1,0 +1,119 @@
+"""The OpenAI Agents SDK bridge, with `agents.realtime` itself talking over a real loopback
+websocket to our fake Realtime server (no patching: the runner's model config takes the
+URL)."""
+
+from __future__ import annotations
+
+import json
+import logging
+from pathlib import Path
+from types import SimpleNamespace
+from typing import Any
+
+import anyio
+import pytest
+from agents.realtime import RealtimeAgent, RealtimeRunner
+
+from adapters.openai_agents import AgentsAvatar, wire_format
+from adapters.testing import FakeOpenAIRealtimeServer, Script, ScriptedToolCall, Turn, synth_speech
+from echoagent.audio.wav import read_wav
+from echoagent.errors import AudioFormatError
+from echoagent.events import AudioFormat
+from echoagent.motion.bvh import read_bvh
+from echoagent.sinks.recorder import Recorder
+from echoagent.testing import FakeGenerator
+
+pytestmark = pytest.mark.anyio
+
+# server VAD with its two switches said out loud (what the fake on this branch asks for)
+SETTINGS: Any = {"turn_detection": {"type": "server_vad", "create_response": True,
+                                    "interrupt_response": True}}
+
+
+def _script() -> Script:
+    story = Turn(synth_speech(3.0, seed=6), "Here is a long story about dancing robots.",
+                 interrupt_at_ms=1500)  # the user barges in 1.5 s into it
+    call = ScriptedToolCall("send_action", {"action": "thinking"}, at_ms=300,
+                            expect_result=lambda r: json.loads(r)["action"] == "thinking",
+                            followup=story)
+    bad = ScriptedToolCall("play_music", {"title": 7}, at_ms=300,
+                           expect_result=lambda r: "title" in r and "string" in r)
+    greeting = Turn(synth_speech(0.6, seed=5), "Hi! Let me think.", tool_calls=[call, bad])
+    return Script(greeting=greeting, turns=[Turn(synth_speech(0.5, seed=7), "Okay, stopping.")])
+
+
+async def test_realtime_session_drives_the_avatar(tmp_path: Path) -> None:
+    avatar = AgentsAvatar(FakeGenerator(), sinks=[Recorder(tmp_path)])
+    kinds: list[str] = []
+    async with FakeOpenAIRealtimeServer(_script(), speed=2.0) as fake:
+        agent = RealtimeAgent(name="guide", instructions="Be brief.",
+                              tools=avatar.function_tools())
+        url = f"ws://127.0.0.1:{fake.port}/v1/realtime?model=gpt-realtime"
+        config = avatar.model_config({"api_key": fake.api_key, "url": url,
+                                      "initial_model_settings": SETTINGS})
+        session = await RealtimeRunner(agent).run(model_config=config)
+        async with avatar, session:
+            with anyio.fail_after(30):
+                async for event in avatar.watch(session):
+                    kinds.append(event.type)
+                    if len(fake.responses_done) >= 3 and event.type == "audio_end":
+                        break
+            await fake.wait_until(lambda: avatar.avatar.client.queued_seconds == 0, timeout=10)
+            await anyio.sleep(0.4)
+    assert {"audio", "audio_end", "audio_interrupted", "tool_start", "tool_end"} <= set(kinds)
+
+    # tools: the SDK ran the avatar's function tools; the invalid call got dispatch's error
+    outputs = [m["output"] for m in fake.tool_outputs.values()]
+    assert len(outputs) == 2
+    assert avatar.avatar.tool_failures == 1
+
+    # barge-in: the avatar flushed, and the SDK truncated at what the avatar played
+    (barge,) = avatar.barge_ins
+    assert barge.result.dropped_samples > 0
+    (truncate,) = fake.truncates
+    assert truncate["item_id"] == barge.result.item_id
+    played = barge.result.audio_end_ms
+    assert played is not None
+    assert 0 < truncate["audio_end_ms"] <= played < 1500  # not what was received (1.5 s)
+
+    audio, rate = read_wav(tmp_path / "audio.wav")
+    clip = read_bvh(tmp_path / "motion.bvh")
+    assert audio.size / rate > 1.0
+    assert abs(audio.size / rate - clip.num_frames / clip.fps) < 1 / 30
+
+
+async def test_unknown_events_and_bad_audio_are_skipped_and_logged(
+        caplog: pytest.LogCaptureFixture) -> None:
+    avatar = AgentsAvatar(FakeGenerator(), realtime=False)
+    async with avatar:
+        with caplog.at_level(logging.INFO, logger="echoagent.openai_agents"):
+            await avatar.handle(SimpleNamespace(type="brand_new_event"))
+            await avatar.handle(SimpleNamespace(type="brand_new_event"))
+            odd = SimpleNamespace(data=b"\x01\x02\x03", response_id="r1")
+            await avatar.handle(SimpleNamespace(type="audio", audio=odd, item_id="i1",
+                                                content_index=0))
+        good = SimpleNamespace(data=b"\x00\x10" * 2400, response_id="r1")
+        await avatar.handle(SimpleNamespace(type="audio", audio=good, item_id="i1",
+                                            content_index=0))
+    assert avatar.events_skipped == {"brand_new_event": 2}
+    assert avatar.audio_skipped == 1
+    assert avatar.avatar.client.queued_seconds == pytest.approx(0.1)  # the good chunk went in
+    assert sum("brand_new_event" in r.getMessage() for r in caplog.records) == 1  # once per type
+    assert any("skipped an audio event" in r.getMessage() for r in caplog.records)
+
+
+def test_play_music_title_stays_optional() -> None:
+    tools = {t.name: t for t in AgentsAvatar(FakeGenerator()).function_tools()}
+    assert {"play_music", "stop_music", "send_action"} <= set(tools)
+    music = tools["play_music"]
+    assert music.strict_json_schema is False
+    assert music.params_json_schema.get("required", []) == []
+
+
+def test_realtime_audio_formats() -> None:
+    assert wire_format(None) == AudioFormat("pcm16", 24_000)
+    assert wire_format("g711_ulaw") == AudioFormat("ulaw", 8_000)
+    assert wire_format({"type": "audio/pcm", "rate": 24000}) == AudioFormat("pcm16", 24_000)
+    assert wire_format(SimpleNamespace(type="audio/pcma")) == AudioFormat("alaw", 8_000)
+    with pytest.raises(AudioFormatError, match="opus"):
+        wire_format("opus")
