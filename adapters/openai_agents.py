@@ -10,7 +10,8 @@
 
 * ``audio`` events (pcm16 at 24 kHz with ``item_id`` and ``response_id``; G.711 when the
   session says so) feed the avatar; ``audio_end`` ends that response's audio;
-  ``audio_interrupted`` is a barge-in: the avatar flushes and settles.
+  ``audio_interrupted`` is a barge-in: all queued speech stops (the avatar may still be
+  playing an earlier response than the one the SDK names), the avatar flushes and settles.
 * The avatar's playout clock drives the SDK's playback tracker (`AvatarPlaybackTracker`,
   put in the model config by `model_config`): when the user barges in, the SDK truncates
   the assistant's item at what the avatar actually played, not at what was received.
@@ -139,6 +140,7 @@ class AgentsAvatar:
         self.audio_skipped = 0
         self.events_skipped: dict[str, int] = {}
         self._responses: dict[str, str | None] = {}  # item id -> response id
+        self._speech_since_barge_in = False
 
     async def __aenter__(self) -> AgentsAvatar:
         await self.avatar.__aenter__()
@@ -192,8 +194,12 @@ class AgentsAvatar:
         elif kind == "audio_end":
             self.avatar.end_response(self._responses.get(event.item_id))
         elif kind == "audio_interrupted":
-            rid = self._responses.get(event.item_id)
-            self.barge_ins.append(await self.avatar.interrupt(rid))
+            # the user barged in: everything queued stops, whichever item the SDK names
+            # (the avatar may still be playing an earlier response than the newest); the
+            # SDK names each item of a response, one barge-in is enough
+            if self._speech_since_barge_in:
+                self._speech_since_barge_in = False
+                self.barge_ins.append(await self.avatar.interrupt(None))
         elif kind == "error":
             log.warning("realtime session error: %s", event.error)
             self.avatar.add_event(AgentFailed(str(event.error)))
@@ -215,6 +221,7 @@ class AgentsAvatar:
         item = event.item_id
         rid = getattr(audio, "response_id", None)
         self._responses[item] = rid
+        self._speech_since_barge_in = True
         self.playback_tracker.seen(item, event.content_index)
         self.avatar.push_audio(pcm, fmt.sample_rate, response_id=rid, item_id=item)
 

@@ -531,7 +531,9 @@ def simulate(
         bool, typer.Option("--interactive", help="Type the user's lines as you go (real time).")
     ] = False,
     agent: Annotated[
-        str, typer.Option("--agent", help="sim (offline), elevenlabs or openai (keys from env).")
+        str, typer.Option("--agent", help="sim (offline), elevenlabs or openai (keys from env), "
+                          "or elevenlabs-sdk / openai-agents (the official SDK against a fake "
+                          "server, offline).")
     ] = "sim",
     llm: Annotated[
         str | None,
@@ -608,6 +610,9 @@ def simulate(
             progress.console.print("after the script: type more lines, or Ctrl-D to end",
                                    style="bold")
 
+    if agent in ("elevenlabs-sdk", "openai-agents"):
+        _simulate_sdk(agent, generator, out, quiet, console)
+        return
     if interactive and not quiet:
         console.print("Type what the user says, Enter to send (while the agent talks: a "
                       "barge-in). Ctrl-D or 'quit' ends.", style="bold")
@@ -637,6 +642,49 @@ def simulate(
         typer.secho("warning: motion from FakeGenerator (reference weights missing)", err=True,
                     fg=typer.colors.YELLOW)
 
+
+
+def _simulate_sdk(agent: str, generator: str, out: str | None, quiet: bool, console: Any) -> None:
+    """``simulate --agent elevenlabs-sdk|openai-agents``: `adapters.sdk_demo.run_sdk_demo`."""
+    import anyio
+    from rich.table import Table
+
+    from echoagent.errors import ConfigurationError, EchoAgentError
+    from echoagent.sim import LiveLine
+    from echoagent.sim.run import default_out_dir, open_generator
+
+    try:
+        from adapters.sdk_demo import run_sdk_demo
+    except ImportError as err:
+        extra = "elevenlabs" if agent == "elevenlabs-sdk" else "openai-agents"
+        raise _fail(f"--agent {agent} needs the SDK: pip install 'echoagent[{extra}]' ({err})") from None
+
+    def say(text: str) -> None:
+        if not quiet:
+            console.print(text, markup=False, highlight=False)
+
+    def note(line: LiveLine) -> None:
+        console.print(line.text, style="red", markup=False, highlight=False)
+
+    async def run() -> Any:
+        gen, _fallback = await open_generator(generator, note)
+        try:
+            return await run_sdk_demo(agent, gen, out or default_out_dir(), say=say)
+        finally:
+            await gen.aclose()
+
+    try:
+        result = anyio.run(run)
+    except ConfigurationError as err:
+        raise _fail(str(err)) from None
+    except (EchoAgentError, OSError, TimeoutError) as err:
+        raise _fail(f"simulate --agent {agent}: {err}", code=1) from None
+    table = Table("summary", "", title="echoagent simulate", show_header=False)
+    for key, value in result.summary_rows():
+        table.add_row(key, value)
+    console.print(table)
+    for name, path in result.files.items():
+        console.print(f"  {name:9s} {path.resolve()}")
 
 
 def _real_agent(agent: str) -> Any:

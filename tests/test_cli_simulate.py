@@ -152,3 +152,21 @@ def test_unreachable_llm_fails_cleanly(tmp_path):
     assert proc.returncode == 1
     assert "http://127.0.0.1:9/v1/chat/completions unreachable" in proc.stderr
     assert "Traceback" not in proc.stderr + proc.stdout
+
+
+@pytest.mark.parametrize("agent", ["elevenlabs-sdk", "openai-agents"])
+def test_demo_through_an_official_sdk(agent: str, tmp_path: Path) -> None:
+    from echoagent.audio.wav import read_wav
+
+    out = tmp_path / agent
+    proc = run_cli("simulate", "--agent", agent, "--generator", "fake", "--out", str(out))
+    assert proc.returncode == 0, proc.stderr[-3000:] + proc.stdout[-3000:]
+    for name in FILES:
+        assert (out / name).stat().st_size > 1000, name
+    assert "tool calls" in proc.stdout and "1 (1 ok): send_action" in proc.stdout
+    assert "interruptions │ 1" in proc.stdout or "interruptions | 1" in proc.stdout
+    audio, rate = read_wav(out / "audio.wav")
+    clip = read_bvh(out / "motion.bvh")
+    assert abs(audio.size / rate - clip.num_frames / clip.fps) < 1 / 30
+    packets, flushes = read_timeline(out / "timeline.jsonl")
+    assert flushes  # the barge-in flushed the recording too
