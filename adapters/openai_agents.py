@@ -30,10 +30,10 @@ from __future__ import annotations
 
 import logging
 from collections.abc import AsyncIterator, Awaitable, Callable, Mapping, Sequence
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, cast
 
-from agents.realtime import RealtimePlaybackTracker
-from agents.tool import FunctionTool
+from agents.realtime import RealtimeModelConfig, RealtimePlaybackTracker
+from agents.tool import FunctionTool, Tool
 
 from echoagent.audio.pcm import decode_audio
 from echoagent.embed import Avatar, BargeIn
@@ -153,12 +153,13 @@ class AgentsAvatar:
 
     # --- what the SDK is given ----------------------------------------------------------
 
-    def model_config(self, config: Mapping[str, Any] | None = None) -> dict[str, Any]:
+    def model_config(self, config: Mapping[str, Any] | None = None) -> RealtimeModelConfig:
         """``config`` (the runner's model config: api_key, url, ...) with the avatar's
         playback tracker."""
-        return {**(config or {}), "playback_tracker": self.playback_tracker}
+        merged: Any = {**(config or {}), "playback_tracker": self.playback_tracker}
+        return cast(RealtimeModelConfig, merged)
 
-    def function_tools(self) -> list[FunctionTool]:
+    def function_tools(self) -> list[Tool]:
         """The avatar's tools as the SDK's function tools (not strict: see the module)."""
         from echoagent.tools import to_openai_realtime
 

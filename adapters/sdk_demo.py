@@ -132,7 +132,8 @@ async def _elevenlabs(generator: MotionGenerator, recorder: Recorder,
     reply = Turn(synth_speech(1.5, seed=3), REPLY)
     script = Script(greeting=greeting, turns=[story, reply])
     audio = AvatarAudioInterface(Speaker(), generator, sinks=[recorder])
-    async with FakeElevenLabsServer(script, speed=speed) as fake:
+    fake = FakeElevenLabsServer(script, speed=speed)
+    async with fake:
         client = ElevenLabs(api_key="unused-for-a-public-agent", base_url=fake.base_url)
         conversation = Conversation(
             client, fake.agent_id, requires_auth=False, audio_interface=audio,
@@ -140,7 +141,7 @@ async def _elevenlabs(generator: MotionGenerator, recorder: Recorder,
             callback_agent_response=lambda text: say(f"agent: {text}"),
             callback_user_transcript=lambda text: say(f"user: {text}"),
         )
-        conversation.start_session()
+        conversation.start_session()  # type: ignore[no-untyped-call]
         try:
             await fake.wait_until(lambda: fake.turns_completed >= 1, timeout=30)
             say("user: tell me a story")
@@ -149,7 +150,7 @@ async def _elevenlabs(generator: MotionGenerator, recorder: Recorder,
             await fake.wait_until(lambda: audio.avatar.client.queued_seconds == 0, timeout=30)
             await anyio.sleep(1.0)
         finally:
-            conversation.end_session()
+            conversation.end_session()  # type: ignore[no-untyped-call]
             await anyio.to_thread.run_sync(conversation.wait_for_session_end)
     return audio.avatar, None
 
@@ -165,7 +166,8 @@ async def _openai_agents(generator: MotionGenerator, recorder: Recorder,
                     tool_calls=[_tool("send_action", {"action": "thinking"}, followup=story)])
     script = Script(greeting=greeting, turns=[Turn(synth_speech(1.5, seed=3), REPLY)])
     avatar = AgentsAvatar(generator, sinks=[recorder])
-    async with FakeOpenAIRealtimeServer(script, speed=speed) as fake:
+    fake = FakeOpenAIRealtimeServer(script, speed=speed)
+    async with fake:
         agent = RealtimeAgent(name="demo", instructions="Be brief.", tools=avatar.function_tools())
         settings: Any = {"turn_detection": {"type": "server_vad", "create_response": True,
                                             "interrupt_response": True}}
