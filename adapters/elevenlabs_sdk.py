@@ -101,15 +101,24 @@ class _Core:
             self.chunks_skipped += 1
             log.warning("agent audio arrived before start() or after stop(); skipped")
             return
+        try:
+            self.avatar.push_audio(pcm, self.format.sample_rate, response_id=self.response_id)
+        except RuntimeError as err:  # the avatar's loop closed meanwhile (stop() raced us)
+            self.chunks_skipped += 1
+            log.warning("agent audio arrived while the avatar stopped; skipped (%s)", err)
+            return
         self.chunks_in += 1
-        self.avatar.push_audio(pcm, self.format.sample_rate, response_id=self.response_id)
 
     def interrupt(self) -> BargeIn | None:
         if not self.thread.running:
             return None
         rid = self.response_id
         self.turn += 1
-        barge = self.avatar.interrupt_threadsafe(rid)
+        try:
+            barge = self.avatar.interrupt_threadsafe(rid)
+        except RuntimeError as err:  # stopped meanwhile: nothing is playing any more
+            log.warning("barge-in while the avatar stopped: %s", err)
+            return None
         if self.speaker is not None:
             self.speaker.flushed(barge)
         return barge

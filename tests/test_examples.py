@@ -141,3 +141,62 @@ def test_custom_action_example_waves_with_the_shipped_model(tmp_path):
 def test_examples_import_cleanly(name):
     module = load(name)
     assert callable(module.main) and module.__doc__
+
+
+class _QuietSpeaker:
+    """The SDK's DefaultAudioInterface stands in for a sound card; this one keeps the audio."""
+
+    def __init__(self) -> None:
+        self.played = 0
+
+    def start(self, input_callback) -> None:
+        input_callback(b"\0\0" * 4000)
+
+    def stop(self) -> None:
+        pass
+
+    def output(self, audio: bytes) -> None:
+        self.played += len(audio)
+
+    def interrupt(self) -> None:
+        pass
+
+
+def test_elevenlabs_sdk_example(tmp_path, monkeypatch):
+    example = load("elevenlabs_sdk_avatar")
+    speaker = _QuietSpeaker()
+
+    async def go() -> FakeElevenLabsServer:
+        async with FakeElevenLabsServer(Script(greeting=greeting()), speed=4.0) as fake:
+            monkeypatch.setenv("ELEVENLABS_AGENT_ID", fake.agent_id)
+            monkeypatch.setenv("ELEVENLABS_BASE_URL", fake.base_url)
+            monkeypatch.delenv("ELEVENLABS_API_KEY", raising=False)
+            conversation_id = await anyio.to_thread.run_sync(
+                lambda: example.main(seconds=2.5, out=str(tmp_path / "out"), speaker=speaker,
+                                     generator=FakeGenerator()))
+            assert conversation_id == "conv_fake_1"
+            return fake
+
+    fake = anyio.run(go)
+    assert len(fake.tool_results) == 1 and not fake.tool_results.popitem()[1]["is_error"]
+    assert speaker.played > 16_000  # the avatar's packets reached the user's speaker
+    assert (tmp_path / "out" / "replay.html").exists()
+    assert any(e["kind"] == "action_started" for e in played_events(tmp_path / "out"))
+
+
+def test_openai_agents_example(tmp_path, monkeypatch):
+    example = load("openai_agents_avatar")
+
+    async def go() -> tuple[FakeOpenAIRealtimeServer, list[str]]:
+        async with FakeOpenAIRealtimeServer(Script(turns=[greeting()]), speed=4.0) as fake:
+            monkeypatch.setenv("OPENAI_API_KEY", fake.api_key)
+            monkeypatch.setenv("OPENAI_REALTIME_URL",
+                               f"ws://127.0.0.1:{fake.port}/v1/realtime?model=gpt-realtime")
+            seen = await example.main(seconds=2.5, out=str(tmp_path / "out"),
+                                      generator=FakeGenerator(), say="Hi, raise both hands")
+            return fake, seen
+
+    fake, seen = anyio.run(go)
+    assert "audio" in seen and "tool_end" in seen
+    assert len(fake.tool_outputs) == 1
+    assert any(e["kind"] == "action_started" for e in played_events(tmp_path / "out"))
