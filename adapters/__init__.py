@@ -3,6 +3,10 @@
 One module per voice-agent protocol (`adapters.elevenlabs`, `adapters.openai_realtime`),
 each a sans-I/O translator plus the shared websocket transport (`adapters.transport`), and
 fake servers for tests (`adapters.testing`). Adapters emit `echoagent.events`.
+
+Bridges for agents on the providers' official SDKs live beside them and import those SDKs,
+so they are not imported here: `adapters.elevenlabs_sdk` (extra ``echoagent[elevenlabs]``)
+and `adapters.openai_agents` (extra ``echoagent[openai-agents]``); see docs/integrations.md.
 """
 
 from __future__ import annotations

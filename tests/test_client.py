@@ -385,3 +385,28 @@ async def test_builtin_and_plugin_exemplars_through_the_default_loader(tmp_path)
         with pytest.raises(ToolError, match="nope.bvh"):
             await c.send_action("broken")
     assert gen.exemplars_encoded == ["raise_up_right_hand", "wave", "nod"]
+
+
+async def test_played_position_follows_the_consumer_and_matches_the_barge_in_report() -> None:
+    first, second = tone(0.5), tone(1.5)
+    async with client(FakeGenerator()) as c:
+        assert c.played_position() == (None, None)
+        c.push_audio(first, response_id="r1", item_id="i1")
+        c.push_audio(second, response_id="r2", item_id="i2")
+        seen: list[tuple[str | None, int | None]] = []
+        async for p in c:
+            seen.append(c.played_position())
+            if p.seq == 3:
+                before = c.played_position()
+                result = c.interrupt(None)
+                break
+    def ms(samples: int) -> int:
+        return samples * 1000 // 24_000
+
+    # packet 0 holds the start of i1, packet 1 its end and the start of i2 (consumer-paced:
+    # a packet taken counts as heard)
+    assert seen[0] == ("i1", ms(N))
+    assert seen[1] == ("i2", ms(2 * N - first.size))
+    assert c.played_position("r1") == ("i1", ms(first.size))  # the latest heard of r1
+    # what a playback tracker reports is what the barge-in then reports
+    assert before == (result.item_id, result.audio_end_ms) == ("i2", ms(4 * N - first.size))

@@ -117,3 +117,29 @@ def test_realtime_audio_formats() -> None:
     assert wire_format(SimpleNamespace(type="audio/pcma")) == AudioFormat("alaw", 8_000)
     with pytest.raises(AudioFormatError, match="opus"):
         wire_format("opus")
+
+
+async def test_the_playback_tracker_answers_from_the_avatars_clock(
+        caplog: pytest.LogCaptureFixture) -> None:
+    from contextlib import aclosing
+
+    bridge = AgentsAvatar(FakeGenerator(), realtime=False, drive=False)
+    tracker = bridge.playback_tracker
+    async with bridge:
+        assert tracker.get_state()["current_item_id"] is None  # nothing heard yet
+        half_second = SimpleNamespace(data=b"\x00\x10" * 12_000, response_id="r1")
+        await bridge.handle(SimpleNamespace(type="audio", audio=half_second, item_id="i1",
+                                            content_index=0))
+        async with aclosing(bridge.avatar.packets()) as packets:
+            await packets.__anext__()  # packet 0 is playing (consumer-paced: heard whole)
+            assert tracker.get_state() == {"current_item_id": "i1",
+                                           "current_item_content_index": 0,
+                                           "elapsed_ms": 266.0}
+            tracker.on_interrupted()  # the SDK handled a barge-in of i1
+            assert tracker.get_state()["current_item_id"] is None
+    with caplog.at_level(logging.WARNING, logger="echoagent.openai_agents"):
+        tracker.set_audio_format("opus")
+    assert tracker.format == AudioFormat("pcm16", 24_000)
+    assert any("opus" in r.getMessage() for r in caplog.records)
+    tracker.set_audio_format("g711_ulaw")
+    assert tracker.format == AudioFormat("ulaw", 8_000)
