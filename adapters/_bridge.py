@@ -89,8 +89,9 @@ class SpeakerFeed:
 class AvatarThread:
     """An `Avatar` running on an event loop in a thread of its own (a blocking portal):
     for SDKs whose callbacks come from their threads, and for synchronous user code.
-    ``start(setup)`` enters the avatar and runs ``setup(avatar)`` on its loop (to start
-    tasks in its task group); ``stop()`` closes it (the sinks write their files)."""
+    ``start(setup)`` enters the avatar and awaits ``setup(avatar)`` on its loop (to start
+    tasks in its task group, or sinks that serve something); ``stop()`` closes it (the
+    sinks write their files)."""
 
     def __init__(self, avatar: Avatar) -> None:
         self.avatar = avatar
@@ -102,7 +103,7 @@ class AvatarThread:
     def running(self) -> bool:
         return self._avatar_cm is not None
 
-    def start(self, setup: Callable[[Avatar], None] | None = None) -> None:
+    def start(self, setup: Callable[[Avatar], Awaitable[object]] | None = None) -> None:
         if self._portal_cm is not None:
             raise RuntimeError("the avatar thread runs once")
         self._portal_cm = anyio.from_thread.start_blocking_portal(name="echoagent-avatar")
@@ -112,7 +113,7 @@ class AvatarThread:
             cm.__enter__()
             self._avatar_cm = cm
             if setup is not None:
-                self.portal.call(_call_sync, setup, self.avatar)
+                self.portal.call(setup, self.avatar)
         except BaseException:
             self.stop()
             raise
@@ -126,10 +127,6 @@ class AvatarThread:
         finally:
             if portal_cm is not None:
                 portal_cm.__exit__(None, None, None)
-
-
-async def _call_sync(fn: Callable[[Avatar], None], avatar: Avatar) -> None:
-    fn(avatar)
 
 
 __all__ = ["AvatarThread", "SpeakerFeed"]

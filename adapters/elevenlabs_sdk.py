@@ -62,7 +62,9 @@ class _Core:
 
     def __init__(self, generator: MotionGenerator | None, output_format: str,
                  avatar_options: dict[str, Any], sinks: Sequence[Sink],
-                 tools: ToolRegistry | None) -> None:
+                 tools: ToolRegistry | None,
+                 on_start: Callable[[Avatar], Awaitable[object]] | None) -> None:
+        self.on_start = on_start
         if output_format not in OUTPUT_FORMATS:
             raise ConfigurationError(
                 f"output_format {output_format!r} is not an ElevenLabs agent output format; "
@@ -87,7 +89,14 @@ class _Core:
     def start(self, emit: Callable[[bytes], Awaitable[None]]) -> None:
         speaker = SpeakerFeed(self.avatar, emit, sample_rate=self.format.sample_rate)
         self.speaker = speaker
-        self.thread.start(lambda avatar: avatar.start_soon(speaker.run))
+        on_start = self.on_start
+
+        async def setup(avatar: Avatar) -> None:
+            if on_start is not None:
+                await on_start(avatar)
+            avatar.start_soon(speaker.run)
+
+        self.thread.start(setup)
 
     def push(self, audio: bytes) -> None:
         """The SDK's ``output``: never raises (an exception would end the SDK's session)."""
@@ -153,14 +162,18 @@ class AvatarAudioInterface(AudioInterface):
     inner:         the interface you used before (microphone and speaker).
     generator:     the `MotionGenerator` (default: the bundled reference model).
     output_format: the agent's output format, as set on the agent (default pcm_16000).
+    on_start:      awaited on the avatar's loop once it runs, before the first packet (a
+                   sink that serves something starts there: ``lambda _: viewer.start()``).
     The other keywords go to `echoagent.Avatar` (sinks, tools, realtime, ...).
     """
 
     def __init__(self, inner: AudioInterface, generator: MotionGenerator | None = None, *,
                  output_format: str = DEFAULT_OUTPUT_FORMAT, sinks: Sequence[Sink] = (),
-                 tools: ToolRegistry | None = None, **avatar_options: Any) -> None:
+                 tools: ToolRegistry | None = None,
+                 on_start: Callable[[Avatar], Awaitable[object]] | None = None,
+                 **avatar_options: Any) -> None:
         self.inner = inner
-        self._core = _Core(generator, output_format, avatar_options, sinks, tools)
+        self._core = _Core(generator, output_format, avatar_options, sinks, tools, on_start)
 
     @property
     def avatar(self) -> Avatar:
@@ -216,9 +229,11 @@ class AsyncAvatarAudioInterface(AsyncAudioInterface):
 
     def __init__(self, inner: AsyncAudioInterface, generator: MotionGenerator | None = None, *,
                  output_format: str = DEFAULT_OUTPUT_FORMAT, sinks: Sequence[Sink] = (),
-                 tools: ToolRegistry | None = None, **avatar_options: Any) -> None:
+                 tools: ToolRegistry | None = None,
+                 on_start: Callable[[Avatar], Awaitable[object]] | None = None,
+                 **avatar_options: Any) -> None:
         self.inner = inner
-        self._core = _Core(generator, output_format, avatar_options, sinks, tools)
+        self._core = _Core(generator, output_format, avatar_options, sinks, tools, on_start)
 
     @property
     def avatar(self) -> Avatar:

@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import json
 import threading
+import time
 from pathlib import Path
 from typing import Any
 
@@ -159,6 +160,10 @@ async def test_async_conversation_drives_the_avatar(tmp_path: Path) -> None:
                                          audio_interface=audio, client_tools=tools)
         await conversation.start_session()
         try:
+            await fake.wait_until(lambda: fake.active is not None and fake.initiations, timeout=10)
+            # a message type nobody knows yet: the SDK skips it, the conversation goes on
+            assert fake.active is not None
+            await fake.send_json(fake.active, {"type": "brand_new_event", "data": {"x": 1}})
             await fake.wait_until(lambda: fake.turns_completed == 1 and len(fake.tool_results) == 2,
                                   timeout=20)
             await anyio.sleep(0.3)
@@ -200,3 +205,29 @@ def test_tools_registered_on_client_tools_strip_the_call_id(tmp_path: Path) -> N
             audio.stop()
     finally:
         tools.stop()
+
+
+def test_on_start_runs_on_the_avatars_loop_and_a_live_viewer_serves_from_there() -> None:
+    from echoagent.sinks.viewer import LiveViewer
+
+    viewer = LiveViewer(port=0)
+    started_on: list[str] = []
+
+    async def on_start(_avatar: Any) -> None:
+        started_on.append(threading.current_thread().name)
+        await viewer.start()
+
+    speaker = SpeakerAndMic()
+    audio = AvatarAudioInterface(speaker, FakeGenerator(), sinks=[viewer], on_start=on_start)
+    audio.start(lambda _chunk: None)
+    try:
+        assert started_on == ["echoagent-avatar"]
+        assert viewer.port != 0  # serving, on the avatar's loop
+        audio.output((np.full(4000, 3000, "<i2")).tobytes())  # 250 ms at 16 kHz
+        deadline = time.monotonic() + 5
+        while audio.speaker is not None and audio.speaker.packets_out == 0:
+            assert time.monotonic() < deadline, "the speech never reached the speaker"
+            time.sleep(0.01)
+    finally:
+        audio.stop()
+    assert len(speaker.played) > 0
