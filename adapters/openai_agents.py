@@ -11,7 +11,8 @@
 * ``audio`` events (pcm16 at 24 kHz with ``item_id`` and ``response_id``; G.711 when the
   session says so) feed the avatar; ``audio_end`` ends that response's audio;
   ``audio_interrupted`` is a barge-in: all queued speech stops (the avatar may still be
-  playing an earlier response than the one the SDK names), the avatar flushes and settles.
+  playing an earlier response than the one the SDK names), the avatar flushes and settles;
+  late audio of the responses it ended is dropped.
 * The avatar's playout clock drives the SDK's playback tracker (`AvatarPlaybackTracker`,
   put in the model config by `model_config`): when the user barges in, the SDK truncates
   the assistant's item at what the avatar actually played, not at what was received.
@@ -141,6 +142,8 @@ class AgentsAvatar:
         self.events_skipped: dict[str, int] = {}
         self._responses: dict[str, str | None] = {}  # item id -> response id
         self._speech_since_barge_in = False
+        self._ended: set[str] = set()  # responses a barge-in ended
+        self.late_audio_dropped = 0
 
     async def __aenter__(self) -> AgentsAvatar:
         await self.avatar.__aenter__()
@@ -200,6 +203,9 @@ class AgentsAvatar:
             # SDK names each item of a response, one barge-in is enough
             if self._speech_since_barge_in:
                 self._speech_since_barge_in = False
+                # their late audio may still come (the SDK passes it on after a VAD
+                # barge-in): the responses heard so far are over
+                self._ended.update(r for r in self._responses.values() if r is not None)
                 self.barge_ins.append(await self.avatar.interrupt(None))
         elif kind == "error":
             log.warning("realtime session error: %s", event.error)
@@ -221,6 +227,9 @@ class AgentsAvatar:
             return
         item = event.item_id
         rid = getattr(audio, "response_id", None)
+        if rid is not None and rid in self._ended:
+            self.late_audio_dropped += 1  # a barge-in ended that response
+            return
         self._responses[item] = rid
         self._speech_since_barge_in = True
         self.playback_tracker.seen(item, event.content_index)

@@ -70,6 +70,7 @@ async def test_realtime_session_drives_the_avatar(tmp_path: Path) -> None:
     # barge-in: the avatar flushed, and the SDK truncated at what the avatar played
     (barge,) = avatar.barge_ins
     assert barge.result.dropped_samples > 0
+    assert avatar.late_audio_dropped == 1  # the fake's stale chunk after the barge-in
     (truncate,) = fake.truncates
     assert truncate["item_id"] == barge.result.item_id
     played = barge.result.audio_end_ms
