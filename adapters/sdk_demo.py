@@ -68,7 +68,8 @@ class SdkDemoResult:
             ("tool calls", f"{len(self.tool_calls)} ({ok} ok): "
                            + ", ".join(str(c["name"]) for c in self.tool_calls)),
             ("interruptions", f"{self.interruptions}, heard {self.played_ms_at_barge_in} ms "
-                              "of the interrupted item"),
+                              + ("of the agent's speech (the SDK marks no responses)"
+                                 if self.agent == "elevenlabs-sdk" else "of the interrupted item")),
         ]
         if self.truncated_at_ms is not None:
             rows.append(("SDK truncate", f"audio_end_ms {self.truncated_at_ms}"))
@@ -81,8 +82,10 @@ def _tool(name: str, args: dict[str, Any], followup: Turn | None = None) -> Scri
 
 async def run_sdk_demo(agent: str, generator: MotionGenerator, out_dir: str | Path, *,
                        say: Callable[[str], None] = lambda _line: None,
-                       speed: float = 2.0) -> SdkDemoResult:
-    """Run the demo conversation through ``agent``'s official SDK (see the module)."""
+                       speed: float = 1.0) -> SdkDemoResult:
+    """Run the demo conversation through ``agent``'s official SDK (see the module).
+    ``speed``: how much faster than real time the fake agent streams its audio (1.0: as it
+    plays, so the barge-in lands in the story the user hears)."""
     if agent not in SDK_AGENTS:
         raise ConfigurationError(f"the SDK demo takes {', '.join(SDK_AGENTS)}; got {agent!r}")
     out = Path(out_dir)
