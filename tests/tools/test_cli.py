@@ -88,6 +88,7 @@ def test_console_script_in_a_subprocess_without_torch():
 
 
 def test_help_texts_list_exactly_the_values_the_commands_take():
+    from adapters.sdk_demo import SDK_AGENTS
     from echoagent.sim.run import AGENTS
     from echoagent.tools import EXPORT_FORMATS
 
@@ -95,6 +96,6 @@ def test_help_texts_list_exactly_the_values_the_commands_take():
     export_help = runner.invoke(app, ["tools", "export", "--help"], env=wide).output
     assert all(name in export_help for name in EXPORT_FORMATS)
     simulate_help = " ".join(runner.invoke(app, ["simulate", "--help"], env=wide).output.split())
-    assert all(agent in simulate_help for agent in AGENTS)
+    assert all(agent in simulate_help for agent in AGENTS + SDK_AGENTS)
     for generator in ("local", "fake", "random", "ws://host:port"):
         assert generator in simulate_help
