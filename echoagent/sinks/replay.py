@@ -1,8 +1,11 @@
 """`replay.html`: one self-contained page that plays a recording in sync with its audio.
 
-No network and no CDN: the page carries our own Canvas 2D renderer (`web/avatar.js`),
-the joint positions (forward kinematics done here, in Python), the face weights, the
-audio as a WAV data URI, and a timeline of transcripts, tool calls and barge-ins.
+No network and no CDN, and it opens from the file system: the page carries three.js and
+three-vrm (the pinned bundle in `web/vendor/`), our avatar renderer (`web/avatar3d.js`),
+the default avatar (a VRM, base64), the motion as the renderer stream has it (hips
+position, local x y z w joint rotations, 52 ARKit weights per frame, with the stream's
+``hello`` describing the skeleton), the audio as a WAV data URI, and a timeline of
+transcripts, tool calls and barge-ins. `embed_avatar` puts a user's own model in.
 """
 
 from __future__ import annotations
@@ -48,6 +51,21 @@ def web_asset(name: str) -> str:
     return resources.files("echoagent.sinks").joinpath("web", name).read_text(encoding="utf-8")
 
 
+def three_d_scripts(page: str) -> str:
+    """A page with the 3D renderer's scripts inlined at their placeholders (classic
+    scripts: a page opened from file:// cannot import modules from other files)."""
+    bundle = web_asset("vendor/echoagent-three.js").replace("</script", "<\\/script")
+    page = page.replace("/*__THREE_JS__*/", bundle)
+    return page.replace("/*__AVATAR_JS__*/", web_asset("avatar3d.js"))
+
+
+def default_avatar_bytes() -> bytes:
+    """The default avatar as VRM 1.0 bytes (built by `echoagent.avatar`)."""
+    from echoagent.avatar.default import default_vrm_bytes
+
+    return default_vrm_bytes()
+
+
 def wav_bytes(audio: npt.NDArray[np.float32], sample_rate: int) -> bytes:
     pcm = (np.clip(audio, -1.0, 1.0) * 32767.0).round().astype("<i2")
     buf = io.BytesIO()
@@ -72,20 +90,19 @@ def render_replay_html(
     title: str = "echoagent replay",
 ) -> str:
     """The page as a string. `face` is (T, 52) at the clip's frame rate."""
-    from echoagent.motion.face import ARKIT_BLENDSHAPES
-    from echoagent.motion.fk import forward_kinematics
-    from echoagent.motion.skeleton import JOINT_NAMES, PARENTS
+    from echoagent.avatar.stream import hello_message, wxyz_to_xyzw
 
-    positions = forward_kinematics(clip.root_pos, clip.rotations).astype(np.float32)
+    hello = hello_message()
+    hello["fps"] = clip.fps
     data = {
         "title": title,
-        "fps": clip.fps,
-        "names": list(JOINT_NAMES),
-        "parents": list(PARENTS),
-        "blendshapes": list(ARKIT_BLENDSHAPES),
-        "positions": _b64_f32(positions),
+        "hello": hello,
+        "root": _b64_f32(clip.root_pos),
+        "rot": _b64_f32(wxyz_to_xyzw(clip.rotations)),
         "face": _b64_f32(face),
         "duration": clip.duration,
+        "avatar": base64.b64encode(default_avatar_bytes()).decode("ascii"),
+        "user_avatar": None,
         "audio": (
             base64.b64encode(wav_bytes(audio, sample_rate)).decode("ascii")
             if audio is not None and audio.size
@@ -96,13 +113,36 @@ def render_replay_html(
             for e in timeline
         ],
     }
+    page = three_d_scripts(web_asset("replay.html"))
+    page = page.replace("<title>echoagent replay</title>", f"<title>{_html_escape(title)}</title>")
+    return _with_data(page, data)
+
+
+_DATA_OPEN = '<script id="echoagent-data" type="application/json">'
+
+
+def _with_data(page: str, data: dict[str, Any]) -> str:
     # `</` inside a <script> element would end it early; JSON allows escaping the slash.
     payload = json.dumps(data, separators=(",", ":")).replace("</", "<\\/")
-    page = web_asset("replay.html")
-    page = page.replace("/*__AVATAR_JS__*/", web_asset("avatar.js"))
-    return page.replace("__ECHOAGENT_DATA__", payload).replace(
-        "<title>echoagent replay</title>", f"<title>{_html_escape(title)}</title>"
-    )
+    head, rest = page.split(_DATA_OPEN, 1)
+    return head + _DATA_OPEN + payload + "</script>" + rest.split("</script>", 1)[1]
+
+
+def embed_avatar(replay: str | Path, model: str | Path) -> Path:
+    """Put a user's own avatar (VRM 1.0 / 0.x, or a Mixamo-rigged GLB) into a written
+    replay page. The page loads it over the default avatar, or says why it cannot and
+    keeps the default. Raises ValueError for a file that is not glTF at all."""
+    replay, model = Path(replay), Path(model)
+    blob = model.read_bytes()
+    if blob[:4] != b"glTF":
+        raise ValueError(f"{model}: not a binary glTF/VRM file (a .vrm or .glb starts with 'glTF')")
+    page = replay.read_text(encoding="utf-8")
+    if _DATA_OPEN not in page:
+        raise ValueError(f"{replay}: not an echoagent replay page")
+    data = json.loads(page.split(_DATA_OPEN, 1)[1].split("</script>", 1)[0])
+    data["user_avatar"] = {"name": model.name, "data": base64.b64encode(blob).decode("ascii")}
+    replay.write_text(_with_data(page, data), encoding="utf-8")
+    return replay
 
 
 def write_replay_html(path: str | Path, *args: Any, **kwargs: Any) -> Path:
