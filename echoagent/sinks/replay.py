@@ -16,6 +16,7 @@ import json
 import wave
 from collections.abc import Sequence
 from dataclasses import dataclass
+from functools import lru_cache
 from importlib import resources
 from pathlib import Path
 from typing import Any
@@ -59,6 +60,7 @@ def three_d_scripts(page: str) -> str:
     return page.replace("/*__AVATAR_JS__*/", web_asset("avatar3d.js"))
 
 
+@lru_cache(maxsize=1)
 def default_avatar_bytes() -> bytes:
     """The default avatar as VRM 1.0 bytes (built by `echoagent.avatar`)."""
     from echoagent.avatar.default import default_vrm_bytes

@@ -4,25 +4,24 @@
     await viewer.start()          # http://127.0.0.1:8780/
     ... pass it to AvatarSession(sinks=[viewer]) ...
 
-GET / serves the page; /ws is a websocket. The server sends a JSON ``hello`` (skeleton,
-blendshape names, actions), then one binary frame per packet:
-
-    uint32 LE header length | header JSON | pad to 4 | float32 positions (frames, J, 3)
-    | float32 face (frames, 52) | int16 audio (samples)
-
-and a JSON ``flush`` when packets are dropped after a barge-in (``reset`` when a new
-stream starts from seq 0: the page restarts its clock). The page sends JSON
-commands back (``send_action``, ``play_music``, ``stop_music``), which go to the
-`AvatarControl` the viewer was given; the result comes back as a JSON ``result``.
+GET / serves the page (three.js and the avatar renderer inlined), /avatars/default.vrm
+the default avatar and /avatars/user.vrm the model given as ``avatar_model``; /ws is a
+websocket carrying the renderer stream (``docs/avatar-stream.md``, binary encoding): a
+``hello`` (skeleton with rest offsets, blendshape names, actions), one binary frame per
+packet (hips position, local joint rotations, ARKit weights, audio, events), ``flush``
+when packets are dropped after a barge-in and ``reset`` when a new stream starts from
+seq 0 (the page restarts its clock). The page sends JSON commands back (``send_action``,
+``play_music``, ``stop_music``), which go to the `AvatarControl` the viewer was given;
+the result comes back as a JSON ``result``.
 """
 
 from __future__ import annotations
 
 import json
 import logging
-import struct
 from collections import deque
 from http import HTTPStatus
+from pathlib import Path
 from typing import Any
 
 import anyio
@@ -32,36 +31,13 @@ from websockets.datastructures import Headers
 from websockets.exceptions import ConnectionClosed
 from websockets.http11 import Request, Response
 
-from echoagent.constants import FPS, SAMPLE_RATE, step_pts
+from echoagent.avatar.stream import StreamEncoder
+from echoagent.constants import step_pts
 from echoagent.errors import ToolError
 from echoagent.packets import Packet, PacketEvent
-from echoagent.sinks.recorder import describe_event
-from echoagent.sinks.replay import web_asset
+from echoagent.sinks.replay import default_avatar_bytes, three_d_scripts, web_asset
 
 log = logging.getLogger(__name__)
-
-
-def encode_packet_frame(packet: Packet) -> bytes:
-    """The binary frame of one packet (layout in the module docstring)."""
-    from echoagent.motion.fk import forward_kinematics
-
-    positions = forward_kinematics(packet.motion.root_pos, packet.motion.rotations)
-    header = {
-        "seq": packet.seq,
-        "pts": packet.pts,
-        "frames": int(positions.shape[0]),
-        "samples": int(packet.audio.shape[0]),
-        "events": [{"kind": e.kind, "text": describe_event(e)} for e in packet.events],
-    }
-    head = json.dumps(header).encode()
-    pad = b"\0" * ((4 - (4 + len(head)) % 4) % 4)
-    audio = (np.clip(packet.audio, -1, 1) * 32767).round().astype("<i2")
-    return b"".join([
-        struct.pack("<I", len(head)), head, pad,
-        np.ascontiguousarray(positions, dtype="<f4").tobytes(),
-        np.ascontiguousarray(packet.motion.face, dtype="<f4").tobytes(),
-        audio.tobytes(),
-    ])
 
 
 class LiveViewer:
@@ -74,10 +50,14 @@ class LiveViewer:
         avatar: Any = None,
         actions: list[str] | None = None,
         backlog_packets: int = 8,
+        avatar_model: str | Path | None = None,
     ) -> None:
         self.host, self.port = host, port
         self.avatar = avatar  # an echoagent.tools AvatarControl, or None (buttons disabled)
         self.actions = list(actions or [])
+        self.encoder = StreamEncoder("binary", self.actions)
+        # A user's own model (VRM / Mixamo GLB), read once: the page says if it is unusable.
+        self.avatar_model = None if avatar_model is None else Path(avatar_model).read_bytes()
         self._clients: set[ServerConnection] = set()
         self._backlog: deque[bytes] = deque(maxlen=backlog_packets)
         self._server: Server | None = None
@@ -86,26 +66,28 @@ class LiveViewer:
     def url(self) -> str:
         return f"http://{self.host}:{self.port}/"
 
-    def _hello(self) -> str:
-        from echoagent.motion.face import ARKIT_BLENDSHAPES
-        from echoagent.motion.skeleton import JOINT_NAMES, PARENTS
-
-        return json.dumps({
-            "type": "hello", "names": list(JOINT_NAMES), "parents": list(PARENTS),
-            "blendshapes": list(ARKIT_BLENDSHAPES), "fps": FPS, "sample_rate": SAMPLE_RATE,
-            "actions": self.actions,
-        })
-
     def _page(self) -> str:
-        return web_asset("viewer.html").replace("/*__AVATAR_JS__*/", web_asset("avatar.js"))
+        user = "/avatars/user.vrm" if self.avatar_model is not None else ""
+        page = three_d_scripts(web_asset("viewer.html"))
+        return page.replace("__USER_AVATAR_URL__", user)
+
+    def _asset(self, path: str) -> tuple[bytes, str] | None:
+        if path in ("/", "/index.html"):
+            return self._page().encode(), "text/html; charset=utf-8"
+        if path == "/avatars/default.vrm":
+            return default_avatar_bytes(), "model/gltf-binary"
+        if path == "/avatars/user.vrm" and self.avatar_model is not None:
+            return self.avatar_model, "model/gltf-binary"
+        return None
 
     def _http(self, connection: ServerConnection, request: Request) -> Response | None:
         path = request.path.split("?")[0]
         if path == "/ws":
             return None  # continue with the websocket handshake
-        if path in ("/", "/index.html"):
-            body = self._page().encode()
-            headers = Headers({"Content-Type": "text/html; charset=utf-8",
+        asset = self._asset(path)
+        if asset is not None:
+            body, content_type = asset
+            headers = Headers({"Content-Type": content_type,
                                "Content-Length": str(len(body)), "Cache-Control": "no-store"})
             return Response(HTTPStatus.OK, "OK", headers, body)
         if path == "/favicon.ico":  # browsers ask; an empty answer keeps the console clean
@@ -122,7 +104,7 @@ class LiveViewer:
         return self
 
     async def _handle(self, ws: ServerConnection) -> None:
-        await ws.send(self._hello())
+        await ws.send(self.encoder.hello())
         for frame in list(self._backlog):
             await ws.send(frame)
         self._clients.add(ws)
@@ -164,13 +146,13 @@ class LiveViewer:
 
     # -- Sink protocol -------------------------------------------------------------
     async def on_packet(self, packet: Packet) -> None:
-        frame = encode_packet_frame(packet)
+        frame = self.encoder.packet(packet)
         self._backlog.append(frame)
         await self._broadcast(frame)
 
     async def on_flush(self, from_seq: int) -> None:
         self._backlog.clear()
-        await self._broadcast(json.dumps({"type": "flush", "from_seq": from_seq}))
+        await self._broadcast(self.encoder.flush(from_seq))
 
     async def wait_for_client(self, timeout: float) -> bool:
         """Wait until a page is connected (True) or ``timeout`` seconds pass (False)."""
@@ -182,7 +164,7 @@ class LiveViewer:
     async def reset(self) -> None:
         """A new stream starts at seq 0 (e.g. the next client of `echoagent serve`)."""
         self._backlog.clear()
-        await self._broadcast(json.dumps({"type": "reset"}))
+        await self._broadcast(self.encoder.reset())
 
     async def close(self) -> None:
         if self._server is not None:
@@ -305,4 +287,4 @@ class ViewerTap:
         await self.inner.aclose()
 
 
-__all__ = ["LiveViewer", "ViewerTap", "encode_packet_frame"]
+__all__ = ["LiveViewer", "ViewerTap"]

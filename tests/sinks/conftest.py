@@ -145,6 +145,26 @@ def browser() -> Iterator[Browser]:
         shutil.rmtree(profile, ignore_errors=True)
 
 
+# URLs the bundled three.js / three-vrm carry as inert strings: an XML namespace, a
+# shader comment, the VRM licence identifier. A page may contain these and no other.
+INERT_URLS = {
+    "http://www.w3.org/1999/xhtml",
+    "http://hacksoflife.blogspot.ch/2009/11/per-pixel-tangent-space-normal-mapping.html",
+    "https://vrm.dev/licenses/1.0/",
+}
+
+
+def network_urls(page: str) -> list[str]:
+    """Every http(s) URL in a page except the bundle's inert ones."""
+    return [u for u in re.findall(r"https?://[^\s\"'`)<>]*", page) if u not in INERT_URLS]
+
+
+@pytest.fixture
+def page_urls() -> Any:
+    """`network_urls`, for tests (conftest modules are not importable by name here)."""
+    return network_urls
+
+
 def decode_png(data: bytes) -> tuple[int, int, list[bytes]]:
     """Minimal PNG decoder (8-bit RGB/RGBA, non-interlaced): returns width, height, rows."""
     assert data[:8] == b"\x89PNG\r\n\x1a\n"

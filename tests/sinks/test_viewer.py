@@ -13,7 +13,7 @@ import pytest
 from websockets.sync.client import connect
 
 from echoagent.sim import ScriptLine, SimulationOptions, run_simulation
-from echoagent.sinks.viewer import LiveViewer, encode_packet_frame
+from echoagent.sinks.viewer import LiveViewer
 
 
 class _LiveRun:
@@ -50,15 +50,17 @@ class _LiveRun:
         return self.result
 
 
-def test_page_and_packets_over_the_websocket(tmp_path):
+def test_page_and_packets_over_the_websocket(tmp_path, page_urls):
     run = _LiveRun(tmp_path, [ScriptLine("ok", after=0.2)])
     assert run.ready.wait(30) and run.url
     page = urllib.request.urlopen(run.url, timeout=10).read().decode()
-    assert "echoagentViewer" in page and "EchoAvatarView" in page  # avatar.js inlined
-    assert "http://" not in page.replace(run.url, "") and "https://" not in page
+    assert "echoagentViewer" in page and "EchoAvatarStage" in page  # avatar3d.js inlined
+    assert "var EchoThree=" in page  # the three.js bundle inlined
+    assert not page_urls(page.replace(run.url, ""))
     with connect(run.url.replace("http://", "ws://") + "ws", max_size=2**24) as ws:
         hello = json.loads(ws.recv(timeout=10))
-        assert hello["type"] == "hello" and len(hello["names"]) == 52
+        assert hello["type"] == "hello" and hello["format"] == "echoagent-avatar-stream"
+        assert len(hello["skeleton"]["joints"]) == 52 and hello["encoding"] == "binary"
         assert "raise_up_both_hands" in hello["actions"]
         ws.send(json.dumps({"type": "send_action", "action": "raise_up_both_hands"}))
         frames, result = 0, None
@@ -81,26 +83,6 @@ def test_page_and_packets_over_the_websocket(tmp_path):
     assert result.tool_calls == []  # the viewer's button is not an agent tool call...
     packets = (tmp_path / "rec" / "timeline.jsonl").read_text()
     assert '"action_started", "action": "raise_up_both_hands"' in packets  # ...but it acted
-
-
-def test_packet_frame_layout():
-    from echoagent.packets import Packet, PacketEvent
-    from echoagent.testing import FakeGenerator
-
-    async def one():
-        session = await FakeGenerator().open()
-        return await session.step(np.zeros(6400, np.float32))
-
-    chunk = anyio.run(one)
-    frame = encode_packet_frame(Packet(3, 0.8, np.full(6400, 0.5, np.float32), chunk,
-                                       (PacketEvent("tool_call", {"name": "x"}),)))
-    hlen = int.from_bytes(frame[:4], "little")
-    header = json.loads(frame[4:4 + hlen])
-    assert header["seq"] == 3 and header["frames"] == 8 and header["samples"] == 6400
-    off = 4 + hlen + (-(4 + hlen)) % 4
-    assert len(frame) - off == 8 * 52 * 3 * 4 + 8 * 52 * 4 + 6400 * 2
-    audio = np.frombuffer(frame[-12800:], "<i2")
-    assert audio[0] == round(0.5 * 32767)
 
 
 @pytest.mark.browser
@@ -176,9 +158,14 @@ def test_viewer_tap_shows_a_motion_server_session():
             await viewer.close()
 
     anyio.run(go)
-    assert json.loads(received[0]) == {"type": "reset"}
+    from echoagent.avatar.stream import decode_message, validate_message
+
+    for message in received:  # every message is a valid renderer-stream message
+        validate_message(message)
+    assert json.loads(received[0]) == {"type": "reset", "v": 1}
     assert all(isinstance(m, bytes) for m in received[1:5])
-    assert json.loads(received[5]) == {"type": "flush", "from_seq": 2}
+    assert [decode_message(m).seq for m in received[1:5]] == [0, 1, 2, 3]
+    assert json.loads(received[5]) == {"type": "flush", "v": 1, "from_seq": 2}
 
 
 def test_viewer_tap_buttons_inject_actions_into_the_newest_session():

@@ -460,7 +460,34 @@
     }
   }
 
+  // One renderer-stream packet (docs/avatar-stream.md): a binary frame (ArrayBuffer) or a
+  // parsed JSON packet -> {seq, pts, frames, root, rot (x y z w), face, audio, events}.
+  function decodePacket(msg, hello) {
+    const J = hello.skeleton.joints.length, B = hello.blendshapes.length;
+    if (!(msg instanceof ArrayBuffer)) {
+      const pcm = new Int16Array(decodeBase64(msg.audio));
+      return { seq: msg.seq, pts: msg.pts, frames: msg.frames, events: msg.events,
+        root: new Float32Array(msg.root.flat()), rot: new Float32Array(msg.rot.flat(2)),
+        face: new Float32Array(msg.face.flat()), audio: pcm };
+    }
+    const dv = new DataView(msg);
+    const n = dv.getUint32(0, true);
+    const h = JSON.parse(new TextDecoder().decode(new Uint8Array(msg, 4, n)));
+    if (h.joints !== J) throw new Error(`packet ${h.seq} has ${h.joints} joints, the hello said ${J}`);
+    let at = 4 + n; at += (4 - (at % 4)) % 4;
+    const F = h.frames;
+    const root = new Float32Array(msg.slice(at, at + F * 12)); at += F * 12;
+    const qi = new Int16Array(msg, at, F * J * 4); at += F * J * 8;
+    const fi = new Uint16Array(msg, at, F * B); at += F * B * 2;
+    const audio = new Int16Array(msg, at, h.samples);
+    const rot = new Float32Array(qi.length), face = new Float32Array(fi.length);
+    for (let i = 0; i < qi.length; i++) rot[i] = qi[i] / 32767;
+    for (let i = 0; i < fi.length; i++) face[i] = fi[i] / 65535;
+    return { seq: h.seq, pts: h.pts, frames: F, events: h.events, root, rot, face, audio };
+  }
+
   window.EchoAvatarStage = EchoAvatarStage;
+  window.echoDecodePacket = decodePacket;
   window.echoSkeletonOf = skeletonOf;
   window.echoNlerp = nlerp;
   window.echoDecodeBase64 = decodeBase64;
