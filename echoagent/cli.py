@@ -8,11 +8,15 @@ happen inside the commands that need them, so `echoagent --help` stays fast.
 from __future__ import annotations
 
 import sys
-from typing import Annotated
+from pathlib import Path
+from typing import TYPE_CHECKING, Annotated
 
 import typer
 
 import echoagent
+
+if TYPE_CHECKING:
+    from rich.console import Console
 
 app = typer.Typer(
     name="echoagent",
@@ -535,6 +539,14 @@ def simulate(
     ] = None,
     live: Annotated[bool, typer.Option("--live", help="Serve the live viewer page while it runs.")] = False,
     port: Annotated[int, typer.Option("--port", help="Live viewer port (0 picks one).")] = 8780,
+    avatar: Annotated[
+        str | None,
+        typer.Option("--avatar", help="Your own VRM 1.0 / 0.x or Mixamo-rigged GLB, shown in "
+                                      "the live viewer, replay.html and --video."),
+    ] = None,
+    video: Annotated[
+        bool, typer.Option("--video", help="Render the recording to video.mp4 at the end.")
+    ] = False,
     quiet: Annotated[bool, typer.Option("--quiet", "-q", help="Only the summary.")] = False,
 ) -> None:
     """Talk to the avatar: a simulated (or real) voice agent, recorded to replay.html & co.
@@ -553,6 +565,8 @@ def simulate(
     from echoagent.sim import LiveLine, SimulationOptions, run_simulation
 
     console = Console(highlight=False, soft_wrap=True)
+    if avatar is not None:
+        _check_avatar_file(avatar)
     rt = realtime if realtime is not None else (live or interactive or agent != "sim")
     options = SimulationOptions(
         script=script, interactive=interactive, agent=agent, llm=llm, llm_model=llm_model,
@@ -560,6 +574,7 @@ def simulate(
         if llm else None,
         generator=generator, realtime=rt, seed=seed, out=out, live=live, live_port=port,
         live_wait=60.0 if live else 0.0, linger=live and not interactive and sys.stdin.isatty(),
+        avatar=avatar,
     )
     progress = Progress(SpinnerColumn(), TextColumn("{task.description}"), TimeElapsedColumn(),
                         console=console, transient=True, disable=quiet)
@@ -618,6 +633,60 @@ def simulate(
     if result.fallback:
         typer.secho("warning: motion from FakeGenerator (reference weights missing)", err=True,
                     fg=typer.colors.YELLOW)
+    if video:
+        _render_with_progress(result.out_dir, result.out_dir / "video.mp4", console=console)
+
+
+# --- video (echoagent.sinks.video) -------------------------------------------------------
+def _check_avatar_file(path: str) -> None:
+    p = Path(path)
+    if not p.is_file():
+        raise _fail(f"--avatar: {path} does not exist")
+    with p.open("rb") as f:
+        if f.read(4) != b"glTF":
+            raise _fail(f"--avatar: {path} is not a binary glTF/VRM file (.vrm or .glb)")
+
+
+def _render_with_progress(recording: str | Path, out: str | Path, avatar: str | None = None,
+                          size: str = "1280x720", console: Console | None = None) -> None:
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TimeRemainingColumn
+
+    from echoagent.errors import EchoAgentError
+    from echoagent.sinks.video import render_video
+
+    try:
+        width, height = (int(v) for v in size.lower().split("x"))
+    except ValueError:
+        raise _fail(f"--size must be WIDTHxHEIGHT, got {size!r}") from None
+    with Progress("rendering", BarColumn(), MofNCompleteColumn(), TimeRemainingColumn(),
+                  console=console, transient=True) as progress:
+        task = progress.add_task("render", total=None)
+
+        def on_frame(done: int, total: int) -> None:
+            progress.update(task, completed=done, total=total)
+
+        try:
+            result = render_video(recording, out, width, height, avatar, on_frame=on_frame)
+        except EchoAgentError as err:
+            raise _fail(str(err), code=1) from None
+    typer.echo(f"video: {result.path.resolve()} ({result.frames} frames at {result.fps:g} fps, "
+               f"rendered at {result.frames / max(result.seconds, 1e-9):.1f} frames/s)")
+
+
+@app.command("render")
+def render(
+    recording: Annotated[str, typer.Argument(help="A recording folder (or its replay.html).")],
+    out: Annotated[str, typer.Option("--out", "-o", help="The MP4 to write.")] = "demo.mp4",
+    avatar: Annotated[
+        str | None, typer.Option("--avatar", help="Your own VRM / Mixamo GLB instead of the default.")
+    ] = None,
+    size: Annotated[str, typer.Option("--size", help="Video size, WIDTHxHEIGHT.")] = "1280x720",
+) -> None:
+    """Render a recording to MP4 with the replay page (headless Chromium, software WebGL)
+    and the recording's audio (ffmpeg): frame n of the video is motion frame n."""
+    if avatar is not None:
+        _check_avatar_file(avatar)
+    _render_with_progress(recording, out, avatar, size)
 
 
 

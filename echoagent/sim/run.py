@@ -87,6 +87,7 @@ class SimulationOptions:
     live_host: str = "127.0.0.1"
     live_port: int = 8780
     live_wait: float = 0.0  # seconds to wait for a browser to open the viewer before starting
+    avatar: str | Path | None = None  # a user's VRM / Mixamo GLB: in the viewer and replay.html
     linger: bool = False  # after the script, go on with typed lines (input_lines) until EOF
     tail_seconds: float = 1.5  # idle after the last reply, before the recording ends
     reply_timeout: float = 20.0  # real agents: seconds to wait for a reply that never comes
@@ -614,7 +615,7 @@ async def run_simulation(
             from echoagent.sinks.viewer import LiveViewer
 
             viewer = LiveViewer(options.live_host, options.live_port, avatar=session,
-                                actions=registry.actions.names())
+                                actions=registry.actions.names(), avatar_model=options.avatar)
             await viewer.start()
             session.sinks.append(viewer)
             if on_live_url is not None:
@@ -675,6 +676,10 @@ async def run_simulation(
     files = {name: out_dir / f for name, f in (
         ("motion", "motion.bvh"), ("audio", "audio.wav"), ("face", "face.csv"),
         ("timeline", "timeline.jsonl"), ("replay", "replay.html"))}
+    if options.avatar is not None and files["replay"].is_file():
+        from echoagent.sinks.replay import embed_avatar
+
+        embed_avatar(files["replay"], options.avatar)
     latency: dict[str, tuple[float, float]] = {}
     for stage, values in gated.timings.items():
         latency[stage] = (_pct(values, 50), _pct(values, 95))

@@ -93,7 +93,7 @@
       this.messages = [];      // what the page shows about the model
       this.onMessage = options.onMessage || (() => {});
 
-      this.renderer = new T.WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: true });
+      this.renderer = new T.WebGLRenderer({ canvas, antialias: options.antialias !== false, preserveDrawingBuffer: true });
       this.renderer.setPixelRatio(1);
       this.renderer.outputColorSpace = T.SRGBColorSpace;
       this.scene = new T.Scene();
