@@ -94,6 +94,31 @@ class Browser:
     def errors(self) -> list[str]:
         return self.exceptions + [t for level, t in self.console if level in ("error", "assert")]
 
+    def wait_ready(self, what: str = "window.echoagentReplay", timeout: float = 60.0) -> None:
+        """Until the page's state object says ready (its avatars are loaded)."""
+        deadline = time.monotonic() + timeout
+        while time.monotonic() < deadline:
+            if self.evaluate(f"!!({what} && {what}.ready)"):
+                return
+            self.pump(0.2)
+        raise AssertionError(f"{what} never got ready; errors: {self.errors()}")
+
+    def avatar_rows(self) -> list[int]:
+        """Per image row (top first), how many pixels of the upper two thirds differ from
+        the background colour (sampled in the top-left corner): the avatar, not the floor."""
+        width, height, rows = self.screenshot()
+        bg = rows[4][12:15]
+        out = []
+        for y in range(height):
+            row = rows[y]
+            n = 0
+            if y < 2 * height // 3:
+                for x in range(0, width, 2):
+                    if max(abs(row[3 * x + c] - bg[c]) for c in range(3)) > 40:
+                        n += 1
+            out.append(n)
+        return out
+
 
 @pytest.fixture
 def browser() -> Iterator[Browser]:

@@ -1,5 +1,6 @@
 from __future__ import annotations
 
+import base64
 import json
 import re
 
@@ -36,35 +37,54 @@ def _page(tmp_path, with_audio=True):
                              SAMPLE_RATE, events)
 
 
-def test_page_is_self_contained(tmp_path):
+def _data(page: str) -> dict:
+    return json.loads(page.split('<script id="echoagent-data" type="application/json">')[1].split("</script>")[0])
+
+
+def test_page_is_self_contained(tmp_path, page_urls):
     page = _page(tmp_path).read_text()
-    # no network: no external scripts, stylesheets or fetches
+    # no network: no external scripts, stylesheets, URL fetches, module imports
     assert not re.search(r"""(src|href)=["']https?://""", page)
-    assert "http://" not in page and "https://" not in page  # (base64 never contains ':')
-    assert "fetch(" not in page
+    assert not page_urls(page)
+    assert not re.search(r"<script[^>]*(type=[\"']module|src=)", page)
+    assert "var EchoThree=" in page and "EchoAvatarStage" in page  # bundle + renderer inlined
     # the embedded JSON survives a transcript containing </script>
-    data = page.split('<script id="echoagent-data" type="application/json">')[1].split("</script>")[0]
-    parsed = json.loads(data)
+    parsed = _data(page)
     assert parsed["events"][0]["text"].endswith("</script><b>x</b>")
-    assert parsed["fps"] == FPS and len(parsed["names"]) == NUM_JOINTS
+    assert parsed["hello"]["fps"] == FPS and len(parsed["hello"]["skeleton"]["joints"]) == NUM_JOINTS
+    assert base64.b64decode(parsed["avatar"])[:4] == b"glTF"  # the default VRM, embedded
 
 
-def test_positions_match_forward_kinematics():
-    from echoagent.motion.fk import forward_kinematics
-    from echoagent.sinks.replay import _b64_f32
+def test_motion_is_the_stream_s_local_rotations():
+    from echoagent.avatar.stream import validate_message, wxyz_to_xyzw
 
     clip = waving_clip(1.0)
-    page = render_replay_html(clip, np.zeros((clip.num_frames, 52), np.float32), None, SAMPLE_RATE)
-    expected = _b64_f32(forward_kinematics(clip.root_pos, clip.rotations))
-    assert f'"positions":"{expected}"' in page
+    data = _data(render_replay_html(clip, np.zeros((clip.num_frames, 52), np.float32), None, SAMPLE_RATE))
+    validate_message(data["hello"])
+    rot = np.frombuffer(base64.b64decode(data["rot"]), "<f4").reshape(clip.num_frames, NUM_JOINTS, 4)
+    np.testing.assert_allclose(rot, wxyz_to_xyzw(clip.rotations), atol=1e-7)
+    root = np.frombuffer(base64.b64decode(data["root"]), "<f4").reshape(clip.num_frames, 3)
+    np.testing.assert_allclose(root, clip.root_pos, atol=1e-7)
+
+
+def test_embed_avatar_rejects_what_is_not_gltf(tmp_path):
+    from echoagent.sinks.replay import embed_avatar
+
+    path = _page(tmp_path)
+    (tmp_path / "model.vrm").write_bytes(b"PK\x03\x04 not a model")
+    before = path.read_bytes()
+    with pytest.raises(ValueError, match="not a binary glTF"):
+        embed_avatar(path, tmp_path / "model.vrm")
+    assert path.read_bytes() == before  # nothing lost
 
 
 @pytest.mark.browser
 def test_replay_plays_in_browser(tmp_path, browser):
     path = _page(tmp_path)
     browser.goto(path.as_uri())
-    browser.pump(0.5)
+    browser.wait_ready()
     assert browser.evaluate("window.echoagentReplay.frames") == 90
+    assert browser.evaluate("window.echoagentReplay.avatar.name") == "default avatar"
     start = browser.evaluate("Number(document.getElementById('frame').textContent)")
     browser.evaluate("document.getElementById('play').click()")
     browser.pump(1.2)
@@ -76,17 +96,7 @@ def test_replay_plays_in_browser(tmp_path, browser):
     browser.evaluate("const s=document.getElementById('seek'); s.value=900; s.dispatchEvent(new Event('input'))")
     assert browser.evaluate("window.echoagentReplay.frame") >= 75
     assert browser.errors() == []
-    width, height, rows = browser.screenshot()
-    # the body is drawn in light grey / blue / orange over a dark background: count bright
-    # pixels in the middle of the canvas
-    bright = 0
-    for y in range(height // 4, 3 * height // 4):
-        row = rows[y]
-        for x in range(width // 4, width // 2, 2):
-            r, g, b = row[3 * x], row[3 * x + 1], row[3 * x + 2]
-            if max(r, g, b) > 150:
-                bright += 1
-    assert bright > 200, bright
+    assert sum(browser.avatar_rows()) > 500  # the avatar is drawn
 
 
 @pytest.mark.browser
@@ -100,7 +110,7 @@ def test_replay_of_a_real_simulation(tmp_path, browser):
     result = anyio.run(lambda: run_simulation(SimulationOptions(
         script=script, generator="fake", out=tmp_path / "rec")))
     browser.goto(result.files["replay"].as_uri())
-    browser.pump(0.5)
+    browser.wait_ready()
     frames = browser.evaluate("window.echoagentReplay.frames")
     assert frames == int(round(result.duration_s * FPS))
     rows = browser.evaluate("[...document.querySelectorAll('#events > *')].map(e => e.textContent)")
@@ -110,11 +120,4 @@ def test_replay_of_a_real_simulation(tmp_path, browser):
     browser.pump(1.0)
     assert browser.evaluate("window.echoagentReplay.frame") > 5
     assert browser.errors() == []
-    width, height, rows_px = browser.screenshot()
-    bright = sum(
-        1
-        for y in range(height // 4, 3 * height // 4)
-        for x in range(width // 4, width // 2, 2)
-        if max(rows_px[y][3 * x:3 * x + 3]) > 150
-    )
-    assert bright > 200, bright
+    assert sum(browser.avatar_rows()) > 500

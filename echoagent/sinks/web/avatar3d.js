@@ -100,7 +100,7 @@
       this.scene.background = new T.Color(0x1b1f25);
       this.camera = new T.PerspectiveCamera(28, 1, 0.05, 60);
       this._lights();
-      this.yaw = 0.35; this.pitch = 0.08; this.distance = 4.6;
+      this.yaw = 0.35; this.pitch = 0.06; this.distance = 5.2;
       this.target = new T.Vector3(0, 1.0, 0);
       this.follow = true;
       this._controls();
@@ -395,7 +395,7 @@
       }
       if (this.follow && this.root) {
         const s = model ? model.hipsScale || 1 : 1;
-        this.target.set(this.root[0] * s, 0.9 * s, this.root[2] * s);
+        this.target.set(this.root[0] * s, 1.0 * s, this.root[2] * s);
       }
       const cp = Math.cos(this.pitch), sp = Math.sin(this.pitch);
       this.camera.position.set(
