@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import sys
 from pathlib import Path
-from typing import TYPE_CHECKING, Annotated
+from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
 
@@ -613,7 +613,7 @@ def simulate(
             result = anyio.run(lambda: run_simulation(
                 options, on_line=on_line, on_progress=on_progress,
                 input_lines=stdin_lines() if interactive or options.linger else None,
-                on_live_url=on_live,
+                on_live_url=on_live, agent_factory=_real_agent(agent),
             ))
     except ConfigurationError as err:
         raise _fail(str(err)) from None
@@ -688,6 +688,18 @@ def render(
         _check_avatar_file(avatar)
     _render_with_progress(recording, out, avatar, size)
 
+
+
+def _real_agent(agent: str) -> Any:
+    """The adapter factory for ``--agent elevenlabs|openai`` (None for the simulated one):
+    the CLI is the one place that wires the core to `adapters`."""
+    if agent == "sim":
+        return None
+    import functools
+
+    from adapters.environment import agent_from_environment
+
+    return functools.partial(agent_from_environment, agent)
 
 
 def main() -> None:

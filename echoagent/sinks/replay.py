@@ -62,10 +62,9 @@ def three_d_scripts(page: str) -> str:
 
 @lru_cache(maxsize=1)
 def default_avatar_bytes() -> bytes:
-    """The default avatar as VRM 1.0 bytes (built by `echoagent.avatar`)."""
-    from echoagent.avatar.default import default_vrm_bytes
-
-    return default_vrm_bytes()
+    """The default avatar as VRM 1.0 bytes: the shipped ``echoagent/avatar/assets/default.vrm``
+    (built by `echoagent.avatar.vrm`; a test checks that it is up to date)."""
+    return resources.files("echoagent.avatar").joinpath("assets", "default.vrm").read_bytes()
 
 
 def wav_bytes(audio: npt.NDArray[np.float32], sample_rate: int) -> bytes:

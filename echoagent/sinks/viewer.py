@@ -34,7 +34,7 @@ from websockets.http11 import Request, Response
 from echoagent.avatar.stream import StreamEncoder
 from echoagent.constants import step_pts
 from echoagent.errors import ToolError
-from echoagent.packets import Packet, PacketEvent
+from echoagent.packets import ActionStarted, Packet
 from echoagent.sinks.replay import default_avatar_bytes, three_d_scripts, web_asset
 
 log = logging.getLogger(__name__)
@@ -186,7 +186,7 @@ class _TapSession:
             control = self.tap._inject(control)
         chunk = await self.inner.step(audio, control)
         if self.tap.current is self:
-            events = (PacketEvent("action_started", {"action": control.exemplar.name})
+            events = (self.tap.started_event(control.exemplar.name, self.seq)
                       if control is not None and control.exemplar is not None
                       and control.exemplar.name != self.tap.last_action else None)
             if control is not None and control.exemplar is not None:
@@ -258,6 +258,11 @@ class ViewerTap:
 
     async def stop_music(self) -> dict[str, Any]:
         return await self.play_music()
+
+    def started_event(self, action: str, seq: int) -> ActionStarted:
+        spec = self.actions.get(action) if self.actions is not None else None
+        kind = spec.kind if spec is not None else "gesture"
+        return ActionStarted(action, kind, seq)
 
     def _inject(self, control: Any) -> Any:
         from echoagent.generator.base import Control

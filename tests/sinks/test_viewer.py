@@ -199,7 +199,7 @@ def test_viewer_tap_buttons_inject_actions_into_the_newest_session():
 
     result, shown = anyio.run(go)
     assert result == {"status": "started", "action": "raise_up_both_hands", "kind": "gesture"}
-    started = [p.seq for p in shown for e in p.events if e.kind == "action_started"]
+    started = [p.seq for p in shown for e in p.events if e.type == "action_started"]
     assert started == [1]
     # the gesture runs for its duration (2 s = 8 steps), then the arms come back down
     from echoagent.motion.skeleton import JOINT_INDEX
