@@ -90,7 +90,9 @@ class HeadlessChromium:
         with urllib.request.urlopen(f"http://127.0.0.1:{port}/json", timeout=10) as res:
             targets = json.loads(res.read())
         page = next(t for t in targets if t.get("type") == "page")
-        self._ws = connect(page["webSocketDebuggerUrl"], max_size=256 * 1024 * 1024)
+        # Entered like a context manager (websockets warns about bare connections); `close`
+        # ends it.
+        self._ws = connect(page["webSocketDebuggerUrl"], max_size=256 * 1024 * 1024).__enter__()
         for domain in ("Runtime", "Log", "Page"):
             self.call(f"{domain}.enable")
         self.call("Emulation.setDeviceMetricsOverride", width=self.width, height=self.height,

@@ -192,7 +192,16 @@
       try {
         gltf = await loader.parseAsync(bytes, "");
       } catch (err) {
-        throw new Error(`${name}: not a readable glTF/VRM file (${err && err.message ? err.message : err})`);
+        const why = err && err.message ? err.message : String(err);
+        // three-vrm refuses a VRM whose humanoid lacks required bones while parsing it
+        const lacks = /humanoid bones are required but not exist: (.*)$/.exec(why);
+        if (lacks) {
+          const names = lacks[1].split(/,\s*/);
+          throw new Error(names.includes("hips") && names.includes("head")
+            ? `${name}: the VRM maps no humanoid bones (hips, head, arms and legs are needed)`
+            : `${name}: the VRM lacks required humanoid bones: ${lacks[1]}`);
+        }
+        throw new Error(`${name}: not a readable glTF/VRM file (${why})`);
       }
       const notes = [];
       const model = gltf.userData.vrm ? this._vrmModel(gltf.userData.vrm, name, notes)
@@ -419,6 +428,32 @@
           out[n] = [p.x, p.y, p.z];
         }
       }
+      return out;
+    }
+
+    // For tests: where a bone of the rendered model is on the canvas, in pixels.
+    screenPosition(joint) {
+      const p = this.boneWorldPositions([joint])[joint];
+      if (!p) return null;
+      const v = new T.Vector3(p[0], p[1], p[2]).project(this.camera);
+      const c = this.renderer.domElement;
+      return [(v.x + 1) / 2 * c.width, (1 - v.y) / 2 * c.height];
+    }
+
+    // For tests: the morph target weights the GPU gets, per morph target name (summed
+    // over meshes; unnamed targets as "#index").
+    morphInfluences() {
+      const out = {};
+      if (!this.model) return out;
+      this.model.object.traverse((o) => {
+        if (!o.isMesh || !o.morphTargetInfluences) return;
+        const names = [];
+        for (const k in o.morphTargetDictionary || {}) names[o.morphTargetDictionary[k]] = k;
+        o.morphTargetInfluences.forEach((v, i) => {
+          const k = names[i] || "#" + i;
+          out[k] = (out[k] || 0) + v;
+        });
+      });
       return out;
     }
 
