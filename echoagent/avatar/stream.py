@@ -79,6 +79,7 @@ def _jsonable(value: Any) -> Any:
 
 
 def encode_event(event: AnyPacketEvent) -> dict[str, Any]:
+    """``{"kind", "data", "text"}``: the event's type, its fields and one human line."""
     record = event_to_dict(event)
     kind = record.pop("kind")
     return {"kind": kind, "data": _jsonable(record), "text": describe_event(event)}
