@@ -79,7 +79,8 @@ class Browser:
         self.pump(0.5)
 
     def evaluate(self, expression: str) -> Any:
-        out = self.call("Runtime.evaluate", expression=expression, returnByValue=True)
+        out = self.call("Runtime.evaluate", expression=expression, returnByValue=True,
+                        awaitPromise=True)
         if "exceptionDetails" in out:
             raise RuntimeError(str(out["exceptionDetails"]))
         return out["result"].get("value")

@@ -7,6 +7,7 @@ three.js scene graph after three-vrm / our retargeting has run, and the pixels.
 
 from __future__ import annotations
 
+import base64
 import json
 import os
 import shutil
@@ -223,6 +224,50 @@ def test_file_picker_and_url_parameter_load_a_model(tmp_path, browser):
         browser.pump(0.2)
     assert browser.evaluate("window.echoagentReplay.avatar") == {
         "kind": "vrm0", "name": "picked.vrm", "bones": NUM_JOINTS, "face": "arkit"}
+    assert browser.errors() == []
+
+
+def test_exported_vrm_and_vrma_play_back_in_three_vrm(tmp_path, browser):
+    """`echoagent avatar export` writes a VRM the page loads as a user model; a VRMA of a
+    hands-up recording with an open jaw, played by three-vrm-animation's own mixer on it
+    (not our retargeting), raises its hands and opens its mouth at the right times."""
+    from typer.testing import CliRunner
+
+    from echoagent.avatar.export import Recording, vrma_bytes
+    from echoagent.cli import app
+
+    out = CliRunner().invoke(app, ["avatar", "export", str(tmp_path / "exported.vrm")])
+    assert out.exit_code == 0, out.output
+    clip = arms_clip(frames=30, up=(10, 20))
+    face = np.zeros((30, 52))
+    face[10:20, JAW] = 1.0
+    rec = Recording(clip.root_pos.astype(np.float64), clip.rotations.astype(np.float64), face)
+    (tmp_path / "talk.vrma").write_bytes(vrma_bytes(rec))
+    # ?render: no animation loop posing the model from the page's own (arms down) clip
+    open_page(browser, write_page(tmp_path, arms_clip(frames=2, up=(0, 0)),
+                                  avatar=tmp_path / "exported.vrm"), "?render")
+    assert browser.evaluate("window.echoagentReplay.avatar") == {
+        "kind": "vrm1", "name": "exported.vrm", "bones": NUM_JOINTS, "face": "arkit"}
+    assert browser.evaluate("window.echoagentReplay.messages") == []
+    vrma = (tmp_path / "talk.vrma").read_bytes()
+    info = browser.evaluate(f"""(async () => {{
+        const r = window.echoagentReplay, bin = atob("{base64.b64encode(vrma).decode()}");
+        const bytes = new Uint8Array(bin.length);
+        for (let i = 0; i < bin.length; i++) bytes[i] = bin.charCodeAt(i);
+        window.anim = await r.stage.loadAnimation(bytes.buffer, "talk.vrma");
+        return {{ duration: window.anim.duration, tracks: window.anim.tracks }};
+    }})()""")
+    assert abs(info["duration"] - 29 / FPS) < 1e-3 and info["tracks"] > NUM_JOINTS
+
+    def at(frame: int) -> tuple[dict[str, list[float]], float]:
+        browser.evaluate(f"window.anim.seek({frame / FPS})")
+        pos = browser.evaluate("window.echoagentReplay.stage.boneWorldPositions()")
+        return pos, browser.evaluate("window.echoagentReplay.stage.morphInfluences()")["jawOpen"]
+
+    (down, shut), (up, talking) = at(5), at(15)
+    for hand in ("leftHand", "rightHand"):
+        assert down[hand][1] < down["hips"][1] + 0.15 and up[hand][1] > up["head"][1] + 0.25
+    assert shut < 0.05 and talking > 0.9
     assert browser.errors() == []
 
 

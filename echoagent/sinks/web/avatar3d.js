@@ -415,6 +415,32 @@
       this.renderer.render(this.scene, this.camera);
     }
 
+    // A VRM Animation (.vrma, e.g. `echoagent export --format vrma`) on the current VRM,
+    // through three-vrm-animation: {duration, seek(t)}. While it is used, do not call
+    // render() with stream frames (those pose the same bones).
+    async loadAnimation(bytes, name) {
+      const E = window.EchoThree;
+      const vrm = this.model && this.model.vrm;
+      if (!vrm) throw new Error(`${name}: a VRM Animation needs a VRM model (this one is ${this.model ? this.model.kind : "not loaded"})`);
+      const loader = new E.GLTFLoader();
+      loader.register((parser) => new E.VRMAnimationLoaderPlugin(parser));
+      let gltf;
+      try {
+        gltf = await loader.parseAsync(bytes, "");
+      } catch (err) {
+        throw new Error(`${name}: not a readable glTF file (${err && err.message ? err.message : err})`);
+      }
+      const anims = gltf.userData.vrmAnimations;
+      if (!anims || !anims.length) throw new Error(`${name}: no VRMC_vrm_animation in it`);
+      const clip = E.createVRMAnimationClip(anims[0], vrm);
+      const mixer = new T.AnimationMixer(vrm.scene);
+      mixer.clipAction(clip).play();
+      return {
+        duration: clip.duration, tracks: clip.tracks.length,
+        seek: (t) => { mixer.setTime(t); vrm.update(0); this.renderer.render(this.scene, this.camera); },
+      };
+    }
+
     // For tests and tools: world positions of the rendered model's bones (scene graph).
     boneWorldPositions(joints) {
       const out = {};
