@@ -93,7 +93,12 @@
       this.messages = [];      // what the page shows about the model
       this.onMessage = options.onMessage || (() => {});
 
-      this.renderer = new T.WebGLRenderer({ canvas, antialias: options.antialias !== false, preserveDrawingBuffer: true });
+      // Antialiasing (MSAA) nearly halves the frame rate of a software renderer
+      // (SwiftShader, llvmpipe): by default it is on only where a GPU draws.
+      this.software = softwareRenderer();
+      const antialias = options.antialias === undefined || options.antialias === null
+        ? !this.software : !!options.antialias;
+      this.renderer = new T.WebGLRenderer({ canvas, antialias, preserveDrawingBuffer: true });
       this.renderer.setPixelRatio(1);
       this.renderer.outputColorSpace = T.SRGBColorSpace;
       this.scene = new T.Scene();
@@ -492,6 +497,24 @@
       });
       return out;
     }
+  }
+
+  // Whether WebGL runs on the CPU here (the renderer string of a throwaway context).
+  let software = null;
+  function softwareRenderer() {
+    if (software !== null) return software;
+    software = false;
+    try {
+      const gl = document.createElement("canvas").getContext("webgl2") || document.createElement("canvas").getContext("webgl");
+      if (gl) {
+        const info = gl.getExtension("WEBGL_debug_renderer_info");
+        const name = String(gl.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : gl.RENDERER));
+        software = /swiftshader|llvmpipe|softpipe|software/i.test(name);
+        const lose = gl.getExtension("WEBGL_lose_context");
+        if (lose) lose.loseContext();
+      }
+    } catch (e) { /* no WebGL: the renderer will say so */ }
+    return software;
   }
 
   function decodeBase64(b64) {
