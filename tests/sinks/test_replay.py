@@ -121,3 +121,24 @@ def test_replay_of_a_real_simulation(tmp_path, browser):
     assert browser.evaluate("window.echoagentReplay.frame") > 5
     assert browser.errors() == []
     assert sum(browser.avatar_rows()) > 500
+
+
+def test_bundle_is_the_pinned_versions_with_their_licences():
+    """The bundled three.js / three-vrm are the versions package-lock.json pins, and every
+    package in the lockfile that the bundle carries has its licence text beside it."""
+    from importlib import resources
+
+    vendor = resources.files("echoagent.sinks").joinpath("web", "vendor")
+    lock = json.loads(vendor.joinpath("package-lock.json").read_text(encoding="utf-8"))
+    pinned = {path.removeprefix("node_modules/"): meta["version"]
+              for path, meta in lock["packages"].items() if path.startswith("node_modules/")}
+    banner = vendor.joinpath("echoagent-three.js").read_text(encoding="utf-8").split("\n", 1)[0]
+    for pkg in ("three", "@pixiv/three-vrm", "@pixiv/three-vrm-animation"):
+        assert f"{pkg} {pinned[pkg]}" in banner, (pkg, banner)
+    licences = vendor.joinpath("THIRD_PARTY_LICENSES.txt").read_text(encoding="utf-8")
+    bundled = [p for p in pinned if p == "three" or p.startswith("@pixiv/")]
+    assert len(bundled) >= 3
+    for pkg in bundled:
+        section = licences.split(f"\n{pkg} {pinned[pkg]}\n", 1)
+        assert len(section) == 2, f"no licence for {pkg} {pinned[pkg]}"
+        assert "MIT License" in section[1].split("=" * 64 + "\n", 2)[1]
