@@ -265,6 +265,12 @@ def test_bad_recordings_and_targets_get_clear_errors(recording, tmp_path: Path) 
     with pytest.raises(ConfigurationError, match="no frames"):
         load_recording(broken)
     whole = (path / "motion.bvh").read_bytes()
+    lines = whole.decode().splitlines()
+    motion_at = lines.index("MOTION") + 3
+    lines[motion_at + 5] = " ".join(["nan"] * len(lines[motion_at + 5].split()))
+    (broken / "motion.bvh").write_text("\n".join(lines) + "\n")
+    with pytest.raises(ConfigurationError, match="non-finite"):
+        load_recording(broken)
     (broken / "motion.bvh").write_bytes(whole[: len(whole) * 3 // 4])  # cut off mid-motion
     with pytest.raises(ConfigurationError, match="motion.bvh"):
         load_recording(broken)
@@ -309,6 +315,12 @@ def test_cli_export_and_avatar_export(recording, tmp_path: Path, gltf_validate) 
     res = runner.invoke(app, ["avatar", "export", str(tmp_path / "m.glb"), "--flavour", "mixamo"])
     assert res.exit_code == 0, res.output
     assert "mixamorig:Hips" in json.dumps(read_glb((tmp_path / "m.glb").read_bytes())[0]["nodes"])
+    res = runner.invoke(app, ["avatar", "fixtures", str(tmp_path / "models")])
+    assert res.exit_code == 0, res.output
+    from echoagent.avatar.fixtures import FIXTURES
+
+    assert sorted(p.name for p in (tmp_path / "models").iterdir()) == sorted(FIXTURES)
+    assert (tmp_path / "models" / "default.vrm").read_bytes() == default_vrm_path().read_bytes()
 
 
 def test_without_pygltflib_the_default_avatar_reads_and_glTF_exports_say_what_to_install(
