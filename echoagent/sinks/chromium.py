@@ -20,7 +20,7 @@ import tempfile
 import time
 import urllib.request
 from types import TracebackType
-from typing import Any
+from typing import Any, Self
 
 from websockets.sync.client import ClientConnection, connect
 
@@ -52,7 +52,7 @@ class HeadlessChromium:
         self._profile: str | None = None
         self._id = 0
 
-    def __enter__(self) -> HeadlessChromium:
+    def __enter__(self) -> Self:
         path = chromium_path()
         if path is None:
             raise BrowserError("chromium is not installed (Debian: apt-get install chromium)")

@@ -1,4 +1,5 @@
-"""A headless Chromium driven over the DevTools protocol (websockets, no extra deps).
+"""Browser tests' fixture: the headless Chromium `echoagent render` drives
+(`echoagent.sinks.chromium`, DevTools protocol over websockets), with test helpers.
 
 Browser tests skip when Debian's `chromium` is missing, except in CI (CI=true), where
 `.ci/run` installs it and a missing browser is a failure.
@@ -6,108 +7,36 @@ Browser tests skip when Debian's `chromium` is missing, except in CI (CI=true), 
 
 from __future__ import annotations
 
-import base64
-import json
 import os
 import re
-import shutil
 import struct
-import subprocess
-import tempfile
-import time
 import zlib
 from collections.abc import Iterator
 from typing import Any
 
 import pytest
-from websockets.sync.client import ClientConnection, connect
+
+from echoagent.sinks.chromium import BrowserError, HeadlessChromium, chromium_path
 
 
-def chromium_path() -> str | None:
-    for name in ("chromium", "chromium-browser", "google-chrome"):
-        path = shutil.which(name)
-        if path:
-            return path
-    return None
+class Browser(HeadlessChromium):
+    """The shipped DevTools client (`echoagent.sinks.chromium`) plus what tests look at."""
 
-
-class Browser:
-    def __init__(self, ws: ClientConnection) -> None:
-        self.ws = ws
-        self._id = 0
-        self.console: list[tuple[str, str]] = []  # (level, text)
-        self.exceptions: list[str] = []
-
-    def call(self, method: str, timeout: float = 20.0, **params: Any) -> dict[str, Any]:
-        self._id += 1
-        my_id = self._id
-        self.ws.send(json.dumps({"id": my_id, "method": method, "params": params}))
-        deadline = time.monotonic() + timeout
-        while True:
-            msg = json.loads(self.ws.recv(timeout=max(0.01, deadline - time.monotonic())))
-            if msg.get("id") == my_id:
-                if "error" in msg:
-                    raise RuntimeError(f"{method}: {msg['error']}")
-                return msg.get("result", {})
-            self._event(msg)
-
-    def _event(self, msg: dict[str, Any]) -> None:
-        method = msg.get("method")
-        params = msg.get("params", {})
-        if method == "Runtime.consoleAPICalled":
-            text = " ".join(str(a.get("value", a.get("description", ""))) for a in params.get("args", []))
-            self.console.append((params.get("type", ""), text))
-        elif method == "Runtime.exceptionThrown":
-            d = params.get("exceptionDetails", {})
-            self.exceptions.append(d.get("exception", {}).get("description") or d.get("text", ""))
-        elif method == "Log.entryAdded":
-            e = params.get("entry", {})
-            if e.get("level") == "error":
-                self.console.append(("error", e.get("text", "")))
-
-    def pump(self, seconds: float) -> None:
-        """Process events for a while (the page keeps running)."""
-        deadline = time.monotonic() + seconds
-        while (left := deadline - time.monotonic()) > 0:
-            try:
-                self._event(json.loads(self.ws.recv(timeout=left)))
-            except TimeoutError:
-                return
-
-    def goto(self, url: str) -> None:
-        self.call("Page.navigate", url=url)
-        self.pump(0.5)
-
-    def evaluate(self, expression: str) -> Any:
-        out = self.call("Runtime.evaluate", expression=expression, returnByValue=True,
-                        awaitPromise=True)
-        if "exceptionDetails" in out:
-            raise RuntimeError(str(out["exceptionDetails"]))
-        return out["result"].get("value")
-
-    def screenshot_png(self) -> bytes:
-        return base64.b64decode(self.call("Page.captureScreenshot", format="png")["data"])
-
-    def screenshot(self) -> tuple[int, int, list[bytes]]:
+    def pixels(self) -> tuple[int, int, list[bytes]]:
         """(width, height, RGB rows) of the page as it is now."""
-        return decode_png(self.screenshot_png())
-
-    def errors(self) -> list[str]:
-        return self.exceptions + [t for level, t in self.console if level in ("error", "assert")]
+        return decode_png(self.screenshot("png"))
 
     def wait_ready(self, what: str = "window.echoagentReplay", timeout: float = 60.0) -> None:
         """Until the page's state object says ready (its avatars are loaded)."""
-        deadline = time.monotonic() + timeout
-        while time.monotonic() < deadline:
-            if self.evaluate(f"!!({what} && {what}.ready)"):
-                return
-            self.pump(0.2)
-        raise AssertionError(f"{what} never got ready; errors: {self.errors()}")
+        try:
+            self.wait_for(f"!!({what} && {what}.ready)", timeout=timeout)
+        except BrowserError:
+            raise AssertionError(f"{what} never got ready; errors: {self.errors()}") from None
 
     def avatar_rows(self) -> list[int]:
         """Per image row (top first), how many pixels of the upper two thirds differ from
         the background colour (sampled in the top-left corner): the avatar, not the floor."""
-        width, height, rows = self.screenshot()
+        width, height, rows = self.pixels()
         bg = rows[4][12:15]
         out = []
         for y in range(height):
@@ -123,52 +52,12 @@ class Browser:
 
 @pytest.fixture
 def browser() -> Iterator[Browser]:
-    path = chromium_path()
-    if path is None:
+    if chromium_path() is None:
         if os.environ.get("CI"):
             pytest.fail("chromium is not installed (.ci/run installs Debian's chromium)")
         pytest.skip("chromium is not installed")
-    profile = tempfile.mkdtemp(prefix="echoagent-chromium-")
-    proc = subprocess.Popen(
-        [path, "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
-         "--disable-background-networking", "--disable-component-update", "--disable-sync",
-         "--autoplay-policy=no-user-gesture-required", "--mute-audio",
-         f"--user-data-dir={profile}", "--remote-debugging-port=0", "--window-size=1100,700",
-         "about:blank"],
-        stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
-    )
-    try:
-        url = None
-        deadline = time.monotonic() + 30
-        assert proc.stderr is not None
-        while time.monotonic() < deadline:
-            line = proc.stderr.readline()
-            m = re.search(r"DevTools listening on (ws://\S+)", line)
-            if m:
-                url = m.group(1)
-                break
-            if not line and proc.poll() is not None:
-                break
-        assert url, "chromium did not start its DevTools endpoint"
-        # Attach to the first page target.
-        import urllib.request
-
-        port = url.split(":")[2].split("/")[0]
-        targets = json.loads(urllib.request.urlopen(f"http://127.0.0.1:{port}/json", timeout=10).read())
-        page = next(t for t in targets if t.get("type") == "page")
-        with connect(page["webSocketDebuggerUrl"], max_size=64 * 1024 * 1024) as ws:
-            b = Browser(ws)
-            b.call("Runtime.enable")
-            b.call("Log.enable")
-            b.call("Page.enable")
-            yield b
-    finally:
-        proc.terminate()
-        try:
-            proc.wait(timeout=10)
-        except subprocess.TimeoutExpired:
-            proc.kill()
-        shutil.rmtree(profile, ignore_errors=True)
+    with Browser(1100, 700) as b:
+        yield b
 
 
 # URLs the bundled three.js / three-vrm carry as inert strings: an XML namespace, a

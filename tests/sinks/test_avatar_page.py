@@ -127,10 +127,10 @@ def test_jaw_open_is_visible_on_the_face(tmp_path, browser):
     browser.evaluate("(() => { const s = window.echoagentReplay.stage; s.distance = 1.2;"
                      " s.follow = false; s.target.set(0, 1.55, 0); s.pitch = 0; s.yaw = 0; })()")
     browser.evaluate("window.echoagentReplay.seekFrame(0)")
-    closed = browser.screenshot()
+    closed = browser.pixels()
     weights_closed = sum(browser.evaluate("window.echoagentReplay.stage.morphWeights()"))
     browser.evaluate("window.echoagentReplay.seekFrame(2)")
-    opened = browser.screenshot()
+    opened = browser.pixels()
     weights_open = sum(browser.evaluate("window.echoagentReplay.stage.morphWeights()"))
     assert weights_open > weights_closed + 0.5
     width, height, a = closed
