@@ -174,8 +174,13 @@ def test_unusable_models_say_why_and_the_default_keeps_playing(tmp_path, browser
         (tmp_path / "bad.vrm").write_bytes(blob[: len(blob) // 2])
     elif case == "no humanoid":
         (tmp_path / "bad.vrm").write_bytes(model_bytes("vrm1", humanoid=False))
-    else:  # a plain glTF with a mesh, and no VRM humanoid or Mixamo bones
-        (tmp_path / "bad.vrm").write_bytes(_renamed_bones(model_bytes("glb")))
+    else:
+        # a plain glTF with a mesh, and node names no rig mapping knows
+        def rename(doc):
+            for i, node in enumerate(doc.get("nodes", [])):
+                node["name"] = f"node{i}"
+
+        (tmp_path / "bad.vrm").write_bytes(_edited(model_bytes("glb"), rename))
     open_page(browser, write_page(tmp_path, arms_clip(), avatar=tmp_path / "bad.vrm"))
     messages = browser.evaluate("window.echoagentReplay.messages")
     assert any(expect in m and "still showing default avatar" in m for m in messages), messages
@@ -186,14 +191,13 @@ def test_unusable_models_say_why_and_the_default_keeps_playing(tmp_path, browser
     assert browser.exceptions == []
 
 
-def _renamed_bones(glb: bytes) -> bytes:
-    """A GLB whose nodes have names no rig mapping knows."""
+def _edited(glb: bytes, edit) -> bytes:
+    """The GLB with ``edit(document)`` applied to its JSON chunk (binary chunk kept)."""
     import struct
 
     n = struct.unpack_from("<I", glb, 12)[0]
     doc = json.loads(glb[20:20 + n])
-    for i, node in enumerate(doc.get("nodes", [])):
-        node["name"] = f"node{i}"
+    edit(doc)
     text = json.dumps(doc).encode()
     text += b" " * (-len(text) % 4)
     rest = glb[20 + n:]
@@ -209,6 +213,27 @@ def test_missing_fingers_and_expressions_load_with_a_note(tmp_path, browser):
     assert any("no expressions" in m or "no mouth expressions" in m for m in messages), messages
     up = bones(browser, 15)
     assert up["leftHand"][1] > up["head"][1] + 0.25
+    assert browser.errors() == []
+
+
+def test_a_model_with_only_preset_expressions_lip_syncs_through_them(tmp_path, browser):
+    """Without ARKit-named expressions the ARKit weights drive the VRM presets: jawOpen
+    reaches the mouth through `aa` (whose morph bind is the model's own, weight 0.8)."""
+    def presets_only(doc):
+        del doc["extensions"]["VRMC_vrm"]["expressions"]["custom"]
+
+    (tmp_path / "presets.vrm").write_bytes(_edited(model_bytes("vrm1"), presets_only))
+    clip = arms_clip(frames=4, up=(0, 0))
+    face = np.zeros((4, 52), np.float32)
+    face[2:, JAW] = 1.0
+    open_page(browser, write_page(tmp_path, clip, face, avatar=tmp_path / "presets.vrm"), "?render")
+    assert browser.evaluate("window.echoagentReplay.avatar.face") == "presets"
+    assert browser.evaluate("window.echoagentReplay.messages") == []
+    browser.evaluate("window.echoagentReplay.seekFrame(0)")
+    shut = browser.evaluate("window.echoagentReplay.stage.morphInfluences()")["jawOpen"]
+    browser.evaluate("window.echoagentReplay.seekFrame(2)")
+    talking = browser.evaluate("window.echoagentReplay.stage.morphInfluences()")["jawOpen"]
+    assert shut < 0.05 and abs(talking - 0.8) < 0.05, (shut, talking)
     assert browser.errors() == []
 
 
