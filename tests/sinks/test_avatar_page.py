@@ -67,8 +67,8 @@ def write_page(tmp_path: Path, clip: MotionClip, face: np.ndarray | None = None,
     return path
 
 
-def open_page(browser, path: Path, query: str = "") -> None:
-    browser.goto(path.as_uri() + query)
+def open_page(browser, page: Path | str, query: str = "") -> None:
+    browser.goto((page.as_uri() if isinstance(page, Path) else page) + query)
     browser.wait_ready()
 
 
@@ -238,6 +238,12 @@ def test_a_model_with_only_preset_expressions_lip_syncs_through_them(tmp_path, b
 
 
 def test_file_picker_and_url_parameter_load_a_model(tmp_path, browser):
+    """The Avatar… button loads a file; ``?avatar=URL`` (the page served over HTTP) loads
+    a model by URL, and one that cannot be fetched is named while the default plays on."""
+    import functools
+    import http.server
+    import threading
+
     page = write_page(tmp_path, arms_clip())
     model = model_file(tmp_path, "picked.vrm", "vrm0")
     open_page(browser, page)
@@ -249,7 +255,24 @@ def test_file_picker_and_url_parameter_load_a_model(tmp_path, browser):
         browser.pump(0.2)
     assert browser.evaluate("window.echoagentReplay.avatar") == {
         "kind": "vrm0", "name": "picked.vrm", "bones": NUM_JOINTS, "face": "arkit"}
-    assert browser.errors() == []
+
+    model_file(tmp_path, "rig.glb", "mixamo")
+    handler = functools.partial(http.server.SimpleHTTPRequestHandler, directory=str(tmp_path))
+    handler.log_message = lambda *args: None  # type: ignore[attr-defined]
+    with http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler) as server:
+        threading.Thread(target=server.serve_forever, daemon=True).start()
+        base = f"http://127.0.0.1:{server.server_address[1]}/replay.html"
+        try:
+            open_page(browser, base, "?avatar=rig.glb")
+            assert browser.evaluate("window.echoagentReplay.avatar") == {
+                "kind": "mixamo", "name": "rig.glb", "bones": NUM_JOINTS, "face": "morphs"}
+            open_page(browser, base, "?avatar=missing.vrm")
+            assert browser.evaluate("window.echoagentReplay.avatar.name") == "default avatar"
+            assert any("missing.vrm: could not be fetched (HTTP 404)" in m
+                       for m in browser.evaluate("window.echoagentReplay.messages"))
+        finally:
+            server.shutdown()
+    assert browser.exceptions == []
 
 
 def test_exported_vrm_and_vrma_play_back_in_three_vrm(tmp_path, browser):
