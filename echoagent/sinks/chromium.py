@@ -188,7 +188,8 @@ class HeadlessChromium:
         raise BrowserError(f"the page did not get to `{expression}` in {timeout:.0f} s")
 
     def screenshot(self, fmt: str = "png", quality: int = 92) -> bytes:
-        params: dict[str, Any] = {"format": fmt}
+        # optimizeForSpeed: a faster encoder at the same quality (bigger files)
+        params: dict[str, Any] = {"format": fmt, "optimizeForSpeed": True}
         if fmt == "jpeg":
             params["quality"] = quality
         return base64.b64decode(self.call("Page.captureScreenshot", **params)["data"])
