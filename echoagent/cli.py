@@ -542,7 +542,9 @@ def simulate(
     With no options it plays the built-in demo offline: a greeting with a gesture, an
     action, music and dance, a barge-in, stopping the music and a goodbye."""
     import os
+    import signal
     from collections.abc import AsyncIterator
+    from typing import Any
 
     import anyio
     from rich.console import Console
@@ -551,8 +553,10 @@ def simulate(
 
     from echoagent.errors import ConfigurationError, EchoAgentError
     from echoagent.sim import LiveLine, SimulationOptions, run_simulation
+    from echoagent.sim.run import default_out_dir
 
     console = Console(highlight=False, soft_wrap=True)
+    out = out if out is not None else str(default_out_dir())  # known, to name it if stopped
     rt = realtime if realtime is not None else (live or interactive or agent != "sim")
     options = SimulationOptions(
         script=script, interactive=interactive, agent=agent, llm=llm, llm_model=llm_model,
@@ -593,19 +597,46 @@ def simulate(
     if interactive and not quiet:
         console.print("Type what the user says, Enter to send (while the agent talks: a "
                       "barge-in). Ctrl-D or 'quit' ends.", style="bold")
-    try:
-        with progress:
-            result = anyio.run(lambda: run_simulation(
+    stopped_by: list[int] = []  # signals caught: the first finishes early, a second gives up
+
+    async def simulate_until_signalled() -> Any:
+        stop = anyio.Event()
+        result: Any = None
+        async with anyio.create_task_group() as tg:
+
+            async def watch_signals() -> None:
+                with anyio.open_signal_receiver(signal.SIGINT, signal.SIGTERM) as signals:
+                    async for signum in signals:
+                        stopped_by.append(signum)
+                        if len(stopped_by) > 1:
+                            tg.cancel_scope.cancel()
+                            return
+                        progress.console.print(f"{signal.Signals(signum).name}: finishing the "
+                                               "recording (again to stop at once)", style="bold")
+                        stop.set()
+
+            tg.start_soon(watch_signals)
+            result = await run_simulation(
                 options, on_line=on_line, on_progress=on_progress,
                 input_lines=stdin_lines() if interactive or options.linger else None,
-                on_live_url=on_live,
-            ))
+                on_live_url=on_live, stop=stop,
+            )
+            tg.cancel_scope.cancel()
+        return result
+
+    try:
+        with progress:
+            result = anyio.run(simulate_until_signalled)
     except ConfigurationError as err:
         raise _fail(str(err)) from None
     except EchoAgentError as err:
         raise _fail(str(err), code=1) from None
     except OSError as err:
         raise _fail(f"simulate: {err}", code=1) from None
+    if result is None:  # a second signal: the media files were not written
+        typer.secho(f"stopped before the recording was finished; `echoagent recover "
+                    f"{options.out}` writes it from what was played", err=True, fg=typer.colors.RED)
+        raise typer.Exit(128 + stopped_by[-1])
     table = Table("summary", "", title="echoagent simulate", show_header=False)
     for key, value in result.summary_rows():
         table.add_row(key, value)
@@ -618,6 +649,34 @@ def simulate(
     if result.fallback:
         typer.secho("warning: motion from FakeGenerator (reference weights missing)", err=True,
                     fg=typer.colors.YELLOW)
+    if stopped_by:
+        console.print(f"stopped by {signal.Signals(stopped_by[0]).name}; the recording above is "
+                      "complete up to that point", style="bold")
+        raise typer.Exit(128 + stopped_by[0])
+
+
+@app.command("recover")
+def recover(
+    out_dir: Annotated[str, typer.Argument(help="A recording directory (from simulate or Recorder).")],
+) -> None:
+    """Rebuild a recording whose process was killed: motion.bvh, audio.wav, face.csv and
+    replay.html from every finished packet in its journal."""
+    from echoagent.errors import EchoAgentError
+    from echoagent.sinks.recorder import recover_recording
+
+    try:
+        found = recover_recording(out_dir)
+    except EchoAgentError as err:
+        raise _fail(str(err)) from err
+    except OSError as err:
+        raise _fail(f"recover: {err}", code=1) from err
+    from echoagent.constants import STEP_SECONDS
+
+    typer.echo(f"recovered {found.packets} packets ({found.packets * STEP_SECONDS:.1f} s) from "
+               f"{found.records} journal records"
+               + (f"; {found.torn_bytes} bytes of an unfinished record dropped" if found.torn_bytes else ""))
+    for name, path in found.files.items():
+        typer.echo(f"  {name:9s} {path.resolve()}")
 
 
 

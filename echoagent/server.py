@@ -5,7 +5,9 @@ One websocket = one generator session (plus exemplar tokenizing). The wire proto
 message size, step rate and idle time; a bad message gets an ``error`` frame and the
 connection lives on. A bearer token (``Authorization: Bearer <token>``) is checked in
 constant time during the HTTP handshake; binding to anything but loopback without a token
-is refused. `shutdown` stops accepting, lets in-flight steps finish and closes every
+is refused. A handshake that carries an ``Origin`` (a web page) is refused unless that
+origin is in ``allow_origins`` (``echoagent.handshake``). With ``ssl`` (an
+`ssl.SSLContext`, from ``--certfile``/``--keyfile``) it serves ``wss://``. `shutdown` stops accepting, lets in-flight steps finish and closes every
 connection with code 1012 (service restart) so clients reconnect.
 
 websockets' asyncio implementation runs under anyio's asyncio backend.
@@ -14,13 +16,12 @@ websockets' asyncio implementation runs under anyio's asyncio backend.
 from __future__ import annotations
 
 import contextlib
-import hmac
-import ipaddress
 import itertools
 import logging
 import os
+import ssl as _ssl
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import asdict, dataclass
 from http import HTTPStatus
 from typing import Any
@@ -35,6 +36,7 @@ import echoagent
 from echoagent import protocol as p
 from echoagent.errors import ConfigurationError, EchoAgentError, RemoteProtocolError
 from echoagent.generator.base import GeneratorSession, MotionGenerator
+from echoagent.handshake import HandshakePolicy, is_loopback
 
 log = logging.getLogger("echoagent.server")
 
@@ -49,13 +51,15 @@ class ServerLimits:
     max_sessions: int = 64
 
 
-def is_loopback(host: str) -> bool:
-    if host in ("localhost", "localhost.localdomain"):
-        return True
+def server_ssl_context(certfile: str, keyfile: str | None = None) -> _ssl.SSLContext:
+    """A TLS server context from a PEM certificate (chain) and its key."""
     try:
-        return ipaddress.ip_address(host).is_loopback
-    except ValueError:
-        return False
+        context = _ssl.create_default_context(_ssl.Purpose.CLIENT_AUTH)
+        context.load_cert_chain(certfile, keyfile)
+    except (OSError, _ssl.SSLError) as err:
+        raise ConfigurationError(f"cannot load the TLS certificate {certfile!r} / key "
+                                 f"{keyfile!r}: {err}") from err
+    return context
 
 
 def check_bind(host: str, token: str | None) -> None:
@@ -94,6 +98,8 @@ class MotionServer:
         port: int = 8765,
         token: str | None = None,
         limits: ServerLimits | None = None,
+        allow_origins: Sequence[str] = (),
+        ssl: _ssl.SSLContext | None = None,
     ) -> None:
         check_bind(host, token)
         self.generator = generator
@@ -101,6 +107,9 @@ class MotionServer:
         self.port = port
         self.token = token or None
         self.limits = limits or ServerLimits()
+        self.ssl = ssl
+        self.policy = HandshakePolicy(host, serves_page=False, allow_origins=allow_origins,
+                                      token=self.token)
         self._server: Server | None = None
         self._conns: dict[int, _Conn] = {}
         self._ids = itertools.count(1)
@@ -112,7 +121,7 @@ class MotionServer:
     @property
     def url(self) -> str:
         host = f"[{self.host}]" if ":" in self.host else self.host
-        return f"ws://{host}:{self.port}/"
+        return f"{'wss' if self.ssl is not None else 'ws'}://{host}:{self.port}/"
 
     @property
     def sessions(self) -> int:
@@ -134,6 +143,7 @@ class MotionServer:
             max_size=self.limits.max_message_bytes * 4,  # hard cap; above the soft limit
             compression=None,
             server_header=f"echoagent/{echoagent.__version__}",
+            ssl=self.ssl,
         )
         sock = next(iter(self._server.sockets))
         self.port = int(sock.getsockname()[1])
@@ -163,19 +173,11 @@ class MotionServer:
     # --- handshake --------------------------------------------------------------------
 
     def _authorize(self, connection: ServerConnection, request: Request) -> Response | None:
-        if self.token is None:
-            return None
-        header = request.headers.get("Authorization", "")
-        scheme, _, given = header.partition(" ")
-        ok = scheme.lower() == "bearer" and hmac.compare_digest(
-            given.strip().encode(), self.token.encode()
-        )
-        if ok:
-            return None
-        status = HTTPStatus.FORBIDDEN if header else HTTPStatus.UNAUTHORIZED
-        response = connection.respond(status, "a valid bearer token is required\n")
-        response.headers["WWW-Authenticate"] = 'Bearer realm="echoagent"'
-        return response
+        refusal = self.policy.refuse(connection, request)
+        if refusal is not None:
+            log.info("refused a handshake from %s: %s", connection.remote_address,
+                     refusal.body.decode(errors="replace").strip())
+        return refusal
 
     # --- one connection ---------------------------------------------------------------
 
@@ -346,4 +348,4 @@ async def serve_until_signalled(
 
 
 __all__ = ["TOKEN_ENV", "MotionServer", "ServerLimits", "check_bind", "is_loopback",
-           "serve_until_signalled", "token_from_env"]
+           "serve_until_signalled", "server_ssl_context", "token_from_env"]

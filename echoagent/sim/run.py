@@ -545,6 +545,7 @@ async def run_simulation(
     input_lines: AsyncIterator[str] | None = None,
     on_live_url: Callable[[str], None] | None = None,
     tools: Any = None,
+    stop: anyio.Event | None = None,
 ) -> SimulationResult:
     """Run one conversation and write the recording (see the module docstring).
 
@@ -553,6 +554,8 @@ async def run_simulation(
     input_lines:  interactive mode: the user's lines as they are typed.
     tools:        a `ToolRegistry` (default: built-ins + installed plugins); its actions
                   are what the agent can do and what the scripted brain recognises.
+    stop:         set it to end the conversation early (the CLI does on SIGINT/SIGTERM):
+                  the agent is hung up and the recording finished as at a normal end.
     """
     from echoagent.session import AvatarSession
     from echoagent.sinks.recorder import Recorder
@@ -620,7 +623,8 @@ async def run_simulation(
             if on_live_url is not None:
                 on_live_url(viewer.url)
             if options.live_wait > 0:
-                await viewer.wait_for_client(options.live_wait)
+                with anyio.move_on_after(options.live_wait) as waiting:
+                    await _first_of(viewer.wait_for_client(options.live_wait), stop, waiting)
         director.client = session.client
         # Tokenize every action's exemplar up front: a tool call then changes nothing but
         # the next step's control, however long tokenizing takes.
@@ -647,7 +651,16 @@ async def run_simulation(
                             director.interactive_queue.append(text.strip())
                     director.interactive_eof = True
 
+                async def stop_early() -> None:
+                    assert stop is not None
+                    await stop.wait()
+                    say(LiveLine(session.client.played_seconds(), "note",
+                                 "stopping early: finishing the recording"))
+                    director._finish(session.client.played_seconds())
+
                 tg.start_soon(hang_up)
+                if stop is not None:
+                    tg.start_soon(stop_early)
                 if realtime:
                     tg.start_soon(director.drive_realtime)
                 if (options.interactive or options.linger) and input_lines is not None:
@@ -710,6 +723,22 @@ async def run_simulation(
 
 async def _no_gate() -> None:
     return None
+
+
+async def _first_of(wait: Awaitable[Any], stop: anyio.Event | None, scope: anyio.CancelScope) -> None:
+    """Await ``wait``, giving up (cancelling ``scope``) as soon as ``stop`` is set."""
+    if stop is None:
+        await wait
+        return
+    async with anyio.create_task_group() as tg:
+
+        async def on_stop() -> None:
+            await stop.wait()
+            scope.cancel()
+
+        tg.start_soon(on_stop)
+        await wait
+        tg.cancel_scope.cancel()
 
 
 def _pct(values: Sequence[float], q: float) -> float:

@@ -1,4 +1,4 @@
-"""`Recorder`: a sink that writes a session to disk.
+"""`Recorder`: a sink that writes a session to disk as it goes, crash-safe.
 
 Files in ``out_dir``:
     motion.bvh      the avatar's motion at 60 fps (interpolated from 30 fps)
@@ -6,15 +6,28 @@ Files in ``out_dir``:
     face.csv        ARKit blendshape weights per 30 fps frame (time + 52 named columns)
     timeline.jsonl  every packet header and event, in arrival order (flushes included)
     replay.html     a self-contained page that plays all of the above in sync
+    packets.journal every packet's audio, motion and face, appended as it arrives
+                    (``echoagent.sinks.journal``); the media files are made from it
 
 Packets may arrive ahead of playout; a ``flush`` drops every packet from a sequence
 number on, and the regenerated packets that follow take their place. The media files hold
 what was finally played.
+
+While a session runs, ``packets.journal`` and ``timeline.jsonl`` are append-only and each
+record reaches the OS when it arrives (fsync at most every ``sync_interval`` seconds). At
+`close` the media files are written from the journal, each to a temporary name and then
+renamed, so a reader never sees half a file. If the process dies before that (SIGKILL, a
+power cut), `recover_recording` (``echoagent recover DIR``) writes them from the journal:
+every packet whose record was finished.
 """
 
 from __future__ import annotations
 
 import json
+import os
+from collections.abc import Iterator
+from contextlib import contextmanager
+from dataclasses import dataclass
 from pathlib import Path
 from typing import IO, Any
 
@@ -23,6 +36,16 @@ import numpy as np
 from echoagent.constants import FPS, RENDER_FPS, SAMPLE_RATE
 from echoagent.motion.clip import MotionClip
 from echoagent.packets import Packet, PacketEvent
+from echoagent.sinks.journal import (
+    JOURNAL_NAME,
+    JournalPacket,
+    JournalWriter,
+    encode_flush_record,
+    encode_packet_record,
+    iter_played,
+    played,
+    read_journal,
+)
 from echoagent.sinks.replay import TimelineEntry, write_replay_html
 
 
@@ -71,71 +94,148 @@ def read_timeline(path: str | Path) -> tuple[list[dict[str, Any]], list[int]]:
     return [packets[s] for s in sorted(packets)], flushes
 
 
-class Recorder:
-    """Sink: collects packets, writes the recording on `close()`."""
+MEDIA_FILES = {"motion": "motion.bvh", "audio": "audio.wav", "face": "face.csv",
+               "replay": "replay.html"}
 
-    def __init__(self, out_dir: str | Path, title: str = "echoagent session") -> None:
+
+class Recorder:
+    """Sink: appends every packet to the journal as it arrives; writes the media on `close()`."""
+
+    def __init__(self, out_dir: str | Path, title: str = "echoagent session",
+                 sync_interval: float = 1.0) -> None:
         self.out_dir = Path(out_dir)
         self.out_dir.mkdir(parents=True, exist_ok=True)
         self.title = title
-        self._packets: dict[int, Packet] = {}
-        self._timeline: IO[str] | None = (self.out_dir / "timeline.jsonl").open("w", encoding="utf-8")
+        # A new recording replaces an old one in the same folder, never mixes with it.
+        (self.out_dir / JOURNAL_NAME).unlink(missing_ok=True)
+        self._journal: JournalWriter | None = JournalWriter(self.out_dir / JOURNAL_NAME, sync_interval)
+        self._timeline: IO[str] | None = (self.out_dir / "timeline.jsonl").open(
+            "w", encoding="utf-8", buffering=1  # line-buffered: each row reaches the OS
+        )
         self._closed = False
+        self.files: dict[str, Path] = {}
 
     # -- Sink protocol -------------------------------------------------------------
     async def on_packet(self, packet: Packet) -> None:
-        self._packets[packet.seq] = packet
+        if self._journal is not None:
+            self._journal.append(encode_packet_record(_journal_packet(packet)))
         self._log({"type": "packet", **packet.header()})
 
     async def on_flush(self, from_seq: int) -> None:
-        for seq in [s for s in self._packets if s >= from_seq]:
-            del self._packets[seq]
+        if self._journal is not None:
+            self._journal.append(encode_flush_record(from_seq))
         self._log({"type": "flush", "from_seq": from_seq})
 
     async def close(self) -> None:
         if self._closed:
             return
         self._closed = True
+        self.sync()
+        if self._journal is not None:
+            self._journal.close()
+            self._journal = None
         if self._timeline is not None:
             self._timeline.close()
             self._timeline = None
-        self.write_media()
+        self.files = self.write_media()
 
     # -------------------------------------------------------------------------------
+    def sync(self) -> None:
+        """Force what was recorded so far onto the disk (fsync)."""
+        if self._timeline is not None:
+            self._timeline.flush()
+            os.fsync(self._timeline.fileno())
+        if self._journal is not None:
+            self._journal.sync()
+
     def _log(self, record: dict[str, Any]) -> None:
         if self._timeline is not None:
             self._timeline.write(json.dumps(record, default=str) + "\n")
 
-    def played_packets(self) -> list[Packet]:
-        return [self._packets[s] for s in sorted(self._packets)]
+    def write_media(self) -> dict[str, Path]:
+        return write_recording_media(self.out_dir, title=self.title)
 
-    def write_media(self) -> None:
-        from echoagent.audio.wav import write_wav
-        from echoagent.motion.bvh import write_bvh
-        from echoagent.motion.face import ARKIT_BLENDSHAPES
 
-        packets = self.played_packets()
-        if not packets:
-            return
-        clip = MotionClip(
-            np.concatenate([p.motion.root_pos for p in packets]).astype(np.float32),
-            np.concatenate([p.motion.rotations for p in packets]).astype(np.float32),
-            FPS,
-        )
-        face = np.concatenate([p.motion.face for p in packets]).astype(np.float32)
-        audio = np.concatenate([p.audio for p in packets]).astype(np.float32)
-        write_bvh(self.out_dir / "motion.bvh", clip, fps=RENDER_FPS)
-        write_wav(self.out_dir / "audio.wav", audio, SAMPLE_RATE)
-        with (self.out_dir / "face.csv").open("w", encoding="utf-8") as f:
-            f.write("time," + ",".join(ARKIT_BLENDSHAPES) + "\n")
-            for i, row in enumerate(face):
-                f.write(f"{i / FPS:.4f}," + ",".join(f"{v:.4f}" for v in row) + "\n")
-        timeline = [
-            TimelineEntry(p.pts, e.kind, describe_event(e))
-            for p in packets
-            for e in p.events
-            if e.kind not in ("flush", "late_step")
-        ]
-        write_replay_html(
-            self.out_dir / "replay.html", clip, face, audio, SAMPLE_RATE, timeline, title=self.title
-        )
+def _journal_packet(packet: Packet) -> JournalPacket:
+    return JournalPacket(
+        packet.seq, packet.pts, np.asarray(packet.audio, np.float32),
+        packet.motion.root_pos, packet.motion.rotations, packet.motion.face,
+        tuple({"kind": e.kind, "data": e.data} for e in packet.events),
+    )
+
+
+@contextmanager
+def _atomic(path: Path) -> Iterator[Path]:
+    """A temporary path next to ``path``; renamed over it once the writer is done."""
+    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
+    try:
+        yield tmp
+        with tmp.open("rb+") as f:
+            os.fsync(f.fileno())
+        os.replace(tmp, path)
+    finally:
+        tmp.unlink(missing_ok=True)
+
+
+def write_recording_media(out_dir: str | Path, title: str = "echoagent session") -> dict[str, Path]:
+    """Write motion.bvh, audio.wav, face.csv and replay.html from ``out_dir``'s journal,
+    each atomically. Returns the files written (none when nothing was played)."""
+    from echoagent.audio.wav import write_wav
+    from echoagent.motion.bvh import write_bvh
+    from echoagent.motion.face import ARKIT_BLENDSHAPES
+
+    out_dir = Path(out_dir)
+    packets = list(iter_played(out_dir / JOURNAL_NAME))
+    if not packets:
+        return {}
+    clip = MotionClip(
+        np.concatenate([p.root_pos for p in packets]).astype(np.float32),
+        np.concatenate([p.rotations for p in packets]).astype(np.float32),
+        FPS,
+    )
+    face = np.concatenate([p.face for p in packets]).astype(np.float32)
+    audio = np.concatenate([p.audio for p in packets]).astype(np.float32)
+    files = {name: out_dir / f for name, f in MEDIA_FILES.items()}
+    with _atomic(files["motion"]) as tmp:
+        write_bvh(tmp, clip, fps=RENDER_FPS)
+    with _atomic(files["audio"]) as tmp:
+        write_wav(tmp, audio, SAMPLE_RATE)
+    with _atomic(files["face"]) as tmp, tmp.open("w", encoding="utf-8") as f:
+        f.write("time," + ",".join(ARKIT_BLENDSHAPES) + "\n")
+        for i, row in enumerate(face):
+            f.write(f"{i / FPS:.4f}," + ",".join(f"{v:.4f}" for v in row) + "\n")
+    timeline = [
+        TimelineEntry(p.pts, e["kind"], describe_event(PacketEvent(e["kind"], e.get("data") or {})))
+        for p in packets
+        for e in p.events
+        if e["kind"] not in ("flush", "late_step")
+    ]
+    with _atomic(files["replay"]) as tmp:
+        write_replay_html(tmp, clip, face, audio, SAMPLE_RATE, timeline, title=title)
+    return files
+
+
+@dataclass(frozen=True)
+class Recovery:
+    """What `recover_recording` found and wrote."""
+
+    packets: int  # packets in the media files (finished records, flushes applied)
+    records: int  # finished journal records (packets and flushes)
+    torn_bytes: int  # bytes at the journal's end that a crash left unfinished
+    files: dict[str, Path]
+
+
+def recover_recording(out_dir: str | Path, title: str = "echoagent session (recovered)") -> Recovery:
+    """Rebuild a recording whose process died before `Recorder.close` (SIGKILL, power
+    cut): every finished packet in the journal goes into the media files. Safe to run on
+    a finished recording too (it writes the same files again)."""
+    from echoagent.errors import ConfigurationError
+
+    out_dir = Path(out_dir)
+    journal = out_dir / JOURNAL_NAME
+    if not journal.is_file():
+        raise ConfigurationError(f"{out_dir} holds no {JOURNAL_NAME}: not a recording made by "
+                                 "Recorder (or made before recordings had a journal)")
+    records, torn = read_journal(journal)
+    files = write_recording_media(out_dir, title=title)
+    return Recovery(len(played(records)), len(records), torn, files)
