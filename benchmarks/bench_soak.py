@@ -38,6 +38,7 @@ from typing import Any
 
 import anyio
 import anyio.abc
+
 from echoagent.constants import SAMPLES_PER_STEP, step_pts
 from echoagent.events import AgentAudio, Interruption, ToolCall
 from echoagent.generator.remote import RemoteGenerator

@@ -437,6 +437,17 @@ def serve(
         int | None,
         typer.Option("--viewer", help="Also serve the live viewer page on this port (loopback)."),
     ] = None,
+    allow_origin: Annotated[
+        list[str] | None,
+        typer.Option("--allow-origin", help="A web page origin (https://app.example) allowed to "
+                     "open the websockets; repeatable. Other pages are refused (403)."),
+    ] = None,
+    certfile: Annotated[
+        str | None, typer.Option("--certfile", help="TLS certificate (PEM): serve wss://.")
+    ] = None,
+    keyfile: Annotated[
+        str | None, typer.Option("--keyfile", help="The certificate's private key (PEM).")
+    ] = None,
 ) -> None:
     """Serve the motion generator over websockets (protocol: docs/protocol.md)."""
     import logging
@@ -444,8 +455,16 @@ def serve(
     import anyio
 
     from echoagent.errors import EchoAgentError
-    from echoagent.server import MotionServer, ServerLimits, serve_until_signalled, token_from_env
+    from echoagent.server import (
+        MotionServer,
+        ServerLimits,
+        serve_until_signalled,
+        server_ssl_context,
+        token_from_env,
+    )
 
+    if keyfile and not certfile:
+        raise _fail("--keyfile goes with --certfile")
     logging.basicConfig(level=logging.INFO, format="%(asctime)s %(name)s %(message)s")
     if generator == "fake":
         from echoagent.testing import FakeGenerator
@@ -466,12 +485,15 @@ def serve(
             from echoagent.tools import default_registry
 
             actions = default_registry().actions
-            live = LiveViewer("127.0.0.1", viewer, actions=list(actions.names()))
+            live = LiveViewer("127.0.0.1", viewer, actions=list(actions.names()),
+                              allow_origins=allow_origin or ())
             gen = ViewerTap(gen, live, actions)
             live.avatar = gen  # the page's action buttons steer the newest session
         server = MotionServer(
             gen, host=host, port=port, token=token_from_env(token),
             limits=ServerLimits(max_sessions=max_sessions, idle_timeout=idle_timeout),
+            allow_origins=allow_origin or (),
+            ssl=server_ssl_context(certfile, keyfile) if certfile else None,
         )
 
         def ready(url: str) -> None:
@@ -535,6 +557,11 @@ def simulate(
     ] = None,
     live: Annotated[bool, typer.Option("--live", help="Serve the live viewer page while it runs.")] = False,
     port: Annotated[int, typer.Option("--port", help="Live viewer port (0 picks one).")] = 8780,
+    allow_origin: Annotated[
+        list[str] | None,
+        typer.Option("--allow-origin", help="--live: another web page origin allowed to watch "
+                     "(repeatable); commands still need the viewer's own page."),
+    ] = None,
     quiet: Annotated[bool, typer.Option("--quiet", "-q", help="Only the summary.")] = False,
 ) -> None:
     """Talk to the avatar: a simulated (or real) voice agent, recorded to replay.html & co.
@@ -563,6 +590,7 @@ def simulate(
         llm_api_key=os.environ.get("ECHOAGENT_LLM_API_KEY") or os.environ.get("OPENAI_API_KEY")
         if llm else None,
         generator=generator, realtime=rt, seed=seed, out=out, live=live, live_port=port,
+        live_allow_origins=tuple(allow_origin or ()),
         live_wait=60.0 if live else 0.0, linger=live and not interactive and sys.stdin.isatty(),
     )
     progress = Progress(SpinnerColumn(), TextColumn("{task.description}"), TimeElapsedColumn(),

@@ -23,7 +23,6 @@ import ssl as _ssl
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import asdict, dataclass
-from http import HTTPStatus
 from typing import Any
 
 import anyio

@@ -18,6 +18,7 @@ from __future__ import annotations
 import contextlib
 import logging
 import os
+import ssl
 from typing import Any
 
 import anyio
@@ -46,6 +47,16 @@ from echoagent.motion.clip import MotionClip
 
 log = logging.getLogger("echoagent.remote")
 TOKEN_ENV = "ECHOAGENT_TOKEN"
+CAFILE_ENV = "ECHOAGENT_CAFILE"
+
+
+def client_ssl_context(cafile: str | None = None) -> ssl.SSLContext:
+    """Verifies the server's certificate and host name: against the system's CAs, or only
+    against ``cafile`` (PEM) for a private CA or a self-signed certificate."""
+    try:
+        return ssl.create_default_context(cafile=cafile)
+    except (OSError, ssl.SSLError) as err:
+        raise ConfigurationError(f"cannot load the CA file {cafile!r}: {err}") from err
 
 
 class _Channel:
@@ -66,11 +77,13 @@ class _Channel:
             await self.ws.close()
 
 
-async def _connect(url: str, token: str | None, timeout: float) -> _Channel:
+async def _connect(url: str, token: str | None, timeout: float,
+                   ssl_context: ssl.SSLContext | None = None) -> _Channel:
     headers = {"Authorization": f"Bearer {token}"} if token else None
+    tls: dict[str, Any] = {"ssl": ssl_context} if url.startswith("wss://") and ssl_context else {}
     try:
         ws = await connect(url, additional_headers=headers, open_timeout=timeout,
-                           compression=None, max_size=None, proxy=None)
+                           compression=None, max_size=None, proxy=None, **tls)
     except InvalidStatus as err:
         status = err.response.status_code
         if status in (401, 403):
@@ -126,7 +139,8 @@ class RemoteGeneratorSession:
         return self._steps
 
     async def _open(self) -> None:
-        ch = await _connect(self._gen.url, self._gen.token, self._gen.connect_timeout)
+        ch = await _connect(self._gen.url, self._gen.token, self._gen.connect_timeout,
+                            self._gen.ssl_context)
         reply = await ch.request(p.encode_json({"type": "open", "version": p.PROTOCOL_VERSION,
                                                 "config": p.config_to_json(self._config)}),
                                  self._gen.step_timeout)
@@ -229,8 +243,12 @@ class RemoteGeneratorSession:
 class RemoteGenerator:
     """A `MotionGenerator` on an ``echoagent serve`` server.
 
-    url:   ``ws://host:port/`` (``wss://`` behind a TLS proxy).
-    token: bearer token; default ``ECHOAGENT_TOKEN`` from the environment.
+    url:   ``ws://host:port/``, or ``wss://`` (``echoagent serve --certfile``, or a TLS proxy).
+    token: bearer token; default ``ECHOAGENT_TOKEN`` from the environment. Beyond
+           loopback send it only over ``wss://``: on ``ws://`` anyone on the path reads it.
+    ssl / cafile: ``wss://`` always verifies the certificate and host name; ``cafile``
+           (default ``ECHOAGENT_CAFILE``) trusts a private CA or self-signed certificate
+           instead of the system's CAs; ``ssl`` gives a whole `ssl.SSLContext`.
     """
 
     def __init__(
@@ -242,10 +260,14 @@ class RemoteGenerator:
         step_timeout: float = 30.0,
         reconnect_attempts: int = 8,
         reconnect_backoff: float = 0.2,
+        ssl: ssl.SSLContext | None = None,
+        cafile: str | None = None,
     ) -> None:
         if not url.startswith(("ws://", "wss://")):
             raise ConfigurationError(f"a remote generator URL starts with ws:// or wss://, got {url!r}")
         self.url = url
+        cafile = cafile or os.environ.get(CAFILE_ENV) or None
+        self.ssl_context = ssl or (client_ssl_context(cafile) if url.startswith("wss://") else None)
         self.token = token or os.environ.get(TOKEN_ENV) or None
         self.connect_timeout = connect_timeout
         self.step_timeout = step_timeout
@@ -268,7 +290,8 @@ class RemoteGenerator:
         """Connect the control channel and read the server's hello (sets `info`)."""
         async with self._lock:
             if self._control is None:
-                self._control = await _connect(self.url, self.token, self.connect_timeout)
+                self._control = await _connect(self.url, self.token, self.connect_timeout,
+                                               self.ssl_context)
                 self._info = self._control.info
         return self
 
@@ -299,7 +322,8 @@ class RemoteGenerator:
                 except (ConnectionClosed, OSError):
                     if attempt:
                         raise
-                    self._control = await _connect(self.url, self.token, self.connect_timeout)
+                    self._control = await _connect(self.url, self.token, self.connect_timeout,
+                                               self.ssl_context)
         msg = p.decode_json(reply) if isinstance(reply, str) else {}
         if msg.get("type") == "error":
             _raise_error(msg)

@@ -86,6 +86,7 @@ class SimulationOptions:
     live: bool = False
     live_host: str = "127.0.0.1"
     live_port: int = 8780
+    live_allow_origins: tuple[str, ...] = ()  # web pages besides the viewer's own that may watch
     live_wait: float = 0.0  # seconds to wait for a browser to open the viewer before starting
     linger: bool = False  # after the script, go on with typed lines (input_lines) until EOF
     tail_seconds: float = 1.5  # idle after the last reply, before the recording ends
@@ -617,7 +618,8 @@ async def run_simulation(
             from echoagent.sinks.viewer import LiveViewer
 
             viewer = LiveViewer(options.live_host, options.live_port, avatar=session,
-                                actions=registry.actions.names())
+                                actions=registry.actions.names(),
+                                allow_origins=options.live_allow_origins)
             await viewer.start()
             session.sinks.append(viewer)
             if on_live_url is not None:

@@ -14,14 +14,27 @@ and a JSON ``flush`` when packets are dropped after a barge-in (``reset`` when a
 stream starts from seq 0: the page restarts its clock). The page sends JSON
 commands back (``send_action``, ``play_music``, ``stop_music``), which go to the
 `AvatarControl` the viewer was given; the result comes back as a JSON ``result``.
+
+Who may connect (``echoagent.handshake``): a handshake from a web page whose origin is
+neither the viewer's own page nor in ``allow_origins`` is refused (HTTP 403); a client
+without ``Origin`` may watch. Commands are taken only from the viewer's own page. Bound
+beyond loopback, a ``token`` is required for everything (the page gets it as an HttpOnly
+cookie when opened as ``/?token=...``).
+
+A page that stops reading cannot hold the session up: each client has a bounded queue
+(``client_queue`` frames); when it is full the oldest frame is dropped and counted
+(``dropped_frames``), and a client that keeps falling behind is disconnected.
 """
 
 from __future__ import annotations
 
+import contextlib
 import json
 import logging
 import struct
 from collections import deque
+from collections.abc import Sequence
+from dataclasses import dataclass, field
 from http import HTTPStatus
 from typing import Any
 
@@ -33,7 +46,8 @@ from websockets.exceptions import ConnectionClosed
 from websockets.http11 import Request, Response
 
 from echoagent.constants import FPS, SAMPLE_RATE, step_pts
-from echoagent.errors import ToolError
+from echoagent.errors import ConfigurationError, ToolError
+from echoagent.handshake import TOKEN_COOKIE, HandshakePolicy, constant_time_equal, is_loopback
 from echoagent.packets import Packet, PacketEvent
 from echoagent.sinks.recorder import describe_event
 from echoagent.sinks.replay import web_asset
@@ -64,6 +78,17 @@ def encode_packet_frame(packet: Packet) -> bytes:
     ])
 
 
+@dataclass
+class _Client:
+    """One connected page: its send queue (bounded) and what it may do."""
+
+    ws: ServerConnection
+    may_command: bool
+    queue: deque[str | bytes] = field(default_factory=deque)
+    ready: anyio.Event = field(default_factory=anyio.Event)
+    dropped: int = 0
+
+
 class LiveViewer:
     """Sink + tiny web server. Late joiners get the last few seconds of packets."""
 
@@ -74,11 +99,26 @@ class LiveViewer:
         avatar: Any = None,
         actions: list[str] | None = None,
         backlog_packets: int = 8,
+        *,
+        token: str | None = None,
+        allow_origins: Sequence[str] = (),
+        client_queue: int = 32,
+        max_clients: int = 16,
     ) -> None:
+        if not token and not is_loopback(host):
+            raise ConfigurationError(f"refusing to serve the live viewer on {host!r} without a "
+                                     "token (only loopback addresses may run without one)")
         self.host, self.port = host, port
         self.avatar = avatar  # an echoagent.tools AvatarControl, or None (buttons disabled)
         self.actions = list(actions or [])
-        self._clients: set[ServerConnection] = set()
+        self.token = token or None
+        self.policy = HandshakePolicy(host, serves_page=True, allow_origins=allow_origins,
+                                      token=self.token)
+        self.client_queue = client_queue
+        self.max_clients = max_clients
+        self.dropped_frames = 0  # frames a slow page never got (its queue was full)
+        self.slow_disconnects = 0
+        self._clients: dict[ServerConnection, _Client] = {}
         self._backlog: deque[bytes] = deque(maxlen=backlog_packets)
         self._server: Server | None = None
 
@@ -102,15 +142,26 @@ class LiveViewer:
     def _http(self, connection: ServerConnection, request: Request) -> Response | None:
         path = request.path.split("?")[0]
         if path == "/ws":
-            return None  # continue with the websocket handshake
+            return self.policy.refuse(connection, request)  # None: go on with the handshake
         if path in ("/", "/index.html"):
-            body = self._page().encode()
-            headers = Headers({"Content-Type": "text/html; charset=utf-8",
-                               "Content-Length": str(len(body)), "Cache-Control": "no-store"})
-            return Response(HTTPStatus.OK, "OK", headers, body)
+            return self._serve_page(connection, request)
         if path == "/favicon.ico":  # browsers ask; an empty answer keeps the console clean
             return Response(HTTPStatus.NO_CONTENT, "No Content", Headers({"Content-Length": "0"}), b"")
         return connection.respond(HTTPStatus.NOT_FOUND, "not found\n")
+
+    def _serve_page(self, connection: ServerConnection, request: Request) -> Response:
+        if not self.policy.token_ok(request):
+            return connection.respond(HTTPStatus.UNAUTHORIZED,
+                                      "open this page as /?token=<the viewer's token>\n")
+        body = self._page().encode()
+        headers = Headers({"Content-Type": "text/html; charset=utf-8",
+                           "Content-Length": str(len(body)), "Cache-Control": "no-store",
+                           "Referrer-Policy": "no-referrer"})  # the ?token= stays here
+        given = self.policy.given_token(request)
+        if self.token is not None and given is not None and constant_time_equal(given, self.token):
+            headers["Set-Cookie"] = (f"{TOKEN_COOKIE}={self.token}; HttpOnly; SameSite=Strict; "
+                                     "Path=/")
+        return Response(HTTPStatus.OK, "OK", headers, body)
 
     async def start(self) -> LiveViewer:
         self._server = await serve(
@@ -121,20 +172,66 @@ class LiveViewer:
         self.port = sock.getsockname()[1]
         return self
 
-    async def _handle(self, ws: ServerConnection) -> None:
-        await ws.send(self._hello())
-        for frame in list(self._backlog):
-            await ws.send(frame)
-        self._clients.add(ws)
-        try:
-            async for message in ws:
-                await ws.send(json.dumps(await self._command(message)))
-        except ConnectionClosed:
-            pass
-        finally:
-            self._clients.discard(ws)
+    @property
+    def clients(self) -> int:
+        return len(self._clients)
 
-    async def _command(self, message: str | bytes) -> dict[str, Any]:
+    async def _handle(self, ws: ServerConnection) -> None:
+        if len(self._clients) >= self.max_clients:
+            with contextlib.suppress(ConnectionClosed):
+                await ws.close(1013, "too many viewers; try again later")
+            return
+        assert ws.request is not None
+        client = _Client(ws, may_command=self.policy.is_own_page(ws.request))
+        client.queue.append(self._hello())
+        client.queue.extend(self._backlog)
+        client.ready.set()
+        self._clients[ws] = client
+        try:
+            async with anyio.create_task_group() as tg:
+                tg.start_soon(self._write, client, tg.cancel_scope)
+                await self._read(client)
+                tg.cancel_scope.cancel()
+        finally:
+            self._clients.pop(ws, None)
+
+    async def _read(self, client: _Client) -> None:
+        with contextlib.suppress(ConnectionClosed):
+            async for message in client.ws:
+                reply = await self._command(message, own_page=client.may_command)
+                self._enqueue(client, json.dumps(reply))
+
+    async def _write(self, client: _Client, scope: anyio.CancelScope) -> None:
+        """Send a client's queue in order; only this client waits on its socket."""
+        try:
+            while True:
+                await client.ready.wait()
+                while client.queue:
+                    await client.ws.send(client.queue.popleft())
+                client.ready = anyio.Event()
+        except ConnectionClosed:
+            scope.cancel()
+
+    def _enqueue(self, client: _Client, message: str | bytes) -> None:
+        if len(client.queue) >= self.client_queue:
+            client.queue.popleft()  # the oldest frame: the page is behind anyway
+            client.dropped += 1
+            self.dropped_frames += 1
+            if client.dropped >= 4 * self.client_queue:  # it is not reading at all
+                self.slow_disconnects += 1
+                log.warning("live viewer: a page stopped reading (%d frames dropped); "
+                            "disconnecting it", client.dropped)
+                client.queue.clear()
+                client.ws.transport.abort()  # a close handshake would wait on it too
+                self._clients.pop(client.ws, None)
+                return
+        client.queue.append(message)
+        client.ready.set()
+
+    async def _command(self, message: str | bytes, *, own_page: bool) -> dict[str, Any]:
+        if not own_page:
+            return {"type": "result", "ok": False,
+                    "content": "commands are taken only from the viewer's own page"}
         try:
             cmd = json.loads(message)
             kind = cmd["type"]
@@ -156,11 +253,9 @@ class LiveViewer:
         return {"type": "result", "ok": True, "content": json.dumps(out, default=str)}
 
     async def _broadcast(self, message: str | bytes) -> None:
-        for ws in list(self._clients):
-            try:
-                await ws.send(message)
-            except ConnectionClosed:
-                self._clients.discard(ws)
+        """Queue ``message`` for every page; never waits on a page's socket."""
+        for client in list(self._clients.values()):
+            self._enqueue(client, message)
 
     # -- Sink protocol -------------------------------------------------------------
     async def on_packet(self, packet: Packet) -> None:

@@ -56,7 +56,8 @@ def test_page_and_packets_over_the_websocket(tmp_path):
     page = urllib.request.urlopen(run.url, timeout=10).read().decode()
     assert "echoagentViewer" in page and "EchoAvatarView" in page  # avatar.js inlined
     assert "http://" not in page.replace(run.url, "") and "https://" not in page
-    with connect(run.url.replace("http://", "ws://") + "ws", max_size=2**24) as ws:
+    own_page = run.url.rstrip("/")  # commands are taken only from the viewer's own page
+    with connect(run.url.replace("http://", "ws://") + "ws", max_size=2**24, origin=own_page) as ws:
         hello = json.loads(ws.recv(timeout=10))
         assert hello["type"] == "hello" and len(hello["names"]) == 52
         assert "raise_up_both_hands" in hello["actions"]
@@ -137,7 +138,7 @@ def test_viewer_without_avatar_is_read_only():
         viewer = await LiveViewer(port=0).start()
         try:
             with anyio.fail_after(10):
-                return await viewer._command(json.dumps({"type": "stop_music"}))
+                return await viewer._command(json.dumps({"type": "stop_music"}), own_page=True)
         finally:
             await viewer.close()
 
