@@ -26,6 +26,7 @@ from http.cookies import CookieError, SimpleCookie
 from urllib.parse import parse_qs, urlsplit
 
 from websockets.asyncio.server import ServerConnection
+from websockets.datastructures import MultipleValuesError
 from websockets.http11 import Request, Response
 
 TOKEN_COOKIE = "echoagent_token"
@@ -62,6 +63,14 @@ def _host_name(host_header: str) -> str:
     return h.rsplit(":", 1)[0] if h.count(":") == 1 else h
 
 
+def _header(request: Request, name: str) -> str | None:
+    """A header's one value (None if absent); a repeated one is an error (`refuse`)."""
+    try:
+        return request.headers.get(name)
+    except MultipleValuesError:
+        raise ValueError(f"the {name} header appears more than once") from None
+
+
 def constant_time_equal(given: str, expected: str) -> bool:
     return hmac.compare_digest(given.encode(), expected.encode())
 
@@ -94,7 +103,7 @@ class HandshakePolicy:
     # -- pieces ----------------------------------------------------------------------
     def host_is_ours(self, request: Request) -> bool:
         """The ``Host`` header names this server (DNS rebinding defence on loopback)."""
-        host = request.headers.get("Host")
+        host = _header(request, "Host")
         if host is None:
             return False
         if not is_loopback(self.bind_host):
@@ -102,22 +111,22 @@ class HandshakePolicy:
         return is_loopback(_host_name(host))
 
     def own_origins(self, request: Request) -> set[str]:
-        host = request.headers.get("Host", "")
+        host = (_header(request, "Host") or "")
         return {normalize_origin(f"{scheme}://{host}") for scheme in ("http", "https")} if host else set()
 
     def is_own_page(self, request: Request) -> bool:
         """The request comes from this endpoint's own page."""
-        origin = request.headers.get("Origin")
-        if not self.serves_page or origin is None or not self.host_is_ours(request):
-            return False
         try:
+            origin = _header(request, "Origin")
+            if not self.serves_page or origin is None or not self.host_is_ours(request):
+                return False
             return normalize_origin(origin) in self.own_origins(request)
         except ValueError:
             return False
 
     def origin_refusal(self, request: Request) -> str | None:
         """Why this handshake's ``Origin`` is refused, or None when it is acceptable."""
-        origin = request.headers.get("Origin")
+        origin = _header(request, "Origin")
         if origin is None:
             return None  # not a browser: the token rules decide
         if self.any_origin or self.is_own_page(request):
@@ -134,11 +143,11 @@ class HandshakePolicy:
     def given_token(self, request: Request) -> str | None:
         """The token a request carries: ``Authorization: Bearer``, the viewer cookie, or
         the ``token`` query parameter."""
-        header = request.headers.get("Authorization")
+        header = _header(request, "Authorization")
         if header:
             scheme, _, value = header.partition(" ")
             return value.strip() if scheme.lower() == "bearer" else ""
-        cookie = request.headers.get("Cookie")
+        cookie = _header(request, "Cookie")
         if cookie:
             try:
                 jar = SimpleCookie(cookie)
@@ -158,14 +167,18 @@ class HandshakePolicy:
     # -- the websockets hook ---------------------------------------------------------
     def refuse(self, connection: ServerConnection, request: Request) -> Response | None:
         """A 403/401 response for a handshake that breaks the rules, else None."""
-        reason = self.origin_refusal(request)
-        if reason is None and request.headers.get("Origin") is not None \
-                and not self.host_is_ours(request):
-            reason = f"Host {request.headers.get('Host')!r} does not name this server"
+        try:
+            reason = self.origin_refusal(request)
+            if reason is None and _header(request, "Origin") is not None \
+                    and not self.host_is_ours(request):
+                reason = f"Host {_header(request, 'Host')!r} does not name this server"
+            given = self.given_token(request)
+            token_ok = self.token_ok(request)
+        except ValueError as err:  # a repeated header is ambiguous: refused
+            reason, given, token_ok = str(err), None, False
         if reason is not None:
             return connection.respond(HTTPStatus.FORBIDDEN, f"forbidden: {reason}\n")
-        if not self.token_ok(request):
-            given = self.given_token(request)
+        if not token_ok:
             status = HTTPStatus.FORBIDDEN if given else HTTPStatus.UNAUTHORIZED
             response = connection.respond(status, "a valid bearer token is required\n")
             response.headers["WWW-Authenticate"] = 'Bearer realm="echoagent"'
