@@ -8,7 +8,7 @@ happen inside the commands that need them, so `echoagent --help` stays fast.
 from __future__ import annotations
 
 import sys
-from typing import Annotated
+from typing import Annotated, Any
 
 import typer
 
@@ -571,7 +571,6 @@ def simulate(
     import os
     import signal
     from collections.abc import AsyncIterator
-    from typing import Any
 
     import anyio
     from rich.console import Console
@@ -630,6 +629,7 @@ def simulate(
     async def simulate_until_signalled() -> Any:
         stop = anyio.Event()
         result: Any = None
+        failed: Exception | None = None  # raised past the task group, not as an ExceptionGroup
         async with anyio.create_task_group() as tg:
 
             async def watch_signals() -> None:
@@ -644,12 +644,17 @@ def simulate(
                         stop.set()
 
             tg.start_soon(watch_signals)
-            result = await run_simulation(
-                options, on_line=on_line, on_progress=on_progress,
-                input_lines=stdin_lines() if interactive or options.linger else None,
-                on_live_url=on_live, stop=stop,
-            )
+            try:
+                result = await run_simulation(
+                    options, on_line=on_line, on_progress=on_progress,
+                    input_lines=stdin_lines() if interactive or options.linger else None,
+                    on_live_url=on_live, stop=stop, agent_factory=_real_agent(agent),
+                )
+            except Exception as err:
+                failed = err
             tg.cancel_scope.cancel()
+        if failed is not None:
+            raise failed
         return result
 
     try:
@@ -706,6 +711,18 @@ def recover(
     for name, path in found.files.items():
         typer.echo(f"  {name:9s} {path.resolve()}")
 
+
+
+def _real_agent(agent: str) -> Any:
+    """The adapter factory for ``--agent elevenlabs|openai`` (None for the simulated one):
+    the CLI is the one place that wires the core to `adapters`."""
+    if agent == "sim":
+        return None
+    import functools
+
+    from adapters.environment import agent_from_environment
+
+    return functools.partial(agent_from_environment, agent)
 
 
 def main() -> None:

@@ -52,7 +52,7 @@ class JournalPacket:
     root_pos: FloatArray  # (frames, 3)
     rotations: FloatArray  # (frames, joints, 4)
     face: FloatArray  # (frames, blendshapes)
-    events: tuple[dict[str, Any], ...]  # {"kind": ..., "data": {...}}
+    events: tuple[dict[str, Any], ...]  # each as `packets.event_to_dict` writes it
 
 
 @dataclass(frozen=True)

@@ -35,7 +35,15 @@ import numpy as np
 
 from echoagent.constants import FPS, RENDER_FPS, SAMPLE_RATE
 from echoagent.motion.clip import MotionClip
-from echoagent.packets import Packet, PacketEvent
+from echoagent.packets import (
+    AnyPacketEvent,
+    Flush,
+    LateStep,
+    Packet,
+    describe_event,
+    event_from_dict,
+    event_to_dict,
+)
 from echoagent.sinks.journal import (
     JOURNAL_NAME,
     JournalPacket,
@@ -47,34 +55,6 @@ from echoagent.sinks.journal import (
     read_journal,
 )
 from echoagent.sinks.replay import TimelineEntry, write_replay_html
-
-
-def describe_event(event: PacketEvent) -> str:
-    """One human line for a packet event (timeline rows, console output)."""
-    d = event.data
-    k = event.kind
-    if k == "user_transcript":
-        return f"user{' (barges in)' if d.get('barge_in') else ''}: {d.get('text', '')}"
-    if k == "agent_transcript":
-        return f"agent{' (cut off)' if d.get('corrected') else ''}: {d.get('text', '')}"
-    if k == "tool_call":
-        args = d.get("arguments", {})
-        return f"tool call {d.get('name', '?')}({json.dumps(args) if not isinstance(args, str) else args})"
-    if k == "tool_result":
-        status = "ok" if d.get("ok", True) else "error"
-        return f"tool result {d.get('name', '')} {status}: {d.get('content', '')}".replace("  ", " ")
-    if k in ("action_started", "action_ended"):
-        return f"{k.replace('_', ' ')}: {d.get('action', '')}"
-    if k in ("music_started", "music_stopped"):
-        title = d.get("title", "")
-        return f"{k.replace('_', ' ')}{': ' + title if title else ''}"
-    if k == "interruption":
-        dropped = d.get("dropped_samples")
-        heard = f" ({dropped / 24000:.1f} s of speech dropped)" if isinstance(dropped, int) else ""
-        return f"barge-in: the agent stops talking{heard}"
-    if k == "flush":
-        return f"flush from packet {d.get('from_seq', '?')}"
-    return k if not d else f"{k}: {json.dumps(d, default=str)[:200]}"
 
 
 def read_timeline(path: str | Path) -> tuple[list[dict[str, Any]], list[int]]:
@@ -160,8 +140,18 @@ def _journal_packet(packet: Packet) -> JournalPacket:
     return JournalPacket(
         packet.seq, packet.pts, np.asarray(packet.audio, np.float32),
         packet.motion.root_pos, packet.motion.rotations, packet.motion.face,
-        tuple({"kind": e.kind, "data": e.data} for e in packet.events),
+        tuple(event_to_dict(e) for e in packet.events),
     )
+
+
+def _typed_events(records: tuple[dict[str, Any], ...]) -> Iterator[AnyPacketEvent]:
+    """The journal's event dicts as typed events; a kind this version does not know (a
+    journal written by a newer one) is left out of the replay's timeline, not fatal."""
+    for record in records:
+        try:
+            yield event_from_dict(record)
+        except (TypeError, ValueError):
+            continue
 
 
 @contextmanager
@@ -205,10 +195,10 @@ def write_recording_media(out_dir: str | Path, title: str = "echoagent session")
         for i, row in enumerate(face):
             f.write(f"{i / FPS:.4f}," + ",".join(f"{v:.4f}" for v in row) + "\n")
     timeline = [
-        TimelineEntry(p.pts, e["kind"], describe_event(PacketEvent(e["kind"], e.get("data") or {})))
+        TimelineEntry(p.pts, e.type, describe_event(e))
         for p in packets
-        for e in p.events
-        if e["kind"] not in ("flush", "late_step")
+        for e in _typed_events(p.events)
+        if not isinstance(e, Flush | LateStep)  # bookkeeping, not part of the story
     ]
     with _atomic(files["replay"]) as tmp:
         write_replay_html(tmp, clip, face, audio, SAMPLE_RATE, timeline, title=title)

@@ -19,7 +19,7 @@ import pytest
 from echoagent.audio.wav import read_wav
 from echoagent.constants import FRAMES_PER_STEP, SAMPLES_PER_STEP, step_pts
 from echoagent.motion.bvh import read_bvh
-from echoagent.packets import Packet, PacketEvent
+from echoagent.packets import AgentSaid, Packet
 from echoagent.sinks.journal import JOURNAL_NAME, iter_played, read_journal
 from echoagent.sinks.recorder import Recorder, recover_recording
 from echoagent.testing import FakeGenerator
@@ -36,7 +36,7 @@ async def _packets(n: int, start: int = 0) -> list[Packet]:
         audio = rng.uniform(-0.5, 0.5, SAMPLES_PER_STEP).astype(np.float32)
         chunk = await session.step(audio)
         out.append(Packet(seq, step_pts(seq), audio, chunk,
-                          (PacketEvent("agent_transcript", {"text": f"step {seq}"}),)))
+                          (AgentSaid(f"step {seq}"),)))
     return out
 
 
