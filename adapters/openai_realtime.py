@@ -52,7 +52,7 @@ from adapters.transport import (
     WebSocketTransport,
     http_to_ws,
 )
-from echoagent.audio.pcm import PcmStreamDecoder, float32_to_pcm16_bytes
+from echoagent.audio.pcm import SUPPORTED_RATES, PcmStreamDecoder, float32_to_pcm16_bytes
 from echoagent.audio.resample import StreamingResampler
 from echoagent.errors import (
     AudioFormatError,
@@ -277,8 +277,12 @@ def _format_from(obj: Any) -> AudioFormat:
             return AudioFormat("ulaw", 8_000)
         if ftype == "audio/pcma":
             return AudioFormat("alaw", 8_000)
-        rate = obj.get("rate")
-        return AudioFormat("pcm16", rate if isinstance(rate, int) and rate > 0 else RATE)
+        rate = obj.get("rate", RATE)
+        if isinstance(rate, bool) or not isinstance(rate, int) or rate not in SUPPORTED_RATES:
+            # a rate we cannot resample from (0, 1, 10**30, "24000") would fail every delta
+            raise AudioFormatError(f"unsupported PCM rate {rate!r} in the session's audio "
+                                   f"format; supported: {', '.join(map(str, SUPPORTED_RATES))}")
+        return AudioFormat("pcm16", rate)
     if obj == "g711_ulaw":
         return AudioFormat("ulaw", 8_000)
     if obj == "g711_alaw":

@@ -173,12 +173,17 @@ def control_from_json(data: Any) -> Control | None:
         try:
             tokens = np.asarray(ex["tokens"], dtype=np.int64)
             name = str(ex["name"])
-        except (KeyError, TypeError, ValueError) as err:
+        except (KeyError, TypeError, ValueError, OverflowError) as err:
             raise RemoteProtocolError(f"bad exemplar in control: {err}") from err
-        if tokens.ndim != 2 or tokens.shape[1] != 3:
-            raise RemoteProtocolError(f"exemplar tokens must be (T, 3), got {tokens.shape}")
+        if tokens.ndim != 2 or tokens.shape[1] != 3 or tokens.shape[0] == 0:
+            raise RemoteProtocolError(f"exemplar tokens must be (T, 3), T > 0, got {tokens.shape}")
+        if int(tokens.min()) < 0:
+            raise RemoteProtocolError("exemplar tokens must be non-negative codes")
         exemplar = Exemplar(name, tokens)
-    return Control(exemplar=exemplar, reset=bool(data.get("reset", False)))
+    reset = data.get("reset", False)
+    if not isinstance(reset, bool):
+        raise RemoteProtocolError(f"'reset' must be true or false, got {reset!r}"[:200])
+    return Control(exemplar=exemplar, reset=reset)
 
 
 def encode_step(seq: int, audio: FloatArray, control: Control | None) -> bytes:

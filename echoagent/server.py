@@ -263,7 +263,8 @@ class MotionServer:
         kind = msg["type"]
         if kind == "open":
             version = msg.get("version", p.PROTOCOL_VERSION)
-            if version not in p.SUPPORTED_VERSIONS:
+            if isinstance(version, bool) or not isinstance(version, int) \
+                    or version not in p.SUPPORTED_VERSIONS:  # 1.0 and true are not 1
                 return self._err(p.UNSUPPORTED_VERSION, f"protocol version {version!r} is not "
                                  f"supported; this server speaks {list(p.SUPPORTED_VERSIONS)}")
             if conn.session is not None:
@@ -275,7 +276,7 @@ class MotionServer:
             if conn.session is None:
                 return self._err(p.NOT_OPEN, "send 'open' first")
             n = msg.get("n")
-            if not isinstance(n, int) or n < 0:
+            if isinstance(n, bool) or not isinstance(n, int) or n < 0:
                 return self._err(p.BAD_ROLLBACK, "'n' must be a non-negative integer")
             try:
                 await conn.session.rollback(n)

@@ -218,6 +218,43 @@ def _reference_model(shipped: bool):  # type: ignore[no-untyped-def]
     return gen
 
 
+async def test_what_the_fuzzer_found_is_refused_not_an_internal_error() -> None:
+    """Found by benchmarks/bench_fuzz.py: each was an ``internal`` error (or quietly
+    accepted) before; now a protocol error, and the real model's session lives on."""
+    async with MotionServer(_reference_model(shipped=False), port=0) as server, \
+            connect(server.url, compression=None, max_size=None) as ws:
+        await ws.recv()
+
+        async def ask(message: str | bytes) -> dict:
+            await ws.send(message)
+            reply = await ws.recv()
+            assert isinstance(reply, str), "a motion frame for a bad request"
+            return json.loads(reply)
+
+        for version in ("1.0", "true", '"1"'):
+            assert (await ask(f'{{"type":"open","version":{version}}}'))["code"] == p.UNSUPPORTED_VERSION
+        for config in ('{"seed": 100000000000000000000}', '{"seed": -1}',
+                       '{"max_rollback_steps": 1000000000}'):
+            err = await ask(json.dumps({"type": "open", "config": json.loads(config)}))
+            assert err["code"] == p.BAD_MESSAGE and json.loads(config).popitem()[0] in err["message"]
+        assert (await ask('{"type":"open"}'))["type"] == "opened"
+        assert (await ask('{"type":"rollback","n":true}'))["code"] == p.BAD_ROLLBACK
+        audio = np.zeros(SAMPLES_PER_STEP, np.float32)
+
+        def step(control: object) -> bytes:
+            return p.encode_binary(p.KIND_STEP, {"seq": 3, "control": control}, audio)
+
+        for control in ({"reset": "yes"}, {"exemplar": {"name": "a", "tokens": [[1e30, 1, 1]]}},
+                        {"exemplar": {"name": "a", "tokens": [[-5, 1, 1]]}},
+                        {"exemplar": {"name": "a", "tokens": [[]]}}):
+            assert (await ask(step(control)))["code"] == p.BAD_MESSAGE, control
+        err = await ask(step({"exemplar": {"name": "a", "tokens": [[99999, 1, 1]]}}))
+        assert err["code"] == p.GENERATOR_ERROR and "exemplar codes" in err["message"]
+        await ws.send(step(None))
+        kind, header, _ = p.decode_binary(await ws.recv())  # type: ignore[arg-type]
+        assert kind == p.KIND_MOTION and header["seq"] == 3
+
+
 async def test_reference_model_remote_equals_local() -> None:
     """The real model architecture (random init, same seed) served over the wire."""
     local = _reference_model(shipped=False)

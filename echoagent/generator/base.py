@@ -29,6 +29,8 @@ from echoagent.constants import FRAMES_PER_STEP, NUM_BLENDSHAPES, SAMPLES_PER_ST
 from echoagent.motion.clip import MotionClip
 from echoagent.motion.skeleton import NUM_JOINTS
 
+MAX_ROLLBACK_STEPS = 256  # 68 s of steps: far beyond any lookahead a client needs
+
 
 @dataclass(frozen=True)
 class GeneratorConfig:
@@ -68,6 +70,14 @@ class GeneratorConfig:
                      "max_rollback_steps"):
             if getattr(self, name) < 0:
                 raise ValueError(f"GeneratorConfig.{name} must be >= 0, got {getattr(self, name)!r}")
+        # Upper bounds too: a huge seed does not fit the samplers' 64-bit state, and the
+        # rollback ring is allocated up front (a client asking for 10**9 steps of it would
+        # take the server's memory).
+        if not 0 <= self.seed < 2**63:
+            raise ValueError(f"GeneratorConfig.seed must be in [0, 2**63), got {self.seed!r}")
+        if self.max_rollback_steps > MAX_ROLLBACK_STEPS:
+            raise ValueError(f"GeneratorConfig.max_rollback_steps must be <= {MAX_ROLLBACK_STEPS}, "
+                             f"got {self.max_rollback_steps!r}")
         if self.context_seconds <= 0:
             raise ValueError(f"GeneratorConfig.context_seconds must be positive, got {self.context_seconds!r}")
 

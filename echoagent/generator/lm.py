@@ -542,6 +542,9 @@ class MotionLM(nn.Module):
         if exemplar_codes is None or len(exemplar_codes) == 0:
             return k, v, mask, cond
         codes = np.asarray(exemplar_codes, dtype=np.int64)[: cfg.max_exemplar_latents]
+        if codes.min() < 0 or codes.max() >= cfg.layout.motion_codebook:  # a remote client's
+            raise ValueError(f"exemplar codes must lie in [0, {cfg.layout.motion_codebook}), got "
+                             f"{int(codes.min())}..{int(codes.max())}")
         ids = torch.from_numpy(self.pattern.prefix(codes)).to(dev)[None]  # (1, P, W)
         p = ids.shape[1]
         kv, summary = self.run_prefix(ids, torch.ones(1, p, dtype=torch.bool, device=dev))

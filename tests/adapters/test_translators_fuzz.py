@@ -188,3 +188,17 @@ def test_huge_base64_audio_is_decoded_not_crashing() -> None:
         json.dumps({"type": "audio", "audio_event": {"audio_base_64": big, "event_id": 5}})
     )
     assert ev.type == "agent_audio" and ev.pcm.size == 2 * 1024 * 1024
+
+
+def test_a_session_with_an_unusable_audio_rate_is_an_error_not_a_broken_stream() -> None:
+    """Found by benchmarks/bench_fuzz.py: a ``session.updated`` with rate true / 0 / 10**30
+    was taken, and every later audio delta then died inside the resampler."""
+    oa = OpenAIRealtimeTranslator(OpenAIRealtimeConfig())
+    oa.start()
+    delta = json.dumps({"type": "response.output_audio.delta", "item_id": "i", "response_id": "r",
+                        "delta": base64.b64encode(bytes(960)).decode()})
+    for rate in (True, 0, 1, 10**30, "24000", 7):
+        (err,) = oa.receive(json.dumps({"type": "session.updated", "session": {
+            "audio": {"output": {"format": {"type": "audio/pcm", "rate": rate}}}}}))
+        assert isinstance(err, AgentError) and err.code == "audio_format", rate
+        assert [e.type for e in oa.receive(delta)] == ["agent_audio"]  # still 24 kHz
