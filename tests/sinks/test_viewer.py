@@ -225,3 +225,64 @@ def test_viewer_tap_buttons_inject_actions_into_the_newest_session():
 
     assert arm_moved(shown[5]) > 0.5
     assert arm_moved(shown[-1]) < 0.1
+
+
+def _stalled_page(port: int) -> object:
+    """A websocket client that completes the handshake with a tiny receive buffer and
+    then never reads again (a frozen tab, a page on a dead link)."""
+    import socket
+
+    s = socket.socket()
+    s.setsockopt(socket.SOL_SOCKET, socket.SO_RCVBUF, 4096)
+    s.connect(("127.0.0.1", port))
+    s.sendall("\r\n".join([
+        "GET /ws HTTP/1.1", f"Host: 127.0.0.1:{port}", "Upgrade: websocket", "Connection: Upgrade",
+        "Sec-WebSocket-Key: dGhlIHNhbXBsZSBub25jZQ==", "Sec-WebSocket-Version: 13", "", ""]).encode())
+    assert b" 101 " in s.recv(1024)
+    return s
+
+
+def test_a_page_that_stops_reading_loses_frames_not_the_session():
+    """Its queue is bounded: the oldest frames are dropped and counted, then it is cut
+    off; a page that reads gets every frame, in order, while the stalled one hangs."""
+    import struct
+
+    from websockets.asyncio.client import connect as aconnect
+
+    from echoagent.constants import SAMPLES_PER_STEP, step_pts
+    from echoagent.packets import Packet
+    from echoagent.testing import FakeGenerator
+
+    async def go():
+        viewer = await LiveViewer(port=0, client_queue=8).start()
+        gen = await FakeGenerator().open()
+        audio = np.full(SAMPLES_PER_STEP, 0.1, np.float32)
+        try:
+            stalled = await anyio.to_thread.run_sync(_stalled_page, viewer.port)  # the loop serves it
+            async with aconnect(f"ws://127.0.0.1:{viewer.port}/ws", max_size=None) as reader:
+                assert json.loads(await reader.recv())["type"] == "hello"
+                with anyio.fail_after(30):
+                    while viewer.clients < 2:
+                        await anyio.sleep(0.01)
+                seqs: list[int] = []
+                after_cut = 0
+                for seq in range(5000):  # at most: the stalled page is cut off long before
+                    after_cut += bool(viewer.slow_disconnects)
+                    if after_cut > 8:  # a few more once it is gone, then stop
+                        break
+                    packet = Packet(seq, step_pts(seq), audio, await gen.step(audio))
+                    await viewer.on_packet(packet)  # queues, never waits on a socket
+                    frame = await reader.recv()
+                    (head,) = struct.unpack_from("<I", frame)
+                    seqs.append(json.loads(frame[4 : 4 + head])["seq"])
+                clients_after = viewer.clients
+            stalled.close()  # type: ignore[attr-defined]
+        finally:
+            await viewer.close()
+        return seqs, clients_after, viewer
+
+    seqs, clients_after, viewer = anyio.run(go)
+    assert seqs == list(range(len(seqs)))  # the reading page lost nothing
+    assert viewer.dropped_frames >= 4 * 8  # the stalled one: counted drops ...
+    assert viewer.slow_disconnects == 1  # ... then cut off
+    assert clients_after == 1
