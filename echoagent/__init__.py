@@ -20,6 +20,7 @@ from echoagent.constants import (
     SAMPLES_PER_STEP,
     STEP_SECONDS,
 )
+from echoagent import logsafe as _logsafe
 from echoagent.errors import (
     AudioFormatError,
     AuthenticationError,
@@ -49,6 +50,8 @@ from echoagent.session import AvatarSession
 from echoagent.sinks.base import Sink
 from echoagent.sinks.recorder import Recorder
 from echoagent.sinks.viewer import LiveViewer
+
+_logsafe.install()  # credentials out of the websockets library's DEBUG log
 
 __all__ = [
     "FPS",
