@@ -1,7 +1,7 @@
 """Slow and hostile peers next to a real-time session (numbers for docs/benchmarks.md).
 
     .venv/bin/python benchmarks/bench_hostile.py                 # all three, default sizes
-    .venv/bin/python benchmarks/bench_hostile.py --seconds 20 --idle 1000 --json
+    .venv/bin/python benchmarks/bench_hostile.py --seconds 20 --viewer-seconds 70 --idle 1000 --json
 
 1. ``stalled-viewer``: a real-time `AvatarSession` plays into a `LiveViewer`; one page
    completes the handshake and never reads again (a tiny receive buffer), another reads
@@ -210,7 +210,8 @@ async def idle_connections(n: int, seconds: float, idle_timeout: float = 3.0) ->
             nonlocal turned_away
             try:
                 ws = await stack.enter_async_context(connect(server.url, compression=None, open_timeout=30))
-                hello = json.loads(await ws.recv())
+                with anyio.fail_after(30):
+                    hello = json.loads(await ws.recv())
                 if hello.get("type") == "error":
                     turned_away += 1
             except (OSError, ConnectionClosed, TimeoutError):
@@ -253,7 +254,9 @@ async def idle_connections(n: int, seconds: float, idle_timeout: float = 3.0) ->
 
 async def main(args: argparse.Namespace) -> dict[str, Any]:
     return {
-        "stalled_viewer": await stalled_viewer(args.seconds),
+        # longer: the kernel's socket buffers take a few MB (a few hundred packets) before
+        # the stalled page's own queue starts to fill
+        "stalled_viewer": await stalled_viewer(args.viewer_seconds),
         "flood": await flood(args.seconds),
         "idle": await idle_connections(args.idle, args.seconds),
     }
@@ -282,9 +285,13 @@ def report(r: dict[str, Any]) -> str:
 if __name__ == "__main__":
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--seconds", type=float, default=20.0)
+    ap.add_argument("--viewer-seconds", type=float, default=70.0)
     ap.add_argument("--idle", type=int, default=1000)
     ap.add_argument("--json", action="store_true")
     a = ap.parse_args()
+    import faulthandler
+
+    faulthandler.dump_traceback_later(a.viewer_seconds + 10 * a.seconds + 120, exit=True)  # a hang
     res = anyio.run(main, a)
     print(json.dumps(res, indent=2) if a.json else report(res))
     sys.exit(0)

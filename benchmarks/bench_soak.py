@@ -1,7 +1,8 @@
 """Soak: real-time sessions on one `echoagent serve`, for an hour (numbers for docs/benchmarks.md).
 
     nice -n 10 .venv/bin/python benchmarks/bench_soak.py --duration 3600 --json soak.json
-    .venv/bin/python benchmarks/bench_soak.py --duration 120 --warmup 30 --generator fake
+    .venv/bin/python benchmarks/bench_soak.py --duration 120 --warmup 30 --generator fake \
+        --cycle 3 --reconnect-every 30 --sample-every 5 --timing-advisory   # CI (.ci/run)
 
 ``--sessions`` (4) real-time `AvatarSession`s, each with its own `FakeVoiceAgent` and its own
 `RemoteGenerator`, talk to one ``echoagent serve`` subprocess. Every ``--cycle`` seconds a
@@ -334,6 +335,9 @@ def summarise(args: argparse.Namespace, samples: list[dict[str, float]], reports
     }
 
 
+TIMING_GOALS = ("pts drift 0 (< 1 ms)",)  # wall-clock goals: advisory on a shared CI runner
+
+
 def verdicts(r: dict[str, Any]) -> dict[str, bool]:
     """The soak's goals (issue 14), each True when met."""
     return {
@@ -377,6 +381,12 @@ def report_markdown(r: dict[str, Any]) -> str:
     return "\n".join(rows)
 
 
+def failed(r: dict[str, Any], timing_advisory: bool = False) -> list[str]:
+    """The goals not met; with ``timing_advisory`` the wall-clock ones do not count."""
+    return [name for name, ok in verdicts(r).items()
+            if not ok and not (timing_advisory and name in TIMING_GOALS)]
+
+
 def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--generator", default="local", help="echoagent serve --generator (local or fake)")
@@ -388,6 +398,9 @@ def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
     ap.add_argument("--sample-every", type=float, default=10.0)
     ap.add_argument("--json", default=None, help="also write the result here")
     ap.add_argument("--progress", action="store_true", help="print each sample to stderr")
+    ap.add_argument("--timing-advisory", action="store_true",
+                    help="CI: report pts drift / late steps but do not fail on them (a shared "
+                         "runner's scheduling is not the code's); every other goal still fails")
     return ap.parse_args(argv)
 
 
@@ -397,7 +410,10 @@ def main(argv: list[str] | None = None) -> int:
     if args.json:
         Path(args.json).write_text(json.dumps(result, indent=2, default=str) + "\n")
     print(report_markdown(result))
-    return 0 if all(verdicts(result).values()) else 1
+    missed = failed(result, args.timing_advisory)
+    if missed:
+        print("soak failed: " + "; ".join(missed), file=sys.stderr)
+    return 1 if missed else 0
 
 
 if __name__ == "__main__":
