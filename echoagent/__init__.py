@@ -10,6 +10,7 @@ from __future__ import annotations
 
 __version__ = "0.1.0"
 
+from echoagent import logsafe as _logsafe
 from echoagent.agent import VoiceAgent
 from echoagent.audio.library import MusicLibrary
 from echoagent.client import MotionClient
@@ -20,7 +21,6 @@ from echoagent.constants import (
     SAMPLES_PER_STEP,
     STEP_SECONDS,
 )
-from echoagent import logsafe as _logsafe
 from echoagent.errors import (
     AudioFormatError,
     AuthenticationError,

@@ -78,7 +78,13 @@ def _stop_server(proc: subprocess.Popen[str], log_path: Path) -> str:
 @pytest.mark.slow
 @pytest.mark.parametrize("provider", ["elevenlabs", "openai"])
 def test_no_key_token_or_signed_url_in_logs_or_recordings(tmp_path, monkeypatch, provider):
-    from adapters.testing import FakeElevenLabsServer, FakeOpenAIRealtimeServer, Script, Turn, synth_speech
+    from adapters.testing import (
+        FakeElevenLabsServer,
+        FakeOpenAIRealtimeServer,
+        Script,
+        Turn,
+        synth_speech,
+    )
 
     def brain(text: str) -> Turn:
         return Turn(synth_speech(0.8, seed=len(text)), f"You said: {text}", [])

@@ -74,20 +74,20 @@ def test_backlog_holds_the_voice_back_and_it_is_settled_meanwhile():
                 if isinstance(ev, TurnEnded):
                     ended.set()
 
-        async with SimulatedVoiceAgent(_Brain(), backlog=lambda: held["backlog"],
-                                       response_delay=0.0, lead_seconds=0.8) as sim:
-            async with anyio.create_task_group() as tg:
-                tg.start_soon(listen, sim)
-                await sim.send_text("count")
-                with anyio.fail_after(20):
-                    await sim.wait_settled()  # nothing happens until the backlog drains
-                    assert sim.state == "waiting_room" and audio == [2400]  # one chunk
-                    held["backlog"] = 0.0  # the listener caught up: it goes on
-                    sim.clock_moved()
-                    await ended.wait()
-                    await sim.wait_settled()
-                assert sum(audio) > 2400 and sim.state == "idle"
-                tg.cancel_scope.cancel()
+        sim = SimulatedVoiceAgent(_Brain(), backlog=lambda: held["backlog"],
+                                  response_delay=0.0, lead_seconds=0.8)
+        async with sim, anyio.create_task_group() as tg:
+            tg.start_soon(listen, sim)
+            await sim.send_text("count")
+            with anyio.fail_after(20):
+                await sim.wait_settled()  # nothing happens until the backlog drains
+                assert sim.state == "waiting_room" and audio == [2400]  # one chunk
+                held["backlog"] = 0.0  # the listener caught up: it goes on
+                sim.clock_moved()
+                await ended.wait()
+                await sim.wait_settled()
+            assert sum(audio) > 2400 and sim.state == "idle"
+            tg.cancel_scope.cancel()
 
     anyio.run(go)
 
