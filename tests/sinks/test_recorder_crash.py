@@ -55,12 +55,20 @@ def _timeline_packets(path: Path) -> list[int]:
 
 
 def _check_media(out: Path, n: int) -> None:
-    """The media hold exactly ``n`` packets: audio and motion equally long."""
+    """The media hold exactly ``n`` packets: audio and motion equally long, and each
+    stream file frame-exact against the journal's packets (audio samples, face rows; the
+    BVH is resampled to 60 fps, so only its length is checked)."""
     audio, sr = read_wav(out / "audio.wav")
     clip = read_bvh(out / "motion.bvh")
     face_rows = (out / "face.csv").read_text().strip().splitlines()[1:]
     assert audio.size == n * SAMPLES_PER_STEP
     assert len(face_rows) == n * FRAMES_PER_STEP
+    packets = list(iter_played(out / JOURNAL_NAME))[:n]
+    expected_audio = np.concatenate([p.audio for p in packets])
+    assert np.abs(audio - expected_audio).max() < 1.0 / 32767 + 1e-6
+    expected_face = np.concatenate([p.face for p in packets])
+    got_face = np.array([[float(v) for v in row.split(",")[1:]] for row in face_rows])
+    assert np.abs(got_face - expected_face).max() <= 5e-5 + 1e-7  # 4 decimals in the CSV
     assert clip.num_frames == 2 * n * FRAMES_PER_STEP  # 60 fps from 30 fps
     assert audio.size / sr == pytest.approx(clip.num_frames / clip.fps, abs=1e-9)
     assert not list(out.glob(".*.tmp")), "a temporary file was left behind"
