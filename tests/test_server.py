@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 
+import anyio
 import numpy as np
 import pytest
 from websockets.asyncio.client import connect
@@ -169,6 +170,36 @@ async def test_rate_limit_and_idle_timeout() -> None:
         assert codes[:2] == ["ok", "ok"] and p.RATE_LIMITED in codes[2:]
         msg = json.loads(await ws.recv())  # nothing sent: the idle timeout fires
         assert msg["code"] == p.IDLE_TIMEOUT
+
+
+async def test_idle_connections_are_turned_away_at_the_limit_and_timed_out() -> None:
+    """Websockets that never speak hold a session slot only until the idle timeout; the
+    ones over ``max_sessions`` get ``too_many_sessions`` and a close (1013), and a
+    well-behaved client gets a slot again once the idle ones are gone."""
+    from websockets.exceptions import ConnectionClosed
+
+    limits = ServerLimits(max_sessions=3, idle_timeout=1.0)
+    async with MotionServer(FakeGenerator(), port=0, limits=limits) as server:
+        idle = [await connect(server.url, compression=None) for _ in range(3)]
+        for ws in idle:
+            assert json.loads(await ws.recv())["type"] == "hello"
+        assert server.sessions == 3
+        async with connect(server.url, compression=None) as extra:
+            assert json.loads(await extra.recv())["code"] == p.TOO_MANY_SESSIONS
+            with pytest.raises(ConnectionClosed) as closed:
+                await extra.recv()
+            assert closed.value.rcvd is not None and closed.value.rcvd.code == 1013
+        for ws in idle:  # each one: idle_timeout, then a close
+            assert json.loads(await ws.recv())["code"] == p.IDLE_TIMEOUT
+            with pytest.raises(ConnectionClosed):
+                await ws.recv()
+        with anyio.fail_after(10):  # the handlers finish just after the close
+            while server.sessions:
+                await anyio.sleep(0.01)
+        async with RemoteGenerator(server.url) as remote:
+            session = await remote.open()
+            assert (await session.step(np.zeros(SAMPLES_PER_STEP, np.float32))).rotations.shape[0] == 8
+            await session.close()
 
 
 async def test_client_reconnects_after_server_restart() -> None:
