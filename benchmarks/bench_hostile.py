@@ -7,6 +7,8 @@
    completes the handshake and never reads again (a tiny receive buffer), another reads
    everything. Counted: the session's late steps, frames dropped for the stalled page,
    whether it was disconnected, frames the reading page got.
+1b. ``stalled-sink``: the same session into a sink of one's own whose ``on_packet`` never
+   returns after 10 packets, wrapped in a `QueuedSink`. Counted: late steps, drops.
 2. ``flood``: a client sends steps at 100x real time (375 per second, pipelined, never
    waiting for replies) to one `MotionServer` while real-time sessions step normally.
    Counted: the flood's motion replies and ``rate_limited`` errors, the other sessions'
@@ -111,6 +113,36 @@ async def stalled_viewer(seconds: float) -> dict[str, Any]:
         await viewer.close()
     return {**result, "dropped_frames": viewer.dropped_frames,
             "stalled_page_disconnected": viewer.slow_disconnects >= 1, "reader_frames": got}
+
+
+# --- 1b. a sink of one's own that stops taking packets (behind a QueuedSink) -------------
+
+
+class _StopsAfter:
+    """A sink whose ``on_packet`` never returns after its first ``n`` packets."""
+
+    def __init__(self, n: int) -> None:
+        self.n, self.got = n, 0
+
+    async def on_packet(self, packet: Any) -> None:
+        if self.got >= self.n:
+            await anyio.sleep_forever()
+        self.got += 1
+
+    async def on_flush(self, from_seq: int) -> None:
+        return None
+
+    async def close(self) -> None:
+        return None
+
+
+async def stalled_sink(seconds: float) -> dict[str, Any]:
+    from echoagent.sinks.queued import QueuedSink
+
+    inner = _StopsAfter(10)
+    async with QueuedSink(inner, max_queue=32, close_timeout=1.0) as queued:
+        result = await realtime_session_into([queued], seconds)
+    return {**result, "sink_got": inner.got, "dropped": queued.dropped, "abandoned": queued.abandoned}
 
 
 # --- 2. a client that floods audio at 100x real time ---------------------------------------
@@ -257,18 +289,22 @@ async def main(args: argparse.Namespace) -> dict[str, Any]:
         # longer: the kernel's socket buffers take a few MB (a few hundred packets) before
         # the stalled page's own queue starts to fill
         "stalled_viewer": await stalled_viewer(args.viewer_seconds),
+        "stalled_sink": await stalled_sink(args.seconds),
         "flood": await flood(args.seconds),
         "idle": await idle_connections(args.idle, args.seconds),
     }
 
 
 def report(r: dict[str, Any]) -> str:
-    v, f, i = r["stalled_viewer"], r["flood"], r["idle"]
+    v, k, f, i = r["stalled_viewer"], r["stalled_sink"], r["flood"], r["idle"]
     return "\n".join([
         "| case | the real-time session(s) | the hostile peer |", "|---|---|---|",
         f"| viewer page stops reading | {v['packets']} packets, {v['late_steps']} late steps "
         f"(max {v['max_late_ms']:.0f} ms); the reading page got {v['reader_frames']} frames | "
         f"{v['dropped_frames']} frames dropped for it, disconnected: {v['stalled_page_disconnected']} |",
+        f"| a sink that stops taking packets (QueuedSink) | {k['packets']} packets, "
+        f"{k['late_steps']} late steps (max {k['max_late_ms']:.0f} ms) | it took {k['sink_got']}, "
+        f"{k['dropped']} dropped, given up on at close: {k['abandoned']} |",
         f"| client sends audio at 100x real time | {f['others']} sessions, {f['others_packets']} packets, "
         f"{f['others_late_steps']} late steps (max {f['others_max_late_ms']:.0f} ms), "
         f"{f['others_generator_errors']} failed steps | {f['flood_steps_sent']} steps sent "
