@@ -14,6 +14,10 @@ from typing import TYPE_CHECKING, Any
 
 __version__ = "0.1.0"
 
+from echoagent import logsafe as _logsafe
+
+_logsafe.install()  # credentials out of the websockets library's DEBUG log
+
 _EXPORTS: dict[str, str] = {
     "VoiceAgent": "echoagent.agent",
     "MusicLibrary": "echoagent.audio.library",

@@ -586,6 +586,17 @@ def serve(
         int | None,
         typer.Option("--viewer", help="Also serve the live viewer page on this port (loopback)."),
     ] = None,
+    allow_origin: Annotated[
+        list[str] | None,
+        typer.Option("--allow-origin", help="A web page origin (https://app.example) allowed to "
+                     "open the websockets; repeatable. Other pages are refused (403)."),
+    ] = None,
+    certfile: Annotated[
+        str | None, typer.Option("--certfile", help="TLS certificate (PEM): serve wss://.")
+    ] = None,
+    keyfile: Annotated[
+        str | None, typer.Option("--keyfile", help="The certificate's private key (PEM).")
+    ] = None,
 ) -> None:
     """Serve the motion generator over websockets (protocol: docs/protocol.md)."""
     import logging
@@ -593,8 +604,16 @@ def serve(
     import anyio
 
     from echoagent.errors import EchoAgentError
-    from echoagent.server import MotionServer, ServerLimits, serve_until_signalled, token_from_env
+    from echoagent.server import (
+        MotionServer,
+        ServerLimits,
+        serve_until_signalled,
+        server_ssl_context,
+        token_from_env,
+    )
 
+    if keyfile and not certfile:
+        raise _fail("--keyfile goes with --certfile")
     logging.basicConfig(level=logging.INFO, format="%(asctime)s %(name)s %(message)s")
     if generator == "fake":
         from echoagent.testing import FakeGenerator
@@ -616,12 +635,15 @@ def serve(
             from echoagent.tools import default_registry
 
             actions = default_registry().actions
-            live = LiveViewer("127.0.0.1", viewer, actions=list(actions.names()))
+            live = LiveViewer("127.0.0.1", viewer, actions=list(actions.names()),
+                              allow_origins=allow_origin or ())
             gen = ViewerTap(gen, live, actions)
             live.avatar = gen  # the page's action buttons steer the newest session
         server = MotionServer(
             gen, host=host, port=port, token=token_from_env(token),
             limits=ServerLimits(max_sessions=max_sessions, idle_timeout=idle_timeout),
+            allow_origins=allow_origin or (),
+            ssl=server_ssl_context(certfile, keyfile) if certfile else None,
         )
 
         def ready(url: str) -> None:
@@ -696,6 +718,11 @@ def simulate(
     video: Annotated[
         bool, typer.Option("--video", help="Render the recording to video.mp4 at the end.")
     ] = False,
+    allow_origin: Annotated[
+        list[str] | None,
+        typer.Option("--allow-origin", help="--live: another web page origin allowed to watch "
+                     "(repeatable); commands still need the viewer's own page."),
+    ] = None,
     quiet: Annotated[bool, typer.Option("--quiet", "-q", help="Only the summary.")] = False,
 ) -> None:
     """Talk to the avatar: a simulated (or real) voice agent, recorded to replay.html & co.
@@ -703,6 +730,7 @@ def simulate(
     With no options it plays the built-in demo offline: a greeting with a gesture, an
     action, music and dance, a barge-in, stopping the music and a goodbye."""
     import os
+    import signal
     from collections.abc import AsyncIterator
 
     import anyio
@@ -712,8 +740,10 @@ def simulate(
 
     from echoagent.errors import ConfigurationError, EchoAgentError
     from echoagent.sim import LiveLine, SimulationOptions, run_simulation
+    from echoagent.sim.run import default_out_dir
 
     console = Console(highlight=False, soft_wrap=True)
+    out = out if out is not None else str(default_out_dir())  # known, to name it if stopped
     if avatar is not None:
         _check_avatar_file(avatar)
     rt = realtime if realtime is not None else (live or interactive or agent != "sim")
@@ -722,6 +752,7 @@ def simulate(
         llm_api_key=os.environ.get("ECHOAGENT_LLM_API_KEY") or os.environ.get("OPENAI_API_KEY")
         if llm else None,
         generator=generator, realtime=rt, seed=seed, out=out, live=live, live_port=port,
+        live_allow_origins=tuple(allow_origin or ()),
         live_wait=60.0 if live else 0.0, linger=live and not interactive and sys.stdin.isatty(),
         avatar=avatar,
     )
@@ -760,19 +791,52 @@ def simulate(
     if interactive and not quiet:
         console.print("Type what the user says, Enter to send (while the agent talks: a "
                       "barge-in). Ctrl-D or 'quit' ends.", style="bold")
+    stopped_by: list[int] = []  # signals caught: the first finishes early, a second gives up
+
+    async def simulate_until_signalled() -> Any:
+        stop = anyio.Event()
+        result: Any = None
+        failed: Exception | None = None  # raised past the task group, not as an ExceptionGroup
+        async with anyio.create_task_group() as tg:
+
+            async def watch_signals() -> None:
+                with anyio.open_signal_receiver(signal.SIGINT, signal.SIGTERM) as signals:
+                    async for signum in signals:
+                        stopped_by.append(signum)
+                        if len(stopped_by) > 1:
+                            tg.cancel_scope.cancel()
+                            return
+                        progress.console.print(f"{signal.Signals(signum).name}: finishing the "
+                                               "recording (again to stop at once)", style="bold")
+                        stop.set()
+
+            tg.start_soon(watch_signals)
+            try:
+                result = await run_simulation(
+                    options, on_line=on_line, on_progress=on_progress,
+                    input_lines=stdin_lines() if interactive or options.linger else None,
+                    on_live_url=on_live, stop=stop, agent_factory=_real_agent(agent),
+                )
+            except Exception as err:
+                failed = err
+            tg.cancel_scope.cancel()
+        if failed is not None:
+            raise failed
+        return result
+
     try:
         with progress:
-            result = anyio.run(lambda: run_simulation(
-                options, on_line=on_line, on_progress=on_progress,
-                input_lines=stdin_lines() if interactive or options.linger else None,
-                on_live_url=on_live, agent_factory=_real_agent(agent),
-            ))
+            result = anyio.run(simulate_until_signalled)
     except ConfigurationError as err:
         raise _fail(str(err)) from None
     except EchoAgentError as err:
         raise _fail(str(err), code=1) from None
     except OSError as err:
         raise _fail(f"simulate: {err}", code=1) from None
+    if result is None:  # a second signal: the media files were not written
+        typer.secho(f"stopped before the recording was finished; `echoagent recover "
+                    f"{options.out}` writes it from what was played", err=True, fg=typer.colors.RED)
+        raise typer.Exit(128 + stopped_by[-1])
     table = Table("summary", "", title="echoagent simulate", show_header=False)
     for key, value in result.summary_rows():
         table.add_row(key, value)
@@ -785,8 +849,36 @@ def simulate(
     if result.fallback:
         typer.secho("warning: motion from FakeGenerator (reference weights missing)", err=True,
                     fg=typer.colors.YELLOW)
+    if stopped_by:
+        console.print(f"stopped by {signal.Signals(stopped_by[0]).name}; the recording above is "
+                      "complete up to that point", style="bold")
+        raise typer.Exit(128 + stopped_by[0])
     if video:
         _render_with_progress(result.out_dir, result.out_dir / "video.mp4", console=console)
+
+
+@app.command("recover")
+def recover(
+    out_dir: Annotated[str, typer.Argument(help="A recording directory (from simulate or Recorder).")],
+) -> None:
+    """Rebuild a recording whose process was killed: motion.bvh, audio.wav, face.csv and
+    replay.html from every finished packet in its journal."""
+    from echoagent.errors import EchoAgentError
+    from echoagent.sinks.recorder import recover_recording
+
+    try:
+        found = recover_recording(out_dir)
+    except EchoAgentError as err:
+        raise _fail(str(err)) from err
+    except OSError as err:
+        raise _fail(f"recover: {err}", code=1) from err
+    from echoagent.constants import STEP_SECONDS
+
+    typer.echo(f"recovered {found.packets} packets ({found.packets * STEP_SECONDS:.1f} s) from "
+               f"{found.records} journal records"
+               + (f"; {found.torn_bytes} bytes of an unfinished record dropped" if found.torn_bytes else ""))
+    for name, path in found.files.items():
+        typer.echo(f"  {name:9s} {path.resolve()}")
 
 
 # --- video (echoagent.sinks.video) -------------------------------------------------------

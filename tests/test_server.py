@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 
+import anyio
 import numpy as np
 import pytest
 from websockets.asyncio.client import connect
@@ -171,6 +172,36 @@ async def test_rate_limit_and_idle_timeout() -> None:
         assert msg["code"] == p.IDLE_TIMEOUT
 
 
+async def test_idle_connections_are_turned_away_at_the_limit_and_timed_out() -> None:
+    """Websockets that never speak hold a session slot only until the idle timeout; the
+    ones over ``max_sessions`` get ``too_many_sessions`` and a close (1013), and a
+    well-behaved client gets a slot again once the idle ones are gone."""
+    from websockets.exceptions import ConnectionClosed
+
+    limits = ServerLimits(max_sessions=3, idle_timeout=1.0)
+    async with MotionServer(FakeGenerator(), port=0, limits=limits) as server:
+        idle = [await connect(server.url, compression=None) for _ in range(3)]
+        for ws in idle:
+            assert json.loads(await ws.recv())["type"] == "hello"
+        assert server.sessions == 3
+        async with connect(server.url, compression=None) as extra:
+            assert json.loads(await extra.recv())["code"] == p.TOO_MANY_SESSIONS
+            with pytest.raises(ConnectionClosed) as closed:
+                await extra.recv()
+            assert closed.value.rcvd is not None and closed.value.rcvd.code == 1013
+        for ws in idle:  # each one: idle_timeout, then a close
+            assert json.loads(await ws.recv())["code"] == p.IDLE_TIMEOUT
+            with pytest.raises(ConnectionClosed):
+                await ws.recv()
+        with anyio.fail_after(10):  # the handlers finish just after the close
+            while server.sessions:
+                await anyio.sleep(0.01)
+        async with RemoteGenerator(server.url) as remote:
+            session = await remote.open()
+            assert (await session.step(np.zeros(SAMPLES_PER_STEP, np.float32))).rotations.shape[0] == 8
+            await session.close()
+
+
 async def test_client_reconnects_after_server_restart() -> None:
     server = MotionServer(FakeGenerator(), port=0)
     await server.start()
@@ -216,6 +247,43 @@ def _reference_model(shipped: bool):  # type: ignore[no-untyped-def]
     except WeightsError as err:
         pytest.skip(f"the shipped reference weights are not built yet: {err}")
     return gen
+
+
+async def test_what_the_fuzzer_found_is_refused_not_an_internal_error() -> None:
+    """Found by benchmarks/bench_fuzz.py: each was an ``internal`` error (or quietly
+    accepted) before; now a protocol error, and the real model's session lives on."""
+    async with MotionServer(_reference_model(shipped=False), port=0) as server, \
+            connect(server.url, compression=None, max_size=None) as ws:
+        await ws.recv()
+
+        async def ask(message: str | bytes) -> dict:
+            await ws.send(message)
+            reply = await ws.recv()
+            assert isinstance(reply, str), "a motion frame for a bad request"
+            return json.loads(reply)
+
+        for version in ("1.0", "true", '"1"'):
+            assert (await ask(f'{{"type":"open","version":{version}}}'))["code"] == p.UNSUPPORTED_VERSION
+        for config in ('{"seed": 100000000000000000000}', '{"seed": -1}',
+                       '{"max_rollback_steps": 1000000000}'):
+            err = await ask(json.dumps({"type": "open", "config": json.loads(config)}))
+            assert err["code"] == p.BAD_MESSAGE and json.loads(config).popitem()[0] in err["message"]
+        assert (await ask('{"type":"open"}'))["type"] == "opened"
+        assert (await ask('{"type":"rollback","n":true}'))["code"] == p.BAD_ROLLBACK
+        audio = np.zeros(SAMPLES_PER_STEP, np.float32)
+
+        def step(control: object) -> bytes:
+            return p.encode_binary(p.KIND_STEP, {"seq": 3, "control": control}, audio)
+
+        for control in ({"reset": "yes"}, {"exemplar": {"name": "a", "tokens": [[1e30, 1, 1]]}},
+                        {"exemplar": {"name": "a", "tokens": [[-5, 1, 1]]}},
+                        {"exemplar": {"name": "a", "tokens": [[]]}}):
+            assert (await ask(step(control)))["code"] == p.BAD_MESSAGE, control
+        err = await ask(step({"exemplar": {"name": "a", "tokens": [[99999, 1, 1]]}}))
+        assert err["code"] == p.GENERATOR_ERROR and "exemplar codes" in err["message"]
+        await ws.send(step(None))
+        kind, header, _ = p.decode_binary(await ws.recv())  # type: ignore[arg-type]
+        assert kind == p.KIND_MOTION and header["seq"] == 3
 
 
 async def test_reference_model_remote_equals_local() -> None:

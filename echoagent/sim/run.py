@@ -105,6 +105,7 @@ class SimulationOptions:
     live: bool = False
     live_host: str = "127.0.0.1"
     live_port: int = 8780
+    live_allow_origins: tuple[str, ...] = ()  # web pages besides the viewer's own that may watch
     live_wait: float = 0.0  # seconds to wait for a browser to open the viewer before starting
     avatar: str | Path | None = None  # a user's VRM / Mixamo GLB: in the viewer and replay.html
     linger: bool = False  # after the script, go on with typed lines (input_lines) until EOF
@@ -525,6 +526,7 @@ async def run_simulation(
     input_lines: AsyncIterator[str] | None = None,
     on_live_url: Callable[[str], None] | None = None,
     tools: Any = None,
+    stop: anyio.Event | None = None,
     agent_factory: Callable[[Any], VoiceAgent] | None = None,
 ) -> SimulationResult:
     """Run one conversation and write the recording (see the module docstring).
@@ -534,6 +536,8 @@ async def run_simulation(
     input_lines:  interactive mode: the user's lines as they are typed.
     tools:        a `ToolRegistry` (default: built-ins + installed plugins); its actions
                   are what the agent can do and what the scripted brain recognises.
+    stop:         set it to end the conversation early (the CLI does on SIGINT/SIGTERM):
+                  the agent is hung up and the recording finished as at a normal end.
     agent_factory: ``registry -> VoiceAgent`` for ``--agent elevenlabs|openai`` (a real
                   service; the CLI passes `adapters.environment.agent_from_environment`).
                   An agent with a ``connect()`` coroutine is connected before the session.
@@ -600,13 +604,15 @@ async def run_simulation(
             from echoagent.sinks.viewer import LiveViewer
 
             viewer = LiveViewer(options.live_host, options.live_port, avatar=session,
-                                actions=registry.actions.names(), avatar_model=options.avatar)
+                                actions=registry.actions.names(), avatar_model=options.avatar,
+                                allow_origins=options.live_allow_origins)
             await viewer.start()
             session.sinks.append(viewer)
             if on_live_url is not None:
                 on_live_url(viewer.url)
             if options.live_wait > 0:
-                await viewer.wait_for_client(options.live_wait)
+                with anyio.move_on_after(options.live_wait) as waiting:
+                    await _first_of(viewer.wait_for_client(options.live_wait), stop, waiting)
         director.client = session.client
         # Tokenize every action's exemplar up front: a tool call then changes nothing but
         # the next step's control, however long tokenizing takes.
@@ -634,7 +640,16 @@ async def run_simulation(
                             director.interactive_queue.append(text.strip())
                     director.interactive_eof = True
 
+                async def stop_early() -> None:
+                    assert stop is not None
+                    await stop.wait()
+                    say(LiveLine(session.client.played_seconds(), "note",
+                                 "stopping early: finishing the recording"))
+                    director._finish(session.client.played_seconds())
+
                 tg.start_soon(hang_up)
+                if stop is not None:
+                    tg.start_soon(stop_early)
                 if realtime:
                     tg.start_soon(director.drive_realtime)
                 if (options.interactive or options.linger) and input_lines is not None:
@@ -700,6 +715,22 @@ async def run_simulation(
 
 async def _no_gate() -> None:
     return None
+
+
+async def _first_of(wait: Awaitable[Any], stop: anyio.Event | None, scope: anyio.CancelScope) -> None:
+    """Await ``wait``, giving up (cancelling ``scope``) as soon as ``stop`` is set."""
+    if stop is None:
+        await wait
+        return
+    async with anyio.create_task_group() as tg:
+
+        async def on_stop() -> None:
+            await stop.wait()
+            scope.cancel()
+
+        tg.start_soon(on_stop)
+        await wait
+        tg.cancel_scope.cancel()
 
 
 def _pct(values: Sequence[float], q: float) -> float:
