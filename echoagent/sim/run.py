@@ -544,13 +544,8 @@ async def run_simulation(
     """
     from echoagent.session import AvatarSession
     from echoagent.sinks.recorder import Recorder
-    from echoagent.tools import default_registry
 
-    if options.agent not in AGENTS:
-        raise ConfigurationError(f"--agent takes {', '.join(AGENTS)}; got {options.agent!r}")
-    if options.llm is not None and options.agent != "sim":
-        raise ConfigurationError("--llm drives the simulated agent; it does not go with --agent "
-                                 f"{options.agent}")
+    _check_options(options)
     lines = _script_lines(options)
     collected: list[LiveLine] = []
 
@@ -559,14 +554,7 @@ async def run_simulation(
         if on_line is not None:
             on_line(line)
 
-    registry = tools
-    if registry is None:
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore")  # plugin warnings are in registry.warnings
-            registry = default_registry()
-    for message in registry.warnings:
-        say(LiveLine(0.0, "note", f"plugin warning: {message}"))
-
+    registry = _registry(tools, say)
     realtime = options.realtime or options.interactive or options.agent != "sim"
     if options.agent != "sim" and not options.realtime:
         say(LiveLine(0.0, "note", f"--agent {options.agent} is a real service: running in real time"))
@@ -579,12 +567,9 @@ async def run_simulation(
         real_adapter = agent_factory(registry)
 
     generator, fallback = await open_generator(options.generator, say)
-    brain: Any = None
     t_wall = time.monotonic()
     async with _maybe_sim(options, registry) as sim:
         inner: Any = sim if sim is not None else real_adapter
-        if sim is not None:
-            brain = sim.brain
         watched = _WatchedAgent(inner)
         director = _Director(lines, watched, sim, options, say)
         if sim is not None:
@@ -592,76 +577,24 @@ async def run_simulation(
             sim.clock = director.now
             sim.realtime = realtime
         gated = _GatedGenerator(generator, director.gate if not realtime else _no_gate)
-        recorder = Recorder(out_dir, title="echoagent simulate")
         narrator = _Narrator(say, on_progress)
-        sinks: list[Any] = [recorder, narrator]
         session = AvatarSession(
-            watched, gated, tools=registry, sinks=sinks, realtime=realtime,
-            config=GeneratorConfig(seed=options.seed), tail_seconds=options.tail_seconds,
+            watched, gated, tools=registry, sinks=[Recorder(out_dir, title="echoagent simulate"), narrator],
+            realtime=realtime, config=GeneratorConfig(seed=options.seed),
+            tail_seconds=options.tail_seconds,
         )
-        viewer = None
         if options.live:
-            from echoagent.sinks.viewer import LiveViewer
-
-            viewer = LiveViewer(options.live_host, options.live_port, avatar=session,
-                                actions=registry.actions.names(), avatar_model=options.avatar,
-                                allow_origins=options.live_allow_origins)
-            await viewer.start()
-            session.sinks.append(viewer)
-            if on_live_url is not None:
-                on_live_url(viewer.url)
-            if options.live_wait > 0:
-                with anyio.move_on_after(options.live_wait) as waiting:
-                    await _first_of(viewer.wait_for_client(options.live_wait), stop, waiting)
+            await _start_viewer(options, session, registry, on_live_url, stop)
         director.client = session.client
-        # Tokenize every action's exemplar up front: a tool call then changes nothing but
-        # the next step's control, however long tokenizing takes.
-        for name in registry.actions.names():
-            try:
-                await session.client.exemplar_for(name)
-            except EchoAgentError as err:
-                say(LiveLine(0.0, "note", f"action {name} unavailable: {err}"))
-        await anyio.to_thread.run_sync(session.client.music_library.load,
-                                       session.client.music_library.find(None))
+        await _prepare(session, registry, say)
         try:
             connect = getattr(inner, "connect", None)
             if connect is not None:
                 await connect()
-            async with session, anyio.create_task_group() as tg:
-
-                async def hang_up() -> None:
-                    await director.finished.wait()
-                    await watched.close()
-
-                async def typed() -> None:
-                    assert input_lines is not None
-                    async for text in input_lines:
-                        if text.strip():
-                            director.interactive_queue.append(text.strip())
-                    director.interactive_eof = True
-
-                async def stop_early() -> None:
-                    assert stop is not None
-                    await stop.wait()
-                    say(LiveLine(session.client.played_seconds(), "note",
-                                 "stopping early: finishing the recording"))
-                    director._finish(session.client.played_seconds())
-
-                tg.start_soon(hang_up)
-                if stop is not None:
-                    tg.start_soon(stop_early)
-                if realtime:
-                    tg.start_soon(director.drive_realtime)
-                if (options.interactive or options.linger) and input_lines is not None:
-                    tg.start_soon(typed)
-                else:
-                    director.interactive_eof = True
-                await session.run()
-                director._finish(session.client.played_seconds())
-                tg.cancel_scope.cancel()
+            await _converse(session, director, watched, options, realtime, input_lines, stop)
         finally:
-            if brain is not None:
-                await brain.aclose()
+            if sim is not None:
+                await sim.brain.aclose()
             with anyio.CancelScope(shield=True):
                 try:
                     await generator.aclose()
@@ -672,28 +605,11 @@ async def run_simulation(
         from echoagent.errors import ConnectionError_
 
         raise ConnectionError_(f"the simulated agent's brain failed: {sim.errors[0]}")
+    files = _recording_files(out_dir, options.avatar)
     stats = session.client.stats
-    files = {name: out_dir / f for name, f in (
-        ("motion", "motion.bvh"), ("audio", "audio.wav"), ("face", "face.csv"),
-        ("timeline", "timeline.jsonl"), ("replay", "replay.html"))}
-    if options.avatar is not None and files["replay"].is_file():
-        from echoagent.sinks.replay import embed_avatar
-
-        embed_avatar(files["replay"], options.avatar)
-    latency: dict[str, tuple[float, float]] = {}
-    for stage, values in gated.timings.items():
-        latency[stage] = (_pct(values, 50), _pct(values, 95))
-    if stats.audio_latency_ms and realtime:  # in fast mode it would time the settling
-        a = [v / 1000.0 for v in stats.audio_latency_ms]
-        latency["agent audio -> packet"] = (_pct(a, 50), _pct(a, 95))
-    if watched.tool_latency:
-        latency["tool call -> result"] = (_pct(watched.tool_latency, 50), _pct(watched.tool_latency, 95))
-    if session.barge_ins:
-        b = [x.flushed_at - x.at for x in session.barge_ins]
-        latency["barge-in -> flush"] = (_pct(b, 50), _pct(b, 95))
     return SimulationResult(
         out_dir=out_dir,
-        files={k: v for k, v in files.items() if v.exists()},
+        files=files,
         duration_s=narrator.played_s,
         wall_s=wall,
         steps=narrator.packets,
@@ -707,10 +623,127 @@ async def run_simulation(
         tool_calls=narrator.tool_calls,
         interruptions=len(session.barge_ins),
         flushed_packets=stats.flushed_packets,
-        latency_ms=latency,
+        latency_ms=_latencies(gated, session, watched, realtime),
         lines=collected,
         warnings=[ln.text for ln in collected if ln.kind == "note"],
     )
+
+
+def _check_options(options: SimulationOptions) -> None:
+    if options.agent not in AGENTS:
+        raise ConfigurationError(f"--agent takes {', '.join(AGENTS)}; got {options.agent!r}")
+    if options.llm is not None and options.agent != "sim":
+        raise ConfigurationError("--llm drives the simulated agent; it does not go with --agent "
+                                 f"{options.agent}")
+
+
+def _registry(tools: Any, say: Callable[[LiveLine], None]) -> Any:
+    """The given registry, or the built-ins + installed plugins (their warnings said)."""
+    from echoagent.tools import default_registry
+
+    registry = tools
+    if registry is None:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")  # plugin warnings are in registry.warnings
+            registry = default_registry()
+    for message in registry.warnings:
+        say(LiveLine(0.0, "note", f"plugin warning: {message}"))
+    return registry
+
+
+async def _start_viewer(options: SimulationOptions, session: Any, registry: Any,
+                        on_live_url: Callable[[str], None] | None, stop: anyio.Event | None) -> None:
+    from echoagent.sinks.viewer import LiveViewer
+
+    viewer = LiveViewer(options.live_host, options.live_port, avatar=session,
+                        actions=registry.actions.names(), avatar_model=options.avatar,
+                        allow_origins=options.live_allow_origins)
+    await viewer.start()
+    session.sinks.append(viewer)
+    if on_live_url is not None:
+        on_live_url(viewer.url)
+    if options.live_wait > 0:
+        with anyio.move_on_after(options.live_wait) as waiting:
+            await _first_of(viewer.wait_for_client(options.live_wait), stop, waiting)
+
+
+async def _prepare(session: Any, registry: Any, say: Callable[[LiveLine], None]) -> None:
+    """Tokenize every action's exemplar and load the first track up front: a tool call
+    then changes nothing but the next step's control, however long tokenizing takes."""
+    for name in registry.actions.names():
+        try:
+            await session.client.exemplar_for(name)
+        except EchoAgentError as err:
+            say(LiveLine(0.0, "note", f"action {name} unavailable: {err}"))
+    library = session.client.music_library
+    await anyio.to_thread.run_sync(library.load, library.find(None))
+
+
+async def _converse(session: Any, director: _Director, watched: _WatchedAgent,
+                    options: SimulationOptions, realtime: bool,
+                    input_lines: AsyncIterator[str] | None, stop: anyio.Event | None) -> None:
+    """The conversation itself: the session runs until the director has played the script
+    (or the typed lines end, or ``stop`` is set), then the agent is hung up."""
+    say = director.say
+
+    async def hang_up() -> None:
+        await director.finished.wait()
+        await watched.close()
+
+    async def typed() -> None:
+        assert input_lines is not None
+        async for text in input_lines:
+            if text.strip():
+                director.interactive_queue.append(text.strip())
+        director.interactive_eof = True
+
+    async def stop_early() -> None:
+        assert stop is not None
+        await stop.wait()
+        say(LiveLine(session.client.played_seconds(), "note",
+                     "stopping early: finishing the recording"))
+        director._finish(session.client.played_seconds())
+
+    async with session, anyio.create_task_group() as tg:
+        tg.start_soon(hang_up)
+        if stop is not None:
+            tg.start_soon(stop_early)
+        if realtime:
+            tg.start_soon(director.drive_realtime)
+        if (options.interactive or options.linger) and input_lines is not None:
+            tg.start_soon(typed)
+        else:
+            director.interactive_eof = True
+        await session.run()
+        director._finish(session.client.played_seconds())
+        tg.cancel_scope.cancel()
+
+
+def _recording_files(out_dir: Path, avatar: str | Path | None) -> dict[str, Path]:
+    files = {name: out_dir / f for name, f in (
+        ("motion", "motion.bvh"), ("audio", "audio.wav"), ("face", "face.csv"),
+        ("timeline", "timeline.jsonl"), ("replay", "replay.html"))}
+    if avatar is not None and files["replay"].is_file():
+        from echoagent.sinks.replay import embed_avatar
+
+        embed_avatar(files["replay"], avatar)
+    return {k: v for k, v in files.items() if v.exists()}
+
+
+def _latencies(gated: _GatedGenerator, session: Any, watched: _WatchedAgent,
+               realtime: bool) -> dict[str, tuple[float, float]]:
+    """(p50, p95) ms per stage of the generator, and the session's own latencies."""
+    latency = {stage: (_pct(values, 50), _pct(values, 95)) for stage, values in gated.timings.items()}
+    stats = session.client.stats
+    if stats.audio_latency_ms and realtime:  # in fast mode it would time the settling
+        a = [v / 1000.0 for v in stats.audio_latency_ms]
+        latency["agent audio -> packet"] = (_pct(a, 50), _pct(a, 95))
+    if watched.tool_latency:
+        latency["tool call -> result"] = (_pct(watched.tool_latency, 50), _pct(watched.tool_latency, 95))
+    if session.barge_ins:
+        b = [x.flushed_at - x.at for x in session.barge_ins]
+        latency["barge-in -> flush"] = (_pct(b, 50), _pct(b, 95))
+    return latency
 
 
 async def _no_gate() -> None:
