@@ -18,6 +18,8 @@ from echoagent.constants import PatternName
 from echoagent.training.recipes import STAGE_RECIPES, variants_help  # plain data, no torch
 
 if TYPE_CHECKING:
+    from collections.abc import Awaitable, Callable
+
     from rich.console import Console
 
 app = typer.Typer(
@@ -729,6 +731,7 @@ def simulate(
 
     With no options it plays the built-in demo offline: a greeting with a gesture, an
     action, music and dance, a barge-in, stopping the music and a goodbye."""
+    import functools
     import os
     import signal
     from collections.abc import AsyncIterator
@@ -736,7 +739,6 @@ def simulate(
     import anyio
     from rich.console import Console
     from rich.progress import Progress, SpinnerColumn, TextColumn, TimeElapsedColumn
-    from rich.table import Table
 
     from echoagent.errors import ConfigurationError, EchoAgentError
     from echoagent.sim import LiveLine, SimulationOptions, run_simulation
@@ -792,41 +794,15 @@ def simulate(
         console.print("Type what the user says, Enter to send (while the agent talks: a "
                       "barge-in). Ctrl-D or 'quit' ends.", style="bold")
     stopped_by: list[int] = []  # signals caught: the first finishes early, a second gives up
-
-    async def simulate_until_signalled() -> Any:
-        stop = anyio.Event()
-        result: Any = None
-        failed: Exception | None = None  # raised past the task group, not as an ExceptionGroup
-        async with anyio.create_task_group() as tg:
-
-            async def watch_signals() -> None:
-                with anyio.open_signal_receiver(signal.SIGINT, signal.SIGTERM) as signals:
-                    async for signum in signals:
-                        stopped_by.append(signum)
-                        if len(stopped_by) > 1:
-                            tg.cancel_scope.cancel()
-                            return
-                        progress.console.print(f"{signal.Signals(signum).name}: finishing the "
-                                               "recording (again to stop at once)", style="bold")
-                        stop.set()
-
-            tg.start_soon(watch_signals)
-            try:
-                result = await run_simulation(
-                    options, on_line=on_line, on_progress=on_progress,
-                    input_lines=stdin_lines() if interactive or options.linger else None,
-                    on_live_url=on_live, stop=stop, agent_factory=_real_agent(agent),
-                )
-            except Exception as err:
-                failed = err
-            tg.cancel_scope.cancel()
-        if failed is not None:
-            raise failed
-        return result
+    run = functools.partial(
+        run_simulation, options, on_line=on_line, on_progress=on_progress,
+        input_lines=stdin_lines() if interactive or options.linger else None,
+        on_live_url=on_live, agent_factory=_real_agent(agent),
+    )
 
     try:
         with progress:
-            result = anyio.run(simulate_until_signalled)
+            result = anyio.run(_until_signalled, run, stopped_by, progress.console)
     except ConfigurationError as err:
         raise _fail(str(err)) from None
     except EchoAgentError as err:
@@ -837,6 +813,53 @@ def simulate(
         typer.secho(f"stopped before the recording was finished; `echoagent recover "
                     f"{options.out}` writes it from what was played", err=True, fg=typer.colors.RED)
         raise typer.Exit(128 + stopped_by[-1])
+    _print_result(console, result)
+    if stopped_by:
+        console.print(f"stopped by {signal.Signals(stopped_by[0]).name}; the recording above is "
+                      "complete up to that point", style="bold")
+        raise typer.Exit(128 + stopped_by[0])
+    if video:
+        _render_with_progress(result.out_dir, result.out_dir / "video.mp4", console=console)
+
+
+async def _until_signalled(run: Callable[..., Awaitable[Any]], stopped_by: list[int],
+                           console: Console) -> Any:
+    """``run(stop=event)`` with SIGINT/SIGTERM wired to it: the first signal sets ``stop``
+    (the recording is finished as at a normal end), a second cancels at once (None)."""
+    import signal
+
+    import anyio
+
+    stop = anyio.Event()
+    result: Any = None
+    failed: Exception | None = None  # raised past the task group, not as an ExceptionGroup
+    async with anyio.create_task_group() as tg:
+
+        async def watch_signals() -> None:
+            with anyio.open_signal_receiver(signal.SIGINT, signal.SIGTERM) as signals:
+                async for signum in signals:
+                    stopped_by.append(signum)
+                    if len(stopped_by) > 1:
+                        tg.cancel_scope.cancel()
+                        return
+                    console.print(f"{signal.Signals(signum).name}: finishing the recording "
+                                  "(again to stop at once)", style="bold")
+                    stop.set()
+
+        tg.start_soon(watch_signals)
+        try:
+            result = await run(stop=stop)
+        except Exception as err:
+            failed = err
+        tg.cancel_scope.cancel()
+    if failed is not None:
+        raise failed
+    return result
+
+
+def _print_result(console: Console, result: Any) -> None:
+    from rich.table import Table
+
     table = Table("summary", "", title="echoagent simulate", show_header=False)
     for key, value in result.summary_rows():
         table.add_row(key, value)
@@ -849,12 +872,6 @@ def simulate(
     if result.fallback:
         typer.secho("warning: motion from FakeGenerator (reference weights missing)", err=True,
                     fg=typer.colors.YELLOW)
-    if stopped_by:
-        console.print(f"stopped by {signal.Signals(stopped_by[0]).name}; the recording above is "
-                      "complete up to that point", style="bold")
-        raise typer.Exit(128 + stopped_by[0])
-    if video:
-        _render_with_progress(result.out_dir, result.out_dir / "video.mp4", console=console)
 
 
 @app.command("recover")
