@@ -155,7 +155,25 @@ class _Core:
         return handler
 
 
-class AvatarAudioInterface(AudioInterface):
+class _AvatarAccess:
+    """What both wrappers expose of their avatar core."""
+
+    _core: _Core
+
+    @property
+    def avatar(self) -> Avatar:
+        return self._core.avatar
+
+    @property
+    def speaker(self) -> SpeakerFeed | None:
+        return self._core.speaker
+
+    @property
+    def chunks_skipped(self) -> int:
+        return self._core.chunks_skipped
+
+
+class AvatarAudioInterface(_AvatarAccess, AudioInterface):
     """An `AudioInterface` for `Conversation` that puts an avatar on the agent's audio (see
     the module docstring).
 
@@ -174,18 +192,6 @@ class AvatarAudioInterface(AudioInterface):
                  **avatar_options: Any) -> None:
         self.inner = inner
         self._core = _Core(generator, output_format, avatar_options, sinks, tools, on_start)
-
-    @property
-    def avatar(self) -> Avatar:
-        return self._core.avatar
-
-    @property
-    def speaker(self) -> SpeakerFeed | None:
-        return self._core.speaker
-
-    @property
-    def chunks_skipped(self) -> int:
-        return self._core.chunks_skipped
 
     def register_tools(self, client_tools: ClientTools | None = None) -> ClientTools:
         """Register the avatar's tools on ``client_tools`` (a new one if None); returns it."""
@@ -222,7 +228,7 @@ class AvatarAudioInterface(AudioInterface):
             self.inner.interrupt()  # type: ignore[no-untyped-call]
 
 
-class AsyncAvatarAudioInterface(AsyncAudioInterface):
+class AsyncAvatarAudioInterface(_AvatarAccess, AsyncAudioInterface):
     """The same for `AsyncConversation`: wraps an `AsyncAudioInterface`. The avatar still
     runs on its own loop thread (the SDK starts and stops the interface from different
     tasks); the wrapped interface is called on the loop that called ``start``."""
@@ -234,18 +240,6 @@ class AsyncAvatarAudioInterface(AsyncAudioInterface):
                  **avatar_options: Any) -> None:
         self.inner = inner
         self._core = _Core(generator, output_format, avatar_options, sinks, tools, on_start)
-
-    @property
-    def avatar(self) -> Avatar:
-        return self._core.avatar
-
-    @property
-    def speaker(self) -> SpeakerFeed | None:
-        return self._core.speaker
-
-    @property
-    def chunks_skipped(self) -> int:
-        return self._core.chunks_skipped
 
     def register_tools(self, client_tools: ClientTools | None = None) -> ClientTools:
         """Register the avatar's tools on ``client_tools`` (a new one if None); returns it.
