@@ -93,21 +93,27 @@ def _script() -> Script:
     return Script(greeting=Turn(synth_speech(0.5, seed=1), "Hello."))
 
 
+async def _run_session(agent: Any, gen: MotionGenerator, timed: _Timed) -> None:
+    """The direct path: our adapter under an `AvatarSession`, until the timer has its numbers."""
+    from echoagent.session import AvatarSession
+
+    session = AvatarSession(agent, gen, sinks=[timed], end_with_agent=False)
+    timed.watch(session.client)
+    async with session, anyio.create_task_group() as tg:
+        tg.start_soon(session.run)
+        with anyio.fail_after(20):
+            await timed.done.wait()
+        tg.cancel_scope.cancel()
+
+
 async def el_adapter(gen: MotionGenerator, timed: _Timed) -> None:
     from adapters.elevenlabs import ElevenLabsAgent, ElevenLabsConfig
-    from echoagent.session import AvatarSession
 
     fake = _TimedElevenLabs(_script())
     fake.timed = timed
     async with fake:
         agent = ElevenLabsAgent(ElevenLabsConfig(agent_id=fake.agent_id, base_url=fake.base_url))
-        session = AvatarSession(agent, gen, sinks=[timed], end_with_agent=False)
-        timed.watch(session.client)
-        async with session, anyio.create_task_group() as tg:
-            tg.start_soon(session.run)
-            with anyio.fail_after(20):
-                await timed.done.wait()
-            tg.cancel_scope.cancel()
+        await _run_session(agent, gen, timed)
 
 
 async def el_bridge(gen: MotionGenerator, timed: _Timed) -> None:
@@ -159,20 +165,13 @@ class _ThreadSafe:
 
 async def oa_adapter(gen: MotionGenerator, timed: _Timed) -> None:
     from adapters.openai_realtime import OpenAIRealtimeAgent, OpenAIRealtimeConfig
-    from echoagent.session import AvatarSession
 
     fake = _TimedOpenAI(_script())
     fake.timed = timed
     async with fake:
         agent = OpenAIRealtimeAgent(OpenAIRealtimeConfig(api_key=fake.api_key,
                                                          base_url=fake.base_url + "/v1"))
-        session = AvatarSession(agent, gen, sinks=[timed], end_with_agent=False)
-        timed.watch(session.client)
-        async with session, anyio.create_task_group() as tg:
-            tg.start_soon(session.run)
-            with anyio.fail_after(20):
-                await timed.done.wait()
-            tg.cancel_scope.cancel()
+        await _run_session(agent, gen, timed)
 
 
 async def oa_bridge(gen: MotionGenerator, timed: _Timed) -> None:
