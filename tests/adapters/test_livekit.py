@@ -1,0 +1,135 @@
+"""`adapters.livekit`: the avatar worker driven through livekit-agents' own avatar types
+in-process (`QueueAudioOutput` is both the agent's `AudioOutput` and the worker's
+`AudioReceiver`: capture_frame / flush / clear_buffer on one side, audio frames,
+`AudioSegmentEnd` and the ``clear_buffer`` event on the other). No LiveKit server runs
+here; the room-level check is documented in docs/integrations.md."""
+
+from __future__ import annotations
+
+import asyncio
+import base64
+import json
+import time
+
+import numpy as np
+import pytest
+from livekit import api, rtc
+from livekit.agents.voice.avatar import AudioReceiver, QueueAudioOutput
+from livekit.agents.voice.io import PlaybackFinishedEvent
+
+from adapters.livekit import (
+    ATTRIBUTE_PUBLISH_ON_BEHALF,
+    AvatarWorker,
+    MemoryOutput,
+    worker_token,
+)
+from echoagent.avatar.stream import validate_message
+from echoagent.motion.face import ARKIT_BLENDSHAPES
+from echoagent.testing import FakeGenerator, tone
+
+JAW = ARKIT_BLENDSHAPES.index("jawOpen")
+
+
+async def say(out: QueueAudioOutput, seconds: float, rate: int = 48_000, frame_ms: int = 10) -> None:
+    """What the agent's TTS does: 10 ms frames into the audio output, then flush."""
+    pcm = (tone(seconds, sample_rate=rate) * 32767).round().astype("<i2")
+    n = rate * frame_ms // 1000
+    for i in range(0, pcm.size, n):
+        chunk = pcm[i:i + n]
+        await out.capture_frame(rtc.AudioFrame(chunk.tobytes(), rate, 1, chunk.size))
+    out.flush()
+
+
+class Running:
+    def __init__(self, worker: AvatarWorker) -> None:
+        self.worker = worker
+
+    async def __aenter__(self) -> AvatarWorker:
+        self.task = asyncio.ensure_future(self.worker.run())
+        await asyncio.sleep(0.05)
+        return self.worker
+
+    async def __aexit__(self, *exc: object) -> None:
+        await self.worker.aclose()
+        await asyncio.wait_for(self.task, 5)
+
+
+@pytest.mark.anyio
+async def test_audio_in_packets_out_and_playback_finished():
+    out = QueueAudioOutput(sample_rate=48_000)
+    assert isinstance(out, AudioReceiver)
+    output = MemoryOutput()
+    started: list[object] = []
+    out.on("playback_started", started.append)
+    async with Running(AvatarWorker(out, FakeGenerator(), output=output)) as worker:
+        await say(out, 1.0)
+        ev = await asyncio.wait_for(out.wait_for_playout(), 5.0)
+    assert isinstance(ev, PlaybackFinishedEvent)
+    assert ev.interrupted is False and abs(ev.playback_position - 1.0) < 0.01
+    assert started and output.closed
+
+    msgs = output.messages
+    assert msgs[0]["type"] == "hello"
+    packets = [m for m in msgs if m["type"] == "packet"]
+    for m in msgs:
+        validate_message(json.dumps(m))
+    assert [p["seq"] for p in packets] == list(range(len(packets)))
+    # each audio frame follows its packet's message and carries the same samples
+    for i, item in enumerate(output.items):
+        if isinstance(item, rtc.AudioFrame):
+            message = output.items[i - 1]
+            assert isinstance(message, dict) and message["type"] == "packet"
+            assert base64.b64decode(message["audio"]) == bytes(item.data)
+            assert item.sample_rate == 24_000 and item.num_channels == 1
+    played = sum(f.samples_per_channel for f in output.frames) / 24_000
+    assert 1.0 <= played <= 1.0 + 2 * 6400 / 24_000  # whole packets, silence-padded
+    assert worker.stats.segments_finished == 1 and worker.stats.packets_out == len(packets)
+
+
+@pytest.mark.anyio
+async def test_clear_buffer_answers_playback_finished_interrupted_within_2s():
+    out = QueueAudioOutput(sample_rate=48_000)
+    output = MemoryOutput()
+    async with Running(AvatarWorker(out, FakeGenerator(), output=output)) as worker:
+        await say(out, 4.0)
+        await asyncio.sleep(1.2)
+        before = len(output.frames)
+        t0 = time.monotonic()
+        out.clear_buffer()
+        ev = await asyncio.wait_for(out.wait_for_playout(), 2.0)
+        answered = time.monotonic() - t0
+        await asyncio.sleep(0.8)  # the avatar goes on, idle
+    assert ev.interrupted is True and answered < 2.0
+    heard = before * 6400 / 24_000
+    assert 0.3 < ev.playback_position < 2.0
+    assert abs(ev.playback_position - heard) < 0.3  # what was played, within a packet
+    assert output.clears == 1
+    flush = next(i for i, m in enumerate(output.items) if isinstance(m, dict) and m["type"] == "flush")
+    after = output.items[flush + 1:]
+    assert not any(isinstance(f, rtc.AudioFrame) for f in after)  # no stale audio
+    later = [m for m in after if isinstance(m, dict) and m["type"] == "packet"]
+    assert len(later) >= 2 and later[0]["events"][0]["kind"] == "flush"
+    assert all(max(f[JAW] for f in p["face"]) == 0 for p in later)  # idle face
+    assert worker.stats.segments_interrupted == 1
+
+
+@pytest.mark.anyio
+async def test_two_segments_each_finish_and_an_empty_clear_is_harmless():
+    out = QueueAudioOutput(sample_rate=16_000)
+    output = MemoryOutput()
+    async with Running(AvatarWorker(out, FakeGenerator(), output=output)) as worker:
+        assert await worker.clear_buffer() is None  # nothing pending: nothing to answer
+        await say(out, 0.5, rate=16_000)
+        await say(out, 0.7, rate=16_000)
+        ev = await asyncio.wait_for(out.wait_for_playout(), 5.0)
+    assert ev.interrupted is False and abs(ev.playback_position - 0.7) < 0.01
+    assert [round(p, 2) for p, _ in worker.stats.playback_finished] == [0.5, 0.7]
+    assert worker.avatar.barge_ins == []
+
+
+def test_worker_token_joins_as_an_agent_publishing_on_behalf():
+    token = worker_token("room-1", "agent-7", api_key="key", api_secret="s" * 32)
+    claims = api.TokenVerifier("key", "s" * 32).verify(token)
+    assert claims.identity == "echoagent-avatar" and claims.kind == "agent"
+    assert claims.video.room == "room-1" and claims.video.room_join
+    assert claims.attributes == {ATTRIBUTE_PUBLISH_ON_BEHALF: "agent-7"}
