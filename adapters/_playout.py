@@ -14,7 +14,7 @@ from collections.abc import AsyncIterator
 
 import anyio
 
-from echoagent.constants import SAMPLES_PER_STEP, SAMPLE_RATE
+from echoagent.constants import SAMPLE_RATE, SAMPLES_PER_STEP
 from echoagent.embed import Avatar, BargeIn
 from echoagent.packets import Packet
 

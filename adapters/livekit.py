@@ -92,7 +92,7 @@ def worker_token(room_name: str, agent_identity: str, *, api_key: str, api_secre
 
     from livekit import api
 
-    return (
+    token: str = (
         api.AccessToken(api_key, api_secret)
         .with_identity(identity)
         .with_name("echoagent avatar")
@@ -102,6 +102,7 @@ def worker_token(room_name: str, agent_identity: str, *, api_key: str, api_secre
         .with_ttl(timedelta(seconds=ttl_s))
         .to_jwt()
     )
+    return token
 
 
 def http_launcher(url: str, *, timeout: float = 10.0) -> Launcher:
@@ -118,7 +119,7 @@ def http_launcher(url: str, *, timeout: float = 10.0) -> Launcher:
     return launch
 
 
-class EchoAvatarSession(AvatarSession):  # type: ignore[misc]
+class EchoAvatarSession(AvatarSession[Any]):  # type: ignore[misc,unused-ignore]
     """The agent side (see the module docstring).
 
     launcher:  called with the worker's connection info when the session starts (None:
@@ -142,7 +143,7 @@ class EchoAvatarSession(AvatarSession):  # type: ignore[misc]
     def provider(self) -> str:
         return "echoagent"
 
-    async def start(self, agent_session: AgentSession, room: rtc.Room, *,
+    async def start(self, agent_session: AgentSession[Any], room: rtc.Room, *,
                     livekit_url: str | None = None, api_key: str | None = None,
                     api_secret: str | None = None) -> None:
         """Launch the worker (if a launcher was given) and send the agent's audio to it.
@@ -157,6 +158,9 @@ class EchoAvatarSession(AvatarSession):  # type: ignore[misc]
             if not (url and key and secret):
                 raise ValueError("the avatar worker needs livekit_url, api_key and api_secret "
                                  "(or LIVEKIT_URL, LIVEKIT_API_KEY, LIVEKIT_API_SECRET)")
+            if not room.isconnected():
+                raise RuntimeError("connect the room before starting the avatar (await ctx.connect()): "
+                                   "the worker's token names the agent it speaks for")
             token = worker_token(room.name, room.local_participant.identity,
                                  api_key=key, api_secret=secret, identity=self._identity)
             await self.launcher(AvatarConnectionInfo(url, token, room.name))
@@ -334,15 +338,16 @@ class AvatarWorker:
                 stop = asyncio.ensure_future(self._stop.wait())
                 try:
                     await asyncio.wait({forward, read, stop}, return_when=asyncio.FIRST_COMPLETED)
-                    for task in (forward, read):
-                        if task.done() and task.exception() is not None:
-                            raise task.exception()  # type: ignore[misc]
+                    for part in (forward, read):
+                        if part.done() and (error := part.exception()) is not None:
+                            raise error
                 finally:
-                    for task in (forward, read, stop):
-                        task.cancel()
+                    for part in (forward, read):
+                        part.cancel()
+                    stop.cancel()
                     await asyncio.gather(forward, read, stop, return_exceptions=True)
-                    for task in list(self._tasks):
-                        task.cancel()
+                    for pending in list(self._tasks):
+                        pending.cancel()
         finally:
             self.audio_recv.off("clear_buffer", self._on_clear_buffer)
             await self.output.aclose()

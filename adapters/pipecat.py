@@ -86,7 +86,7 @@ log = logging.getLogger("echoagent.pipecat")
 SPEECH_FRAMES = (TTSAudioRawFrame, SpeechOutputAudioRawFrame)
 
 
-class EchoAvatarService(AIService):  # type: ignore[misc]
+class EchoAvatarService(AIService):  # type: ignore[misc,unused-ignore]
     """See the module docstring.
 
     generator: any `MotionGenerator` (default: the bundled reference model).
@@ -135,7 +135,7 @@ class EchoAvatarService(AIService):  # type: ignore[misc]
         self._started = asyncio.Event()
         self._done = asyncio.Event()
         self._task: asyncio.Task[None] | None = None
-        self._error: BaseException | None = None
+        self._error: Exception | None = None
 
     # --- Pipecat lifecycle ------------------------------------------------------------
 
@@ -177,7 +177,7 @@ class EchoAvatarService(AIService):  # type: ignore[misc]
         self._held.clear()
 
     async def cleanup(self) -> None:
-        await super().cleanup()
+        await super().cleanup()  # type: ignore[no-untyped-call,unused-ignore]
         if self._task is not None and not self._done.is_set():
             await self.cancel_task(self._task)
 
@@ -302,7 +302,7 @@ class EchoAvatarService(AIService):  # type: ignore[misc]
 
     # --- frames out -------------------------------------------------------------------
 
-    def hello_frame(self) -> OutputTransportMessageFrame:
+    def hello_frame(self) -> OutputTransportMessageUrgentFrame:
         """The stream's ``hello`` (skeleton, blendshape names, rates) as a transport message."""
         return OutputTransportMessageUrgentFrame(
             message=hello_message("json", list(self.avatar.tools.actions.names())))

@@ -11,7 +11,6 @@ import base64
 import json
 import time
 
-import numpy as np
 import pytest
 from livekit import api, rtc
 from livekit.agents.voice.avatar import AudioReceiver, QueueAudioOutput
@@ -133,3 +132,38 @@ def test_worker_token_joins_as_an_agent_publishing_on_behalf():
     assert claims.identity == "echoagent-avatar" and claims.kind == "agent"
     assert claims.video.room == "room-1" and claims.video.room_join
     assert claims.attributes == {ATTRIBUTE_PUBLISH_ON_BEHALF: "agent-7"}
+
+
+@pytest.mark.anyio
+async def test_avatar_session_redirects_the_agent_audio_to_the_worker(monkeypatch):
+    for name in ("LIVEKIT_URL", "LIVEKIT_API_KEY", "LIVEKIT_API_SECRET"):
+        monkeypatch.delenv(name, raising=False)
+    from livekit.agents import AgentSession
+    from livekit.agents.voice.avatar import DataStreamAudioOutput
+
+    from adapters.livekit import AvatarConnectionInfo, EchoAvatarSession
+
+    room, session = rtc.Room(), AgentSession()
+    avatar = EchoAvatarSession(avatar_identity="my-avatar")  # the worker is started by hand
+    try:
+        await avatar.start(session, room)
+        output = session.output.audio
+        assert isinstance(output, DataStreamAudioOutput) and output is avatar.audio_output
+        assert output._destination_identity == "my-avatar"
+        # no video track to wait for: the avatar publishes audio (and data)
+        assert output._wait_remote_track == rtc.TrackKind.KIND_AUDIO
+    finally:
+        await avatar.aclose()
+
+    launched: list[AvatarConnectionInfo] = []
+
+    async def launcher(info: AvatarConnectionInfo) -> None:
+        launched.append(info)
+
+    with pytest.raises(ValueError, match="api_key"):
+        await EchoAvatarSession(launcher=launcher).start(AgentSession(), rtc.Room())
+    with pytest.raises(RuntimeError, match="connect the room"):
+        await EchoAvatarSession(launcher=launcher).start(
+            AgentSession(), rtc.Room(), livekit_url="ws://127.0.0.1:7880", api_key="key",
+            api_secret="s" * 32)
+    assert launched == []
