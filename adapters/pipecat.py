@@ -310,9 +310,9 @@ class EchoAvatarService(AIService):  # type: ignore[misc,unused-ignore]
     async def _emit(self, packet: Packet) -> None:
         await self.push_frame(OutputTransportMessageFrame(message=packet_message(packet)))
         self.packets_out += 1
+        while self._contexts and self._contexts[0][1] < packet.seq:
+            self._contexts.popleft()  # that speech has played
         if np.any(packet.audio):
-            while self._contexts and self._contexts[0][1] < packet.seq:
-                self._contexts.popleft()
             context = self._contexts[0][0] if self._contexts else None
             data = pcm16(packet.audio).tobytes()  # the same samples as the message carries
             if context is not None:

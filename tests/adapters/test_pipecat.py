@@ -271,3 +271,15 @@ def test_options_are_checked():
 
     with pytest.raises(ValueError, match="either"):
         EchoAvatarService(FakeGenerator(), avatar=Avatar(FakeGenerator()))
+
+
+@pytest.mark.anyio
+async def test_interruption_after_the_speech_played_leaves_the_avatar_alone():
+    svc = service()
+    frames, _ = speech_frames(0.4)
+    frames += [TTSStoppedFrame(context_id="c1"), SleepFrame(1.4), InterruptionFrame(),
+               SleepFrame(0.3)]
+    down, _ = await run_test(svc, frames_to_send=frames)
+    assert svc.avatar.barge_ins == []  # nothing to take back: gestures and music go on
+    assert any(isinstance(f, InterruptionFrame) for f in down)
+    assert not any(m["type"] == "flush" for m in messages(down))
