@@ -1,6 +1,7 @@
 """The Pipecat and LiveKit examples: they import, their own parts work offline (the
 Pipecat page's serializer, the LiveKit dispatcher's input checks). The services they call
-need the user's keys; the integrations themselves are tested in tests/adapters."""
+need the user's keys; the integrations themselves are tested in tests/adapters, the
+Pipecat page in tests/sinks/test_pipecat_client_page.py."""
 
 from __future__ import annotations
 
@@ -52,13 +53,6 @@ async def test_pipecat_page_serializer():
     assert isinstance(mic, InputAudioRawFrame) and mic.sample_rate == 16_000 and mic.num_frames == 160
     assert await serializer.deserialize("hello") is None
     assert await serializer.deserialize(b"\x00") is None  # half a sample
-
-
-def test_pipecat_client_page_reads_the_stream_messages():
-    page = (EXAMPLES / "pipecat_avatar_client.html").read_text()
-    for needle in ('m.type === "hello"', 'm.type === "packet"', 'm.type === "flush"',
-                   "m.v !== 1", "jawOpen", "skeleton"):
-        assert needle in page
 
 
 def test_livekit_dispatcher_checks_its_input():
