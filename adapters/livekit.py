@@ -59,6 +59,8 @@ from echoagent.embed import Avatar
 from echoagent.generator.base import MotionGenerator
 from echoagent.packets import Packet
 from echoagent.sinks.base import Sink
+from echoagent.tools import ToolRegistry
+from echoagent.tools._spec import inline_refs, strip_meta
 
 if TYPE_CHECKING:
     from livekit.agents.voice.agent_session import AgentSession
@@ -67,6 +69,7 @@ log = logging.getLogger("echoagent.livekit")
 
 DEFAULT_AVATAR_IDENTITY = "echoagent-avatar"
 MOTION_TOPIC = "echoagent.avatar-stream"  # text streams, one renderer-stream message each
+TOOL_RPC = "echoagent.call_tool"  # agent -> worker: {"name", "arguments"} -> {"ok", "content"}
 
 
 # --- agent side ---------------------------------------------------------------------------
@@ -168,6 +171,50 @@ class EchoAvatarSession(AvatarSession[Any]):  # type: ignore[misc,unused-ignore]
             room, destination_identity=self._identity, sample_rate=self.sample_rate,
             wait_remote_track=rtc.TrackKind.KIND_AUDIO)
         agent_session.output.audio = self.audio_output
+
+    # --- tools: the LLM runs on the agent, the avatar on the worker ---------------------
+
+    def function_tools(self, registry: ToolRegistry | None = None) -> list[Any]:
+        """The avatar's tools (``play_music``, ``stop_music``, ``send_action`` and plugin
+        tools; default: the built-ins + installed plugins, as the worker has them) as
+        LiveKit raw-schema function tools for your `Agent(tools=...)`. Each call goes to
+        the worker over RPC and runs through its dispatch there; the LLM gets the result
+        text, or the validation error to correct itself."""
+        from livekit.agents import function_tool
+
+        if registry is None:
+            from echoagent.tools import default_registry
+
+            registry = default_registry()
+        tools = []
+        for spec in registry:
+            schema = {"name": spec.name, "description": spec.description,
+                      "parameters": strip_meta(inline_refs(spec.parameters))}
+
+            async def call(raw_arguments: dict[str, object], _name: str = spec.name) -> str:
+                return await self.call_tool(_name, dict(raw_arguments))
+
+            tools.append(function_tool(call, raw_schema=schema))
+        return tools
+
+    async def call_tool(self, name: str, arguments: dict[str, Any] | str) -> str:
+        """Run one avatar tool on the worker; returns the text the LLM reads."""
+        payload = json.dumps({"name": name, "arguments": arguments})
+        try:
+            reply = await self._rpc(payload)
+            answer = json.loads(reply)
+            return str(answer["content"])
+        except Exception as err:  # the worker is gone, or answered garbage
+            log.warning("avatar tool %s: no answer from the worker: %s", name, err)
+            return f"tool {name} failed: the avatar worker did not answer ({err})"
+
+    async def _rpc(self, payload: str) -> str:
+        if self._room is None or not self._room.isconnected():
+            raise RuntimeError("the avatar session is not started in a connected room")
+        reply: str = await self._room.local_participant.perform_rpc(
+            destination_identity=self._identity, method=TOOL_RPC, payload=payload,
+            response_timeout=15.0)
+        return reply
 
     async def _wait_avatar_join(self) -> None:
         # LiveKit's base waits for a video track; this avatar publishes audio and data.
@@ -428,6 +475,23 @@ class AvatarWorker:
             self._tasks.add(task)
             task.add_done_callback(self._tasks.discard)
 
+    # --- tools ------------------------------------------------------------------------
+
+    async def answer_tool_call(self, payload: str) -> str:
+        """The worker's side of `TOOL_RPC`: ``{"name", "arguments"}`` in, ``{"ok",
+        "content"}`` out, through the avatar's dispatch (a bad call is answered with the
+        error text, never an exception)."""
+        try:
+            request = json.loads(payload)
+            name = request["name"]
+            arguments = request.get("arguments", {})
+            if not isinstance(name, str) or not isinstance(arguments, (dict, str)):
+                raise TypeError("name must be a string, arguments an object or a JSON string")
+        except (ValueError, KeyError, TypeError) as err:
+            return json.dumps({"ok": False, "content": f"bad tool call request: {err}"})
+        result = await self.avatar.call_tool(name, arguments)
+        return json.dumps({"ok": result.ok, "content": result.content})
+
     # --- barge-in ---------------------------------------------------------------------
 
     def _on_clear_buffer(self) -> None:
@@ -457,6 +521,23 @@ class AvatarWorker:
             return position
 
 
+def register_tool_rpc(room: rtc.Room, worker: AvatarWorker, *,
+                      sender_identity: str | None = None) -> None:
+    """Answer `TOOL_RPC` calls (the agent's `EchoAvatarSession.function_tools`) in ``room``
+    through ``worker``'s avatar. Only agent participants may call (only
+    ``sender_identity``, when given)."""
+
+    async def tool_call(data: rtc.RpcInvocationData) -> str:
+        caller = room.remote_participants.get(data.caller_identity)
+        if caller is None or caller.kind != rtc.ParticipantKind.PARTICIPANT_KIND_AGENT \
+                or (sender_identity is not None and data.caller_identity != sender_identity):
+            raise rtc.RpcError(rtc.RpcError.ErrorCode.APPLICATION_ERROR,
+                               "only the agent may call the avatar's tools")
+        return await worker.answer_tool_call(data.payload)
+
+    room.local_participant.register_rpc_method(TOOL_RPC, tool_call)
+
+
 async def run_worker(url: str, token: str, generator: MotionGenerator | None = None, *,
                      sender_identity: str | None = None, **options: Any) -> None:
     """Join the room with ``token`` and run an `AvatarWorker` until the agent leaves."""
@@ -472,6 +553,7 @@ async def run_worker(url: str, token: str, generator: MotionGenerator | None = N
             if participant.kind == rtc.ParticipantKind.PARTICIPANT_KIND_AGENT:
                 asyncio.ensure_future(worker.aclose())
 
+        register_tool_rpc(room, worker, sender_identity=sender_identity)
         room.on("participant_disconnected", left)
         room.on("disconnected", lambda *_: asyncio.ensure_future(worker.aclose()))
         started = time.monotonic()
@@ -485,6 +567,7 @@ __all__ = [
     "ATTRIBUTE_PUBLISH_ON_BEHALF",
     "DEFAULT_AVATAR_IDENTITY",
     "MOTION_TOPIC",
+    "TOOL_RPC",
     "AvatarConnectionInfo",
     "AvatarWorker",
     "EchoAvatarSession",
@@ -493,6 +576,7 @@ __all__ = [
     "WorkerOutput",
     "WorkerStats",
     "http_launcher",
+    "register_tool_rpc",
     "run_worker",
     "worker_token",
 ]

@@ -34,7 +34,8 @@ def load(relative: str) -> ModuleType:
 
 
 @pytest.mark.parametrize("name", ["pipecat_avatar.py", "livekit_avatar/agent.py",
-                                  "livekit_avatar/worker.py", "livekit_avatar/dispatcher.py"])
+                                  "livekit_avatar/worker.py", "livekit_avatar/dispatcher.py",
+                                  "livekit_avatar/room_check.py"])
 def test_examples_import_cleanly(name):
     module = load(name)
     assert callable(module.main) and module.__doc__

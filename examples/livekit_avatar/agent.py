@@ -25,7 +25,8 @@ from livekit.agents.voice.room_io import RoomOptions
 from adapters.livekit import EchoAvatarSession, http_launcher
 
 log = logging.getLogger("echoagent-livekit-agent")
-INSTRUCTIONS = "You are a friendly presenter with a 3D body. Keep answers short."
+INSTRUCTIONS = ("You are a friendly presenter with a 3D body. Keep answers short. Gesture with "
+                "send_action when it fits; play_music / stop_music when asked.")
 
 
 async def entrypoint(ctx: JobContext, avatar_url: str) -> None:
@@ -36,7 +37,8 @@ async def entrypoint(ctx: JobContext, avatar_url: str) -> None:
                            vad=silero.VAD.load())
     avatar = EchoAvatarSession(launcher=http_launcher(avatar_url))
     await avatar.start(session, room=ctx.room)
-    await session.start(agent=Agent(instructions=INSTRUCTIONS), room=ctx.room,
+    agent = Agent(instructions=INSTRUCTIONS, tools=avatar.function_tools())  # gestures, music
+    await session.start(agent=agent, room=ctx.room,
                         room_options=RoomOptions(audio_output=False))
 
     @session.output.audio.on("playback_finished")

@@ -167,3 +167,44 @@ async def test_avatar_session_redirects_the_agent_audio_to_the_worker(monkeypatc
             AgentSession(), rtc.Room(), livekit_url="ws://127.0.0.1:7880", api_key="key",
             api_secret="s" * 32)
     assert launched == []
+
+
+@pytest.mark.anyio
+async def test_agent_tools_reach_the_worker_and_its_dispatch():
+    """The agent's LLM calls a raw-schema function tool; its RPC payload is answered by the
+    worker's dispatch (here the RPC hop is a direct call: no server)."""
+    from livekit.agents.llm.tool_context import is_raw_function_tool
+
+    from adapters.livekit import EchoAvatarSession
+
+    out = QueueAudioOutput(sample_rate=24_000)
+    output = MemoryOutput()
+    async with Running(AvatarWorker(out, FakeGenerator(), output=output)) as worker:
+        session = EchoAvatarSession()
+
+        async def rpc(payload: str) -> str:
+            return await worker.answer_tool_call(payload)
+
+        session._rpc = rpc  # type: ignore[method-assign]
+        tools = {t.info.name: t for t in session.function_tools()}
+        assert set(tools) == {"play_music", "stop_music", "send_action"}
+        assert all(is_raw_function_tool(t) for t in tools.values())
+        params = tools["send_action"].info.raw_schema["parameters"]
+        assert params["required"] == ["action"] and "$defs" not in json.dumps(params)
+
+        ok = json.loads(await tools["send_action"](raw_arguments={"action": "thinking"}))
+        assert ok["status"] == "started" and ok["action"] == "thinking"
+        bad = await tools["send_action"](raw_arguments={"action": "moonwalk"})
+        assert "moonwalk" in bad and "thinking" in bad
+        assert "bad tool call request" in json.loads(await worker.answer_tool_call("nope"))["content"]
+        await asyncio.sleep(0.8)
+    kinds = [e["kind"] for m in output.messages if m["type"] == "packet" for e in m["events"]]
+    assert "action_started" in kinds and kinds.count("tool_result") == 2
+
+
+@pytest.mark.anyio
+async def test_agent_tool_without_a_worker_answers_with_an_error_text():
+    from adapters.livekit import EchoAvatarSession
+
+    text = await EchoAvatarSession().call_tool("stop_music", {})
+    assert text.startswith("tool stop_music failed: the avatar worker did not answer")
