@@ -3,6 +3,10 @@
 One module per voice-agent protocol (`adapters.elevenlabs`, `adapters.openai_realtime`),
 each a sans-I/O translator plus the shared websocket transport (`adapters.transport`), and
 fake servers for tests (`adapters.testing`). Adapters emit `echoagent.events`.
+
+The pipeline integrations are imported by name, since their frameworks are optional
+extras: `adapters.pipecat` (`EchoAvatarService`, ``echoagent[pipecat]``) and
+`adapters.livekit` (`EchoAvatarSession`, `AvatarWorker`, ``echoagent[livekit]``).
 """
 
 from __future__ import annotations

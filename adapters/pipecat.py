@@ -36,7 +36,7 @@ import asyncio
 import logging
 from collections import deque
 from collections.abc import Mapping, Sequence
-from typing import Any
+from typing import Any, Literal
 
 import numpy as np
 
@@ -94,6 +94,10 @@ class EchoAvatarService(AIService):  # type: ignore[misc,unused-ignore]
                other `Avatar` options must not be given).
     sinks:     echoagent sinks that also get every packet (a `Recorder`, a viewer).
     lead:      emit each packet this many seconds before it is due (0: exactly when).
+    message_format: "plain" sends each stream message as the transport message; "rtvi"
+               wraps it as an RTVI server message (``{"label": "rtvi-ai", "type":
+               "server-message", "data": ...}``), what Pipecat's client SDKs hand to
+               ``onServerMessage``.
     drain_timeout: on `EndFrame`, how long past the queued audio to wait for it to play.
     Other keywords go to `Avatar` (``tools=``, ``realtime=``, ``lookahead=`` ...).
     """
@@ -106,6 +110,7 @@ class EchoAvatarService(AIService):  # type: ignore[misc,unused-ignore]
         sinks: Sequence[Sink] = (),
         lead: float = 0.0,
         drain_timeout: float = 5.0,
+        message_format: Literal["plain", "rtvi"] = "plain",
         avatar_options: Mapping[str, Any] | None = None,
         **kwargs: Any,
     ) -> None:
@@ -121,6 +126,9 @@ class EchoAvatarService(AIService):  # type: ignore[misc,unused-ignore]
         self.avatar = avatar
         self.playout = Playout(avatar, lead=lead)
         self.drain_timeout = drain_timeout
+        if message_format not in ("plain", "rtvi"):
+            raise ValueError(f"message_format must be 'plain' or 'rtvi', got {message_format!r}")
+        self.message_format = message_format
         self.packets_out = 0
         self.audio_frames_out = 0
         self.frames_held = 0
@@ -168,7 +176,7 @@ class EchoAvatarService(AIService):  # type: ignore[misc,unused-ignore]
             log.warning("the avatar did not drain in %.1f s; closing it", budget)
             await self.cancel_task(self._task)
         await self._release(None)
-        await self.push_frame(OutputTransportMessageFrame(message=end_message(self._last_emitted)))
+        await self.push_frame(OutputTransportMessageFrame(message=self._wrap(end_message(self._last_emitted))))
 
     async def cancel(self, frame: CancelFrame) -> None:
         await super().cancel(frame)
@@ -208,7 +216,8 @@ class EchoAvatarService(AIService):  # type: ignore[misc,unused-ignore]
             from_seq = await self._interrupt()
             await self.push_frame(frame, direction)
             if from_seq is not None:
-                await self.push_frame(OutputTransportMessageUrgentFrame(message=flush_message(from_seq)))
+                await self.push_frame(OutputTransportMessageUrgentFrame(
+                    message=self._wrap(flush_message(from_seq))))
         elif isinstance(frame, SPEECH_FRAMES) and self._running:
             self._push_speech(frame)
         elif isinstance(frame, TTSStoppedFrame) and self._running:
@@ -305,10 +314,16 @@ class EchoAvatarService(AIService):  # type: ignore[misc,unused-ignore]
     def hello_frame(self) -> OutputTransportMessageUrgentFrame:
         """The stream's ``hello`` (skeleton, blendshape names, rates) as a transport message."""
         return OutputTransportMessageUrgentFrame(
-            message=hello_message("json", list(self.avatar.tools.actions.names())))
+            message=self._wrap(hello_message("json", list(self.avatar.tools.actions.names()))))
+
+    def _wrap(self, message: dict[str, Any]) -> dict[str, Any]:
+        """The message as the transport sends it: as is, or as an RTVI server message."""
+        if self.message_format == "rtvi":
+            return {"label": "rtvi-ai", "type": "server-message", "data": message}
+        return message
 
     async def _emit(self, packet: Packet) -> None:
-        await self.push_frame(OutputTransportMessageFrame(message=packet_message(packet)))
+        await self.push_frame(OutputTransportMessageFrame(message=self._wrap(packet_message(packet))))
         self.packets_out += 1
         while self._contexts and self._contexts[0][1] < packet.seq:
             self._contexts.popleft()  # that speech has played

@@ -264,9 +264,24 @@ async def test_end_frame_closes_the_avatar_and_its_sinks():
     assert messages(down)[-1] == {"type": "end", "v": 1, "last_seq": packets_of(down)[-1]["seq"]}
 
 
+@pytest.mark.anyio
+async def test_rtvi_message_format_wraps_each_stream_message():
+    svc = EchoAvatarService(FakeGenerator(), message_format="rtvi")
+    frames, _ = speech_frames(0.3)
+    down, _ = await run_test(svc, frames_to_send=[*frames, TTSStoppedFrame(context_id="c1")])
+    wrapped = messages(down)
+    assert wrapped and all(m["label"] == "rtvi-ai" and m["type"] == "server-message"
+                           for m in wrapped)
+    inner = [m["data"] for m in wrapped]
+    assert inner[0]["type"] == "hello" and inner[-1]["type"] == "end"
+    assert any(m["type"] == "packet" for m in inner)
+
+
 def test_options_are_checked():
     with pytest.raises(ValueError, match="lead"):
         EchoAvatarService(FakeGenerator(), lead=-1)
+    with pytest.raises(ValueError, match="message_format"):
+        EchoAvatarService(FakeGenerator(), message_format="xml")  # type: ignore[arg-type]
     from echoagent.embed import Avatar
 
     with pytest.raises(ValueError, match="either"):
