@@ -19,6 +19,11 @@ from echoagent.embed import Avatar, BargeIn
 from echoagent.packets import Packet
 
 
+# Hand each packet to the framework this much before it is due, so its output (a transport
+# writing 10-40 ms chunks, an rtc.AudioSource) never runs dry between two packets.
+DEFAULT_LEAD = 0.04
+
+
 class Playout:
     """The avatar's packets, each yielded when it becomes due (``lead`` seconds early).
 
@@ -26,9 +31,11 @@ class Playout:
     a packet is either fully emitted before a barge-in is handled or never emitted.
     """
 
-    def __init__(self, avatar: Avatar, *, lead: float = 0.0) -> None:
+    def __init__(self, avatar: Avatar, *, lead: float = DEFAULT_LEAD) -> None:
         if lead < 0:
             raise ValueError(f"lead must be >= 0 seconds, got {lead}")
+        if not avatar.client.realtime:
+            raise ValueError("a pipeline plays in real time: build the Avatar with realtime=True")
         self.avatar = avatar
         self.lead = float(lead)
         self.lock = anyio.Lock()
@@ -69,4 +76,4 @@ class Playout:
         return client.next_seq - 1 + (math.ceil(queued / SAMPLES_PER_STEP) if queued > 0 else 0)
 
 
-__all__ = ["Playout"]
+__all__ = ["DEFAULT_LEAD", "Playout"]

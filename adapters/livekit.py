@@ -52,7 +52,7 @@ try:
 except ImportError as err:  # pragma: no cover - the message is the point
     raise ImportError("adapters.livekit needs LiveKit Agents: pip install 'echoagent[livekit]'") from err
 
-from adapters._playout import Playout
+from adapters._playout import DEFAULT_LEAD, Playout
 from echoagent.avatar.stream import flush_message, hello_message, packet_message, pcm16
 from echoagent.constants import SAMPLE_RATE, SAMPLES_PER_STEP
 from echoagent.embed import Avatar
@@ -347,12 +347,13 @@ class AvatarWorker:
 
     generator: any `MotionGenerator` (default: the bundled reference model).
     avatar:    an `Avatar` you built (then no generator / sinks / avatar_options).
-    lead:      hand each packet out this many seconds before it is due.
+    lead:      hand each packet out this many seconds before it is due (default 40 ms,
+               so the audio source never runs dry between packets).
     """
 
     def __init__(self, audio_recv: AudioReceiver, generator: MotionGenerator | None = None, *,
                  output: WorkerOutput, avatar: Avatar | None = None, sinks: Sequence[Sink] = (),
-                 avatar_options: Mapping[str, Any] | None = None, lead: float = 0.0) -> None:
+                 avatar_options: Mapping[str, Any] | None = None, lead: float = DEFAULT_LEAD) -> None:
         if avatar is not None and (generator is not None or sinks or avatar_options):
             raise ValueError("pass either an Avatar or the options to build one, not both")
         if avatar is None:

@@ -65,7 +65,7 @@ except ImportError as err:  # pragma: no cover - the message is the point
         "adapters.pipecat needs Pipecat: pip install 'echoagent[pipecat]'"
     ) from err
 
-from adapters._playout import Playout
+from adapters._playout import DEFAULT_LEAD, Playout
 from echoagent.avatar.stream import (
     end_message,
     flush_message,
@@ -93,7 +93,8 @@ class EchoAvatarService(AIService):  # type: ignore[misc,unused-ignore]
     avatar:    an `Avatar` you built yourself (then ``generator``, ``sinks`` and the
                other `Avatar` options must not be given).
     sinks:     echoagent sinks that also get every packet (a `Recorder`, a viewer).
-    lead:      emit each packet this many seconds before it is due (0: exactly when).
+    lead:      emit each packet this many seconds before it is due (default 40 ms, so
+               the transport's queue never runs dry between packets; 0: exactly when).
     message_format: "plain" sends each stream message as the transport message; "rtvi"
                wraps it as an RTVI server message (``{"label": "rtvi-ai", "type":
                "server-message", "data": ...}``), what Pipecat's client SDKs hand to
@@ -108,7 +109,7 @@ class EchoAvatarService(AIService):  # type: ignore[misc,unused-ignore]
         *,
         avatar: Avatar | None = None,
         sinks: Sequence[Sink] = (),
-        lead: float = 0.0,
+        lead: float = DEFAULT_LEAD,
         drain_timeout: float = 5.0,
         message_format: Literal["plain", "rtvi"] = "plain",
         avatar_options: Mapping[str, Any] | None = None,

@@ -280,6 +280,8 @@ async def test_rtvi_message_format_wraps_each_stream_message():
 def test_options_are_checked():
     with pytest.raises(ValueError, match="lead"):
         EchoAvatarService(FakeGenerator(), lead=-1)
+    with pytest.raises(ValueError, match="real time"):
+        EchoAvatarService(FakeGenerator(), avatar_options={"realtime": False})
     with pytest.raises(ValueError, match="message_format"):
         EchoAvatarService(FakeGenerator(), message_format="xml")  # type: ignore[arg-type]
     from echoagent.embed import Avatar
