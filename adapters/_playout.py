@@ -18,7 +18,6 @@ from echoagent.constants import SAMPLE_RATE, SAMPLES_PER_STEP
 from echoagent.embed import Avatar, BargeIn
 from echoagent.packets import Packet
 
-
 # Hand each packet to the framework this much before it is due, so its output (a transport
 # writing 10-40 ms chunks, an rtc.AudioSource) never runs dry between two packets.
 DEFAULT_LEAD = 0.04
