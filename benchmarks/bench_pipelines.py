@@ -13,9 +13,10 @@ LiveKit: `AvatarWorker` fed through livekit-agents' `QueueAudioOutput` (capture_
 worker hands its output.
 
 Without the avatar both paths pass audio on in well under a millisecond, so the numbers
-are the avatar's added latency. Its expected range is one to two steps (266.7-533 ms):
-audio waits for the next step that has not started, and steps run one step ahead of
-playout (``lookahead=1``) so each packet is ready when it is due.
+are the avatar's added latency. Its expected range is one to two steps (266.7-533 ms)
+less the 40 ms lead: audio waits for the next step that has not started, steps run one
+step ahead of playout (``lookahead=1``) so each packet is ready when it is due, and each
+packet goes out 40 ms before it is due.
 """
 
 from __future__ import annotations
