@@ -201,9 +201,15 @@ class EchoAvatarService(AIService):  # type: ignore[misc,unused-ignore]
                             self.playout.withheld += 1
                             continue
                         await self._emit(packet)
-        except Exception as err:
-            self._error = err
+        except Exception as err:  # the pipeline goes on without the avatar
+            self._error = _root_cause(err)
+            started = self._ready.is_set()
+            self._done.set()
             log.exception("the avatar stopped")
+            await self._release(None)  # nothing is held for it any more; speech now passes
+            if started:  # (start() reports a failure to start)
+                await self.push_error(f"the echoagent avatar stopped: {self._error}",
+                                      exception=self._error)
         finally:
             self._done.set()
 
@@ -388,6 +394,16 @@ class EchoAvatarService(AIService):  # type: ignore[misc,unused-ignore]
         args: dict[str, Any] | str = dict(arguments) if isinstance(arguments, Mapping) else str(arguments)
         result = await self.avatar.call_tool(params.function_name, args, params.tool_call_id)
         await params.result_callback(result.content)
+
+
+def _root_cause(err: Exception) -> Exception:
+    """The one error inside (nested) task-group exception groups."""
+    while isinstance(err, ExceptionGroup) and len(err.exceptions) == 1:
+        inner = err.exceptions[0]
+        if not isinstance(inner, Exception):
+            break
+        err = inner
+    return err
 
 
 __all__ = ["EchoAvatarService"]

@@ -300,3 +300,21 @@ async def test_interruption_after_the_speech_played_leaves_the_avatar_alone():
     assert svc.avatar.barge_ins == []  # nothing to take back: gestures and music go on
     assert any(isinstance(f, InterruptionFrame) for f in down)
     assert not any(m["type"] == "flush" for m in messages(down))
+
+
+class BrokenGenerator(FakeGenerator):
+    async def open(self, config=None):  # type: ignore[no-untyped-def]
+        raise RuntimeError("no model here")
+
+
+@pytest.mark.anyio
+async def test_a_failing_avatar_reports_an_error_and_lets_speech_through():
+    from pipecat.frames.frames import ErrorFrame
+
+    svc = EchoAvatarService(BrokenGenerator())
+    frames, _ = speech_frames(0.2)
+    down, up = await run_test(svc, frames_to_send=[*frames, TTSStoppedFrame(context_id="c1")])
+    errors = [f for f in up if isinstance(f, ErrorFrame)]
+    assert len(errors) == 1 and "no model here" in errors[0].error
+    sent_audio = [f for f in frames if isinstance(f, TTSAudioRawFrame)]
+    assert [f for f in down if isinstance(f, TTSAudioRawFrame)] == sent_audio  # unchanged
