@@ -9,7 +9,6 @@ from __future__ import annotations
 import asyncio
 import base64
 import json
-import time
 
 import pytest
 from livekit import api, rtc
@@ -93,12 +92,11 @@ async def test_clear_buffer_answers_playback_finished_interrupted_within_2s():
         await say(out, 4.0)
         await asyncio.sleep(1.2)
         before = len(output.frames)
-        t0 = time.monotonic()
         out.clear_buffer()
+        # LiveKit's DataStreamAudioOutput gives the worker 2 s before it gives up waiting
         ev = await asyncio.wait_for(out.wait_for_playout(), 2.0)
-        answered = time.monotonic() - t0
         await asyncio.sleep(0.8)  # the avatar goes on, idle
-    assert ev.interrupted is True and answered < 2.0
+    assert ev.interrupted is True
     heard = before * 6400 / 24_000
     assert 0.3 < ev.playback_position < 2.0
     assert abs(ev.playback_position - heard) < 0.3  # what was played, within a packet
