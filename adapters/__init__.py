@@ -4,8 +4,12 @@ One module per voice-agent protocol (`adapters.elevenlabs`, `adapters.openai_rea
 each a sans-I/O translator plus the shared websocket transport (`adapters.transport`), and
 fake servers for tests (`adapters.testing`). Adapters emit `echoagent.events`.
 
-The pipeline integrations are imported by name, since their frameworks are optional
-extras: `adapters.pipecat` (`EchoAvatarService`, ``echoagent[pipecat]``) and
+Bridges for agents on the providers' official SDKs live beside them and import those SDKs,
+so they are not imported here: `adapters.elevenlabs_sdk` (extra ``echoagent[elevenlabs]``)
+and `adapters.openai_agents` (extra ``echoagent[openai-agents]``); see docs/integrations.md.
+
+The pipeline integrations are imported by name too (their frameworks are optional
+extras): `adapters.pipecat` (`EchoAvatarService`, ``echoagent[pipecat]``) and
 `adapters.livekit` (`EchoAvatarSession`, `AvatarWorker`, ``echoagent[livekit]``).
 """
 

@@ -8,13 +8,19 @@ happen inside the commands that need them, so `echoagent --help` stays fast.
 from __future__ import annotations
 
 import sys
-from typing import Annotated, Any, get_args
+from pathlib import Path
+from typing import TYPE_CHECKING, Annotated, Any, get_args
 
 import typer
 
 import echoagent
-from echoagent.generator.patterns import PatternName
+from echoagent.constants import PatternName
 from echoagent.training.recipes import STAGE_RECIPES, variants_help  # plain data, no torch
+
+if TYPE_CHECKING:
+    from collections.abc import Awaitable, Callable
+
+    from rich.console import Console
 
 app = typer.Typer(
     name="echoagent",
@@ -582,6 +588,17 @@ def serve(
         int | None,
         typer.Option("--viewer", help="Also serve the live viewer page on this port (loopback)."),
     ] = None,
+    allow_origin: Annotated[
+        list[str] | None,
+        typer.Option("--allow-origin", help="A web page origin (https://app.example) allowed to "
+                     "open the websockets; repeatable. Other pages are refused (403)."),
+    ] = None,
+    certfile: Annotated[
+        str | None, typer.Option("--certfile", help="TLS certificate (PEM): serve wss://.")
+    ] = None,
+    keyfile: Annotated[
+        str | None, typer.Option("--keyfile", help="The certificate's private key (PEM).")
+    ] = None,
 ) -> None:
     """Serve the motion generator over websockets (protocol: docs/protocol.md)."""
     import logging
@@ -589,8 +606,16 @@ def serve(
     import anyio
 
     from echoagent.errors import EchoAgentError
-    from echoagent.server import MotionServer, ServerLimits, serve_until_signalled, token_from_env
+    from echoagent.server import (
+        MotionServer,
+        ServerLimits,
+        serve_until_signalled,
+        server_ssl_context,
+        token_from_env,
+    )
 
+    if keyfile and not certfile:
+        raise _fail("--keyfile goes with --certfile")
     logging.basicConfig(level=logging.INFO, format="%(asctime)s %(name)s %(message)s")
     if generator == "fake":
         from echoagent.testing import FakeGenerator
@@ -612,12 +637,15 @@ def serve(
             from echoagent.tools import default_registry
 
             actions = default_registry().actions
-            live = LiveViewer("127.0.0.1", viewer, actions=list(actions.names()))
+            live = LiveViewer("127.0.0.1", viewer, actions=list(actions.names()),
+                              allow_origins=allow_origin or ())
             gen = ViewerTap(gen, live, actions)
             live.avatar = gen  # the page's action buttons steer the newest session
         server = MotionServer(
             gen, host=host, port=port, token=token_from_env(token),
             limits=ServerLimits(max_sessions=max_sessions, idle_timeout=idle_timeout),
+            allow_origins=allow_origin or (),
+            ssl=server_ssl_context(certfile, keyfile) if certfile else None,
         )
 
         def ready(url: str) -> None:
@@ -659,7 +687,9 @@ def simulate(
         bool, typer.Option("--interactive", help="Type the user's lines as you go (real time).")
     ] = False,
     agent: Annotated[
-        str, typer.Option("--agent", help="sim (offline), elevenlabs or openai (keys from env).")
+        str, typer.Option("--agent", help="sim (offline), elevenlabs or openai (keys from env), "
+                          "or elevenlabs-sdk / openai-agents (the official SDK against a fake "
+                          "server, offline).")
     ] = "sim",
     llm: Annotated[
         str | None,
@@ -682,31 +712,51 @@ def simulate(
     ] = None,
     live: Annotated[bool, typer.Option("--live", help="Serve the live viewer page while it runs.")] = False,
     port: Annotated[int, typer.Option("--port", help="Live viewer port (0 picks one).")] = 8780,
+    avatar: Annotated[
+        str | None,
+        typer.Option("--avatar", help="Your own VRM 1.0 / 0.x or Mixamo-rigged GLB, shown in "
+                                      "the live viewer, replay.html and --video."),
+    ] = None,
+    video: Annotated[
+        bool, typer.Option("--video", help="Render the recording to video.mp4 at the end.")
+    ] = False,
+    allow_origin: Annotated[
+        list[str] | None,
+        typer.Option("--allow-origin", help="--live: another web page origin allowed to watch "
+                     "(repeatable); commands still need the viewer's own page."),
+    ] = None,
     quiet: Annotated[bool, typer.Option("--quiet", "-q", help="Only the summary.")] = False,
 ) -> None:
     """Talk to the avatar: a simulated (or real) voice agent, recorded to replay.html & co.
 
     With no options it plays the built-in demo offline: a greeting with a gesture, an
     action, music and dance, a barge-in, stopping the music and a goodbye."""
+    import functools
     import os
+    import signal
     from collections.abc import AsyncIterator
 
     import anyio
     from rich.console import Console
     from rich.progress import Progress, SpinnerColumn, TextColumn, TimeElapsedColumn
-    from rich.table import Table
 
     from echoagent.errors import ConfigurationError, EchoAgentError
     from echoagent.sim import LiveLine, SimulationOptions, run_simulation
+    from echoagent.sim.run import default_out_dir
 
     console = Console(highlight=False, soft_wrap=True)
+    out = out if out is not None else str(default_out_dir())  # known, to name it if stopped
+    if avatar is not None:
+        _check_avatar_file(avatar)
     rt = realtime if realtime is not None else (live or interactive or agent != "sim")
     options = SimulationOptions(
         script=script, interactive=interactive, agent=agent, llm=llm, llm_model=llm_model,
         llm_api_key=os.environ.get("ECHOAGENT_LLM_API_KEY") or os.environ.get("OPENAI_API_KEY")
         if llm else None,
         generator=generator, realtime=rt, seed=seed, out=out, live=live, live_port=port,
+        live_allow_origins=tuple(allow_origin or ()),
         live_wait=60.0 if live else 0.0, linger=live and not interactive and sys.stdin.isatty(),
+        avatar=avatar,
     )
     progress = Progress(SpinnerColumn(), TextColumn("{task.description}"), TimeElapsedColumn(),
                         console=console, transient=True, disable=quiet)
@@ -737,22 +787,79 @@ def simulate(
             progress.console.print("after the script: type more lines, or Ctrl-D to end",
                                    style="bold")
 
+    if agent in ("elevenlabs-sdk", "openai-agents"):
+        _simulate_sdk(agent, generator, out, quiet, console)
+        return
     if interactive and not quiet:
         console.print("Type what the user says, Enter to send (while the agent talks: a "
                       "barge-in). Ctrl-D or 'quit' ends.", style="bold")
+    stopped_by: list[int] = []  # signals caught: the first finishes early, a second gives up
+    run = functools.partial(
+        run_simulation, options, on_line=on_line, on_progress=on_progress,
+        input_lines=stdin_lines() if interactive or options.linger else None,
+        on_live_url=on_live, agent_factory=_real_agent(agent),
+    )
+
     try:
         with progress:
-            result = anyio.run(lambda: run_simulation(
-                options, on_line=on_line, on_progress=on_progress,
-                input_lines=stdin_lines() if interactive or options.linger else None,
-                on_live_url=on_live, agent_factory=_real_agent(agent),
-            ))
+            result = anyio.run(_until_signalled, run, stopped_by, progress.console)
     except ConfigurationError as err:
         raise _fail(str(err)) from None
     except EchoAgentError as err:
         raise _fail(str(err), code=1) from None
     except OSError as err:
         raise _fail(f"simulate: {err}", code=1) from None
+    if result is None:  # a second signal: the media files were not written
+        typer.secho(f"stopped before the recording was finished; `echoagent recover "
+                    f"{options.out}` writes it from what was played", err=True, fg=typer.colors.RED)
+        raise typer.Exit(128 + stopped_by[-1])
+    _print_result(console, result)
+    if stopped_by:
+        console.print(f"stopped by {signal.Signals(stopped_by[0]).name}; the recording above is "
+                      "complete up to that point", style="bold")
+        raise typer.Exit(128 + stopped_by[0])
+    if video:
+        _render_with_progress(result.out_dir, result.out_dir / "video.mp4", console=console)
+
+
+async def _until_signalled(run: Callable[..., Awaitable[Any]], stopped_by: list[int],
+                           console: Console) -> Any:
+    """``run(stop=event)`` with SIGINT/SIGTERM wired to it: the first signal sets ``stop``
+    (the recording is finished as at a normal end), a second cancels at once (None)."""
+    import signal
+
+    import anyio
+
+    stop = anyio.Event()
+    result: Any = None
+    failed: Exception | None = None  # raised past the task group, not as an ExceptionGroup
+    async with anyio.create_task_group() as tg:
+
+        async def watch_signals() -> None:
+            with anyio.open_signal_receiver(signal.SIGINT, signal.SIGTERM) as signals:
+                async for signum in signals:
+                    stopped_by.append(signum)
+                    if len(stopped_by) > 1:
+                        tg.cancel_scope.cancel()
+                        return
+                    console.print(f"{signal.Signals(signum).name}: finishing the recording "
+                                  "(again to stop at once)", style="bold")
+                    stop.set()
+
+        tg.start_soon(watch_signals)
+        try:
+            result = await run(stop=stop)
+        except Exception as err:
+            failed = err
+        tg.cancel_scope.cancel()
+    if failed is not None:
+        raise failed
+    return result
+
+
+def _print_result(console: Console, result: Any) -> None:
+    from rich.table import Table
+
     table = Table("summary", "", title="echoagent simulate", show_header=False)
     for key, value in result.summary_rows():
         table.add_row(key, value)
@@ -766,6 +873,125 @@ def simulate(
         typer.secho("warning: motion from FakeGenerator (reference weights missing)", err=True,
                     fg=typer.colors.YELLOW)
 
+
+@app.command("recover")
+def recover(
+    out_dir: Annotated[str, typer.Argument(help="A recording directory (from simulate or Recorder).")],
+) -> None:
+    """Rebuild a recording whose process was killed: motion.bvh, audio.wav, face.csv and
+    replay.html from every finished packet in its journal."""
+    from echoagent.errors import EchoAgentError
+    from echoagent.sinks.recorder import recover_recording
+
+    try:
+        found = recover_recording(out_dir)
+    except EchoAgentError as err:
+        raise _fail(str(err)) from err
+    except OSError as err:
+        raise _fail(f"recover: {err}", code=1) from err
+    from echoagent.constants import STEP_SECONDS
+
+    typer.echo(f"recovered {found.packets} packets ({found.packets * STEP_SECONDS:.1f} s) from "
+               f"{found.records} journal records"
+               + (f"; {found.torn_bytes} bytes of an unfinished record dropped" if found.torn_bytes else ""))
+    for name, path in found.files.items():
+        typer.echo(f"  {name:9s} {path.resolve()}")
+
+
+# --- video (echoagent.sinks.video) -------------------------------------------------------
+def _check_avatar_file(path: str) -> None:
+    p = Path(path)
+    if not p.is_file():
+        raise _fail(f"--avatar: {path} does not exist")
+    with p.open("rb") as f:
+        if f.read(4) != b"glTF":
+            raise _fail(f"--avatar: {path} is not a binary glTF/VRM file (.vrm or .glb)")
+
+
+def _render_with_progress(recording: str | Path, out: str | Path, avatar: str | None = None,
+                          size: str = "1280x720", console: Console | None = None) -> None:
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TimeRemainingColumn
+
+    from echoagent.errors import EchoAgentError
+    from echoagent.sinks.video import render_video
+
+    try:
+        width, height = (int(v) for v in size.lower().split("x"))
+    except ValueError:
+        raise _fail(f"--size must be WIDTHxHEIGHT, got {size!r}") from None
+    with Progress("rendering", BarColumn(), MofNCompleteColumn(), TimeRemainingColumn(),
+                  console=console, transient=True) as progress:
+        task = progress.add_task("render", total=None)
+
+        def on_frame(done: int, total: int) -> None:
+            progress.update(task, completed=done, total=total)
+
+        try:
+            result = render_video(recording, out, width, height, avatar, on_frame=on_frame)
+        except EchoAgentError as err:
+            raise _fail(str(err), code=1) from None
+    typer.echo(f"video: {result.path.resolve()} ({result.frames} frames at {result.fps:g} fps, "
+               f"rendered at {result.frames / max(result.seconds, 1e-9):.1f} frames/s)")
+
+
+@app.command("render")
+def render(
+    recording: Annotated[str, typer.Argument(help="A recording folder (or its replay.html).")],
+    out: Annotated[str, typer.Option("--out", "-o", help="The MP4 to write.")] = "demo.mp4",
+    avatar: Annotated[
+        str | None, typer.Option("--avatar", help="Your own VRM / Mixamo GLB instead of the default.")
+    ] = None,
+    size: Annotated[str, typer.Option("--size", help="Video size, WIDTHxHEIGHT.")] = "1280x720",
+) -> None:
+    """Render a recording to MP4 with the replay page (headless Chromium, software WebGL)
+    and the recording's audio (ffmpeg): frame n of the video is motion frame n."""
+    if avatar is not None:
+        _check_avatar_file(avatar)
+    _render_with_progress(recording, out, avatar, size)
+
+
+
+def _simulate_sdk(agent: str, generator: str, out: str | None, quiet: bool, console: Any) -> None:
+    """``simulate --agent elevenlabs-sdk|openai-agents``: `adapters.sdk_demo.run_sdk_demo`."""
+    import anyio
+    from rich.table import Table
+
+    from echoagent.errors import ConfigurationError, EchoAgentError
+    from echoagent.sim import LiveLine
+    from echoagent.sim.run import default_out_dir, open_generator
+
+    try:
+        from adapters.sdk_demo import run_sdk_demo
+    except ImportError as err:
+        extra = "elevenlabs" if agent == "elevenlabs-sdk" else "openai-agents"
+        raise _fail(f"--agent {agent} needs the SDK: pip install 'echoagent[{extra}]' ({err})") from None
+
+    def say(text: str) -> None:
+        if not quiet:
+            console.print(text, markup=False, highlight=False)
+
+    def note(line: LiveLine) -> None:
+        console.print(line.text, style="red", markup=False, highlight=False)
+
+    async def run() -> Any:
+        gen, _fallback = await open_generator(generator, note)
+        try:
+            return await run_sdk_demo(agent, gen, out or default_out_dir(), say=say)
+        finally:
+            await gen.aclose()
+
+    try:
+        result = anyio.run(run)
+    except ConfigurationError as err:
+        raise _fail(str(err)) from None
+    except (EchoAgentError, OSError, TimeoutError) as err:
+        raise _fail(f"simulate --agent {agent}: {err}", code=1) from None
+    table = Table("summary", "", title="echoagent simulate", show_header=False)
+    for key, value in result.summary_rows():
+        table.add_row(key, value)
+    console.print(table)
+    for name, path in result.files.items():
+        console.print(f"  {name:9s} {path.resolve()}")
 
 
 def _real_agent(agent: str) -> Any:

@@ -13,7 +13,7 @@ import pytest
 from websockets.sync.client import connect
 
 from echoagent.sim import ScriptLine, SimulationOptions, run_simulation
-from echoagent.sinks.viewer import LiveViewer, encode_packet_frame
+from echoagent.sinks.viewer import LiveViewer
 
 
 class _LiveRun:
@@ -50,15 +50,18 @@ class _LiveRun:
         return self.result
 
 
-def test_page_and_packets_over_the_websocket(tmp_path):
+def test_page_and_packets_over_the_websocket(tmp_path, page_urls):
     run = _LiveRun(tmp_path, [ScriptLine("ok", after=0.2)])
     assert run.ready.wait(30) and run.url
     page = urllib.request.urlopen(run.url, timeout=10).read().decode()
-    assert "echoagentViewer" in page and "EchoAvatarView" in page  # avatar.js inlined
-    assert "http://" not in page.replace(run.url, "") and "https://" not in page
-    with connect(run.url.replace("http://", "ws://") + "ws", max_size=2**24) as ws:
+    assert "echoagentViewer" in page and "EchoAvatarStage" in page  # avatar3d.js inlined
+    assert "var EchoThree=" in page  # the three.js bundle inlined
+    assert not page_urls(page.replace(run.url, ""))
+    own_page = run.url.rstrip("/")  # commands are taken only from the viewer's own page
+    with connect(run.url.replace("http://", "ws://") + "ws", max_size=2**24, origin=own_page) as ws:
         hello = json.loads(ws.recv(timeout=10))
-        assert hello["type"] == "hello" and len(hello["names"]) == 52
+        assert hello["type"] == "hello" and hello["format"] == "echoagent-avatar-stream"
+        assert len(hello["skeleton"]["joints"]) == 52 and hello["encoding"] == "binary"
         assert "raise_up_both_hands" in hello["actions"]
         ws.send(json.dumps({"type": "send_action", "action": "raise_up_both_hands"}))
         frames, result = 0, None
@@ -81,26 +84,6 @@ def test_page_and_packets_over_the_websocket(tmp_path):
     assert result.tool_calls == []  # the viewer's button is not an agent tool call...
     packets = (tmp_path / "rec" / "timeline.jsonl").read_text()
     assert '"action_started", "action": "raise_up_both_hands"' in packets  # ...but it acted
-
-
-def test_packet_frame_layout():
-    from echoagent.packets import Packet, ToolCalled
-    from echoagent.testing import FakeGenerator
-
-    async def one():
-        session = await FakeGenerator().open()
-        return await session.step(np.zeros(6400, np.float32))
-
-    chunk = anyio.run(one)
-    frame = encode_packet_frame(Packet(3, 0.8, np.full(6400, 0.5, np.float32), chunk,
-                                       (ToolCalled("c1", "x", {}),)))
-    hlen = int.from_bytes(frame[:4], "little")
-    header = json.loads(frame[4:4 + hlen])
-    assert header["seq"] == 3 and header["frames"] == 8 and header["samples"] == 6400
-    off = 4 + hlen + (-(4 + hlen)) % 4
-    assert len(frame) - off == 8 * 52 * 3 * 4 + 8 * 52 * 4 + 6400 * 2
-    audio = np.frombuffer(frame[-12800:], "<i2")
-    assert audio[0] == round(0.5 * 32767)
 
 
 @pytest.mark.browser
@@ -137,7 +120,7 @@ def test_viewer_without_avatar_is_read_only():
         viewer = await LiveViewer(port=0).start()
         try:
             with anyio.fail_after(10):
-                return await viewer._command(json.dumps({"type": "stop_music"}))
+                return await viewer._command(json.dumps({"type": "stop_music"}), own_page=True)
         finally:
             await viewer.close()
 
@@ -176,9 +159,14 @@ def test_viewer_tap_shows_a_motion_server_session():
             await viewer.close()
 
     anyio.run(go)
-    assert json.loads(received[0]) == {"type": "reset"}
+    from echoagent.avatar.stream import decode_message, validate_message
+
+    for message in received:  # every message is a valid renderer-stream message
+        validate_message(message)
+    assert json.loads(received[0]) == {"type": "reset", "v": 1}
     assert all(isinstance(m, bytes) for m in received[1:5])
-    assert json.loads(received[5]) == {"type": "flush", "from_seq": 2}
+    assert [decode_message(m).seq for m in received[1:5]] == [0, 1, 2, 3]
+    assert json.loads(received[5]) == {"type": "flush", "v": 1, "from_seq": 2}
 
 
 def test_viewer_tap_buttons_inject_actions_into_the_newest_session():
@@ -228,3 +216,64 @@ def test_viewer_tap_buttons_inject_actions_into_the_newest_session():
 
     assert arm_moved(shown[5]) > 0.5
     assert arm_moved(shown[-1]) < 0.1
+
+
+def _stalled_page(port: int) -> object:
+    """A websocket client that completes the handshake with a tiny receive buffer and
+    then never reads again (a frozen tab, a page on a dead link)."""
+    import socket
+
+    s = socket.socket()
+    s.setsockopt(socket.SOL_SOCKET, socket.SO_RCVBUF, 4096)
+    s.connect(("127.0.0.1", port))
+    s.sendall("\r\n".join([
+        "GET /ws HTTP/1.1", f"Host: 127.0.0.1:{port}", "Upgrade: websocket", "Connection: Upgrade",
+        "Sec-WebSocket-Key: dGhlIHNhbXBsZSBub25jZQ==", "Sec-WebSocket-Version: 13", "", ""]).encode())
+    assert b" 101 " in s.recv(1024)
+    return s
+
+
+def test_a_page_that_stops_reading_loses_frames_not_the_session():
+    """Its queue is bounded: the oldest frames are dropped and counted, then it is cut
+    off; a page that reads gets every frame, in order, while the stalled one hangs."""
+    import struct
+
+    from websockets.asyncio.client import connect as aconnect
+
+    from echoagent.constants import SAMPLES_PER_STEP, step_pts
+    from echoagent.packets import Packet
+    from echoagent.testing import FakeGenerator
+
+    async def go():
+        viewer = await LiveViewer(port=0, client_queue=8).start()
+        gen = await FakeGenerator().open()
+        audio = np.full(SAMPLES_PER_STEP, 0.1, np.float32)
+        try:
+            stalled = await anyio.to_thread.run_sync(_stalled_page, viewer.port)  # the loop serves it
+            async with aconnect(f"ws://127.0.0.1:{viewer.port}/ws", max_size=None) as reader:
+                assert json.loads(await reader.recv())["type"] == "hello"
+                with anyio.fail_after(30):
+                    while viewer.clients < 2:
+                        await anyio.sleep(0.01)
+                seqs: list[int] = []
+                after_cut = 0
+                for seq in range(5000):  # at most: the stalled page is cut off long before
+                    after_cut += bool(viewer.slow_disconnects)
+                    if after_cut > 8:  # a few more once it is gone, then stop
+                        break
+                    packet = Packet(seq, step_pts(seq), audio, await gen.step(audio))
+                    await viewer.on_packet(packet)  # queues, never waits on a socket
+                    frame = await reader.recv()
+                    (head,) = struct.unpack_from("<I", frame)
+                    seqs.append(json.loads(frame[4 : 4 + head])["seq"])
+                clients_after = viewer.clients
+            stalled.close()  # type: ignore[attr-defined]
+        finally:
+            await viewer.close()
+        return seqs, clients_after, viewer
+
+    seqs, clients_after, viewer = anyio.run(go)
+    assert seqs == list(range(len(seqs)))  # the reading page lost nothing
+    assert viewer.dropped_frames >= 4 * 8  # the stalled one: counted drops ...
+    assert viewer.slow_disconnects == 1  # ... then cut off
+    assert clients_after == 1
