@@ -1,7 +1,8 @@
 """The Pipecat example's browser client against the example's real transport: Pipecat's
 websocket server with the page serializer, `EchoAvatarService` (fake generator) fed TTS
-frames; headless Chromium opens the page, which gets the hello, the motion messages and
-the audio, and draws the avatar."""
+frames; headless Chromium opens the page as the example serves it (the 3D avatar page's
+scripts inlined, the default VRM), which gets the hello, the motion messages and the
+audio, and draws the avatar."""
 
 from __future__ import annotations
 
@@ -86,20 +87,22 @@ def test_client_page_renders_the_bot_stream(browser):
 
     thread = threading.Thread(target=lambda: asyncio.run(bot()), daemon=True)
     thread.start()
+    page = module.serve_client("127.0.0.1", free_port())
     try:
         time.sleep(1.0)  # the websocket server is up
-        browser.goto((EXAMPLES / "pipecat_avatar_client.html").as_uri())
-        browser.evaluate(f'document.getElementById("url").value = "ws://127.0.0.1:{port}"')
+        browser.goto(f"http://127.0.0.1:{page.server_address[1]}/?ws={port}")
         browser.evaluate('document.getElementById("talk").click()')
         assert connected.wait(10), "the page did not connect"
-        browser.pump(3.5)
+        browser.wait_ready("window.echoState()", timeout=60)  # the VRM is loaded
+        browser.pump(2.5)
         state = browser.evaluate("window.echoState()")
         assert state["hello"] and state["packets"] >= 8 and state["drawn"] > 10
         assert state["audio"] >= 4  # the bot's speech reached the page as audio
-        w, h, rows = browser.screenshot()
-        dark = sum(1 for row in rows for x in range(0, len(row), 3) if row[x] < 120)
-        assert dark > 200  # the skeleton and the head are on the canvas
+        rows = browser.avatar_rows()
+        assert sum(1 for n in rows if n > 5) > 100  # the avatar stands on the canvas
         assert browser.errors() == []
+        assert not browser.evaluate("document.getElementById('log').textContent.includes('unsupported')")
     finally:
         done.set()
         thread.join(15)
+        page.shutdown()
