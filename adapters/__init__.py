@@ -7,6 +7,10 @@ fake servers for tests (`adapters.testing`). Adapters emit `echoagent.events`.
 Bridges for agents on the providers' official SDKs live beside them and import those SDKs,
 so they are not imported here: `adapters.elevenlabs_sdk` (extra ``echoagent[elevenlabs]``)
 and `adapters.openai_agents` (extra ``echoagent[openai-agents]``); see docs/integrations.md.
+
+The pipeline integrations are imported by name too (their frameworks are optional
+extras): `adapters.pipecat` (`EchoAvatarService`, ``echoagent[pipecat]``) and
+`adapters.livekit` (`EchoAvatarSession`, `AvatarWorker`, ``echoagent[livekit]``).
 """
 
 from __future__ import annotations
