@@ -15,6 +15,7 @@ stay real time. In batched mode a session's stage times are its batch's.
 
 from __future__ import annotations
 
+import math
 import os
 import time
 from concurrent.futures import ThreadPoolExecutor
@@ -233,3 +234,193 @@ def run_bench(
             realtime=bool(np.percentile(tick_arr, 99) < STEP_SECONDS * 1e3),
         ))
     return report
+
+
+# --- the machine's limit: FLOPs, bytes and kernels per stage vs BLAS / memory references --
+# Which aten ops move a weight matrix (their operands' bytes are the step's matmul traffic).
+_MATMUL_OPS = ("mm", "addmm", "bmm", "baddbmm", "addmv", "mv", "dot", "linear")
+COMPUTE_BOUND = 0.5  # share of the BLAS reference above which a stage is compute-bound
+BANDWIDTH_BOUND = 0.5  # share of the copy reference above which it is bandwidth-bound
+
+
+@dataclass
+class StageLimit:
+    stage: str
+    ms: float  # median time per step (the timed steps of the same run)
+    flops: float  # per step (torch ops; numpy stages count 0)
+    kernels: int  # aten kernels dispatched per step
+    matmul_bytes: int  # operand + result bytes of the matmuls per step
+    gflops: float  # achieved
+    of_blas: float  # gflops / the BLAS reference
+    gbps: float  # matmul bytes / time
+    of_copy: float  # gbps / the copy reference
+    us_per_kernel: float
+    bound: str  # "compute", "bandwidth", "overhead" or "numpy"
+
+    def to_dict(self) -> dict[str, Any]:
+        return {k: (round(v, 4) if isinstance(v, float) else v) for k, v in self.__dict__.items()}
+
+
+@dataclass
+class LimitsReport:
+    blas_gflops: float  # fp32 large matmul, this machine, this run, these threads
+    blas_size: int
+    copy_gbps: float  # large tensor copy (read + write bytes per second)
+    threads: int
+    stages: list[StageLimit]
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"blas_gflops": round(self.blas_gflops, 2), "blas_size": self.blas_size,
+                "copy_gbps": round(self.copy_gbps, 2), "threads": self.threads,
+                "stages": [s.to_dict() for s in self.stages]}
+
+    def markdown(self) -> str:
+        lines = [
+            f"References measured in the same run ({self.threads} thread(s)): fp32 matmul "
+            f"{self.blas_size}x{self.blas_size}x{self.blas_size} **{self.blas_gflops:.1f} "
+            f"GFLOP/s**; tensor copy **{self.copy_gbps:.1f} GB/s** (read + write).",
+            "",
+            "| stage | ms | MFLOP | GFLOP/s | of BLAS | kernels | µs / kernel | "
+            "matmul MB | GB/s | of copy | bound |",
+            "|---|---|---|---|---|---|---|---|---|---|---|",
+        ]
+        for s in self.stages:
+            lines.append(
+                f"| {s.stage} | {s.ms:.2f} | {s.flops / 1e6:.1f} | {s.gflops:.2f} | "
+                f"{100 * s.of_blas:.1f}% | {s.kernels} | {s.us_per_kernel:.1f} | "
+                f"{s.matmul_bytes / 1e6:.2f} | {s.gbps:.2f} | {100 * s.of_copy:.1f}% | "
+                f"{s.bound} |")
+        return "\n".join(lines)
+
+
+def blas_reference(size: int = 1024, repeats: int = 3) -> float:
+    """GFLOP/s of the best of ``repeats`` fp32 (size x size) @ (size x size) matmuls."""
+    import torch
+
+    a = torch.randn(size, size)
+    b = torch.randn(size, size)
+    a @ b  # warm the BLAS (thread pool, packing buffers)
+    best = math.inf
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        a @ b
+        best = min(best, time.perf_counter() - t0)
+    return 2 * size**3 / best / 1e9
+
+
+def copy_reference(mbytes: int = 64, repeats: int = 3) -> float:
+    """GB/s (bytes read + written) of the best of ``repeats`` copies of a large tensor."""
+    import torch
+
+    src = torch.ones(mbytes * 2**20 // 4)
+    dst = torch.empty_like(src)
+    dst.copy_(src)
+    best = math.inf
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        dst.copy_(src)
+        best = min(best, time.perf_counter() - t0)
+    return 2 * src.numel() * 4 / best / 1e9
+
+
+def _counting_mode(buckets: dict[str, list[int]], current: list[str]) -> Any:
+    """A dispatch mode adding (kernels, matmul bytes) of every aten op to the bucket named
+    by ``current[0]`` (no bucket: not counted)."""
+    import torch
+    from torch.utils._python_dispatch import TorchDispatchMode
+
+    def nbytes(x: Any) -> int:
+        return x.numel() * x.element_size() if isinstance(x, torch.Tensor) else 0
+
+    class _Count(TorchDispatchMode):
+        def __torch_dispatch__(self, func: Any, types: Any, args: Any = (),
+                               kwargs: Any = None) -> Any:
+            out = func(*args, **(kwargs or {}))
+            bucket = buckets.get(current[0])
+            if bucket is not None:
+                bucket[0] += 1
+                if func.overloadpacket.__name__ in _MATMUL_OPS:
+                    bucket[1] += sum(nbytes(a) for a in args) + nbytes(out)
+            return out
+
+    return _Count()
+
+
+def count_step(engine: Any, state: Any, audio: np.ndarray) -> dict[str, tuple[float, int, int]]:
+    """One `engine.step` with every aten op counted per stage: stage -> (FLOPs, kernels,
+    matmul bytes). FLOPs come from `torch.utils.flop_counter` (matmuls, convolutions,
+    attention); elementwise work and numpy stages (IK, face) count no FLOPs."""
+    from torch.utils.flop_counter import FlopCounterMode
+
+    stages = [k for k, _ in STAGE_ROWS if k != "total"]
+    buckets: dict[str, list[int]] = {k: [0, 0] for k in stages}
+    flops: dict[str, float] = dict.fromkeys(stages, 0.0)
+    current = [""]
+    counter = FlopCounterMode(display=False)
+    seen = [0.0]
+
+    def hook(stage: str) -> None:
+        total = float(counter.get_total_flops())
+        if current[0] in flops:
+            flops[current[0]] += total - seen[0]
+        seen[0] = total
+        current[0] = stage
+
+    engine.stage_hook = hook
+    try:
+        with counter, _counting_mode(buckets, current):
+            engine.step(state, audio)
+    finally:
+        engine.stage_hook = None
+    return {k: (flops[k], buckets[k][0], buckets[k][1]) for k in stages}
+
+
+def measure_limits(engine: Any, *, steps: int = 20, warmup: int = 3, seed: int = 0,
+                   blas_size: int = 1024) -> LimitsReport:
+    """Item "know the limit": per stage of a one-session step, FLOPs, kernels and matmul
+    traffic (counted on one step) against time (median of ``steps`` timed steps), with the
+    machine's BLAS and copy references measured in the same run.
+
+    A stage is *compute-bound* when it reaches ``COMPUTE_BOUND`` of the BLAS reference,
+    *bandwidth-bound* when its matmul operands stream at ``BANDWIDTH_BOUND`` of the copy
+    reference, else *overhead-bound* (Python, dispatch, small kernels, allocation)."""
+    import torch
+
+    from echoagent.generator.base import GeneratorConfig
+
+    blas = blas_reference(blas_size)
+    copy = copy_reference()
+    audio = bench_audio(steps + warmup + 1, seed=seed).reshape(-1, SAMPLES_PER_STEP)
+    state = engine.new_session(GeneratorConfig(seed=seed))
+    times: dict[str, list[float]] = {k: [] for k, _ in STAGE_ROWS}
+    for i in range(steps + warmup):
+        chunk = engine.step(state, audio[i])
+        if i >= warmup:
+            for k in times:
+                times[k].append(float(chunk.timings.get(k, 0.0)))
+    counts = count_step(engine, state, audio[steps + warmup])
+    out = []
+    for key, _ in STAGE_ROWS:
+        ms = float(np.median(times[key]))
+        if key == "total":
+            fl = sum(c[0] for c in counts.values())
+            kern = sum(c[1] for c in counts.values())
+            mb = sum(c[2] for c in counts.values())
+        else:
+            fl, kern, mb = counts[key]
+        sec = max(ms, 1e-6) / 1e3
+        gflops, gbps = fl / sec / 1e9, mb / sec / 1e9
+        if key != "total" and kern == 0:
+            bound = "numpy"
+        elif gflops >= COMPUTE_BOUND * blas:
+            bound = "compute"
+        elif gbps >= BANDWIDTH_BOUND * copy:
+            bound = "bandwidth"
+        else:
+            bound = "overhead"
+        out.append(StageLimit(
+            stage=key, ms=ms, flops=fl, kernels=int(kern), matmul_bytes=int(mb),
+            gflops=gflops, of_blas=gflops / blas, gbps=gbps, of_copy=gbps / copy,
+            us_per_kernel=ms * 1e3 / kern if kern else 0.0, bound=bound))
+    return LimitsReport(blas_gflops=blas, blas_size=blas_size, copy_gbps=copy,
+                        threads=torch.get_num_threads(), stages=out)

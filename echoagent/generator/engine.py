@@ -142,12 +142,19 @@ class StreamingEngine:
         audio_tokenizer: AudioTokenizer,
         motion_tokenizer: MotionTokenizer,
         device: str | torch.device = "cpu",
+        *,
+        full_decode: bool = False,
     ) -> None:
         self.device = torch.device(device)
         self.lm = lm.to(self.device).eval()
         self.audio_tokenizer = audio_tokenizer.to(self.device).eval()
         self.motion_tokenizer = motion_tokenizer.to(self.device).eval()
         self.pattern = lm.pattern
+        # Reference path (A/B benchmarks): decode the motion decoder's whole history.
+        self.full_decode = full_decode
+        # Called with a stage name as `step` enters it ("" when done): per-stage counters
+        # (`echoagent.eval.latency.measure_limits`); None costs one check per stage.
+        self.stage_hook: Callable[[str], None] | None = None
         lay = lm.cfg.layout
         if lay.audio_codebook != audio_tokenizer.config.codebook_size:
             raise ValueError("LM audio codebook size does not match the audio tokenizer")
@@ -269,6 +276,9 @@ class StreamingEngine:
         while len(s.history) > s.config.max_rollback_steps:
             s.history.popleft()
         timings: dict[str, float] = {}
+        hook = self.stage_hook
+        if hook is not None:
+            hook("audio_encoder")
         t0 = time.perf_counter()
 
         if ctl.reset:
@@ -282,25 +292,34 @@ class StreamingEngine:
         self._sync()
         t1 = time.perf_counter()
         timings["audio_encoder"] = (t1 - t0) * 1e3
+        if hook is not None:
+            hook("model")
 
         # 2. audio-to-motion model
         motion = self.generate_codes(s, audio_codes)  # (2, Q, P)
         self._sync()
         t2 = time.perf_counter()
         timings["model"] = (t2 - t1) * 1e3
+        if hook is not None:
+            hook("decoder")
 
         # 3. motion decoder (codes -> features -> poses)
         codes_pq = torch.from_numpy(motion.transpose(0, 2, 1).copy()).to(self.device)  # (2, P, Q)
-        feats, s.decode_state = self.motion_tokenizer.decode_step(s.decode_state, codes_pq)
+        feats, s.decode_state = self.motion_tokenizer.decode_step(
+            s.decode_state, codes_pq, full=self.full_decode)
         root_pos, rotations = s.integrator.push(feats.cpu().numpy())
         t3 = time.perf_counter()
         timings["decoder"] = (t3 - t2) * 1e3
+        if hook is not None:
+            hook("ik")
 
         # 4. IK post-process
         if s.ik is not None:
             rotations = _apply_ik(s.ik, root_pos, rotations)
         t4 = time.perf_counter()
         timings["ik"] = (t4 - t3) * 1e3
+        if hook is not None:
+            hook("face")
 
         # 5. face
         if s.face is not None:
@@ -310,6 +329,8 @@ class StreamingEngine:
         t5 = time.perf_counter()
         timings["face"] = (t5 - t4) * 1e3
         timings["total"] = (t5 - t0) * 1e3
+        if hook is not None:
+            hook("")
 
         s.steps_done += 1
         return MotionChunk(
@@ -452,7 +473,8 @@ class StreamingEngine:
         keep = mt.config.decoder_history_latents
         n_frames = self.lm.cfg.layout.latents_per_step * mt.config.downsample
         for idx in by_len.values():
-            feats = mt.decode(torch.stack([bufs[i] for i in idx]))
+            stacked = torch.stack([bufs[i] for i in idx])
+            feats = mt.decode(stacked) if self.full_decode else mt.decode_last(stacked, n_frames)
             for j, i in enumerate(idx):
                 out[i] = feats[j, -n_frames:].cpu().numpy()
                 st = states[i].decode_state

@@ -24,6 +24,7 @@ over all features (the "no body parts" variant).
 
 from __future__ import annotations
 
+import functools
 from dataclasses import asdict, dataclass, field
 from typing import TYPE_CHECKING, Any
 
@@ -105,23 +106,37 @@ def default_part_indices(feature_dim: int, parts: tuple[str, ...]) -> dict[str, 
 
 
 # --- blocks -----------------------------------------------------------------------------
+@functools.lru_cache(maxsize=64)
+def _rope_table(t: int, half: int, device: torch.device, dtype: torch.dtype
+                ) -> tuple[torch.Tensor, torch.Tensor]:
+    """cos, sin (T, half) of `_rope`, computed once per shape (the streaming decoder asks
+    for the same few lengths every step; rebuilding them was a third of its kernels)."""
+    freqs = 1.0 / (10000.0 ** (torch.arange(half, dtype=torch.float32, device=device) / half))
+    ang = torch.arange(t, dtype=torch.float32, device=device)[:, None] * freqs[None]  # (T, half)
+    return ang.cos().to(dtype), ang.sin().to(dtype)
+
+
 def _rope(x: torch.Tensor) -> torch.Tensor:
     """Rotary position embedding over the time axis of x (B, H, T, Dh): relative, so a
     block's output does not depend on where the sequence started (needed for streaming)."""
     t, dh = x.shape[-2], x.shape[-1]
     half = dh // 2
-    freqs = 1.0 / (10000.0 ** (torch.arange(half, dtype=torch.float32, device=x.device) / half))
-    ang = torch.arange(t, dtype=torch.float32, device=x.device)[:, None] * freqs[None]  # (T, half)
-    cos, sin = ang.cos().to(x.dtype), ang.sin().to(x.dtype)
+    cos, sin = _rope_table(t, half, x.device, x.dtype)
     x1, x2 = x[..., :half], x[..., half : 2 * half]
     return torch.cat([x1 * cos - x2 * sin, x1 * sin + x2 * cos, x[..., 2 * half :]], dim=-1)
 
 
-def band_mask(t: int, window: int, device: torch.device | None = None) -> torch.Tensor:
-    """(T, T) bool, True where query i may attend key j: i - window < j <= i."""
+@functools.lru_cache(maxsize=64)
+def _band_mask(t: int, window: int, device: torch.device | None) -> torch.Tensor:
     i = torch.arange(t, device=device)[:, None]
     j = torch.arange(t, device=device)[None, :]
     return (j <= i) & (j > i - window)
+
+
+def band_mask(t: int, window: int, device: torch.device | None = None) -> torch.Tensor:
+    """(T, T) bool, True where query i may attend key j: i - window < j <= i (cached per
+    shape: callers must not modify it)."""
+    return _band_mask(t, window, device)
 
 
 class AttentionBlock(nn.Module):
@@ -149,6 +164,21 @@ class AttentionBlock(nn.Module):
         y = F.scaled_dot_product_attention(q, k, v, attn_mask=mask)  # (B, H, T, Dh)
         x = x + self.out(y.transpose(1, 2).reshape(b, t, c))
         result: torch.Tensor = x + self.mlp(self.norm2(x))
+        return result
+
+    def forward_last(self, x: torch.Tensor, n: int) -> torch.Tensor:
+        """`forward`'s last ``n`` positions only: (B, T, C) -> (B, n, C). Keys and values
+        still come from all of x; queries, the output projection and the MLP run on n rows
+        (the streaming decoder needs 8 new frames, not the whole recomputed history)."""
+        b, t, c = x.shape
+        n = min(n, t)
+        q, k, v = self.qkv(self.norm1(x)).view(b, t, 3, self.heads, c // self.heads).unbind(2)
+        q, k, v = (z.transpose(1, 2) for z in (q, k, v))  # (B, H, T, Dh)
+        q, k = _rope(q)[:, :, t - n :], _rope(k)
+        mask = band_mask(t, self.window, x.device)[t - n :]
+        y = F.scaled_dot_product_attention(q, k, v, attn_mask=mask)  # (B, H, n, Dh)
+        xt = x[:, t - n :] + self.out(y.transpose(1, 2).reshape(b, n, c))
+        result: torch.Tensor = xt + self.mlp(self.norm2(xt))
         return result
 
 
@@ -249,6 +279,22 @@ class PartCodec(nn.Module):
         """(B, T/4, L) quantized latent -> (B, T, D_p) normalised part features."""
         h = self.up(self.dec_latents(self.dec_in(z)))
         result: torch.Tensor = self.dec_out(self.dec_frames(h))
+        return result
+
+    def decode_last(self, z: torch.Tensor, n_frames: int) -> torch.Tensor:
+        """`decode_latent`'s last ``n_frames`` frames, computing only what they depend on:
+        each frame-rate attention block produces just the rows the blocks after it read
+        (``window - 1`` more per later block) from the rows it itself reads. Equal to the
+        full decode up to float rounding (rotary angles start at another offset)."""
+        h = self.up(self.dec_latents(self.dec_in(z)))
+        blocks = list(self.dec_frames)
+        if not all(isinstance(blk, AttentionBlock) for blk in blocks):
+            return self.dec_out(self.dec_frames(h))[:, -n_frames:]  # conv: no saving
+        for i, blk in enumerate(blocks):
+            assert isinstance(blk, AttentionBlock)
+            need = n_frames + (len(blocks) - 1 - i) * (blk.window - 1)  # rows made here
+            h = blk.forward_last(h[:, max(0, h.shape[1] - need - blk.window + 1) :], need)
+        result: torch.Tensor = self.dec_out(h[:, -n_frames:])
         return result
 
 
@@ -361,6 +407,18 @@ class MotionTokenizer(nn.Module):
         ]
         return self.denormalize(self.decode_normalized(quantized))
 
+    @torch.no_grad()
+    def decode_last(self, codes: torch.Tensor, n_frames: int) -> torch.Tensor:
+        """`decode`'s last ``n_frames`` frames (B, n_frames, D), without computing the
+        others (what streaming needs: the history only feeds the new frames)."""
+        assert codes.shape[2] == self.num_parts, codes.shape
+        n_frames = min(n_frames, codes.shape[1] * self.config.downsample)
+        out = self.feat_mean.new_zeros(codes.shape[0], n_frames, self.config.feature_dim)
+        for i, p in enumerate(self.config.parts):
+            z = self.codec(p).rvq.decode(codes[:, :, i])
+            out[..., self.part_index(p)] = self.codec(p).decode_last(z, n_frames)
+        return self.denormalize(out)
+
     def forward(self, features: torch.Tensor) -> dict[str, torch.Tensor]:
         """Training pass: features (B, T, D) -> recon (normalised), target, commit, codes."""
         latents = self.encode_latents(features)
@@ -403,13 +461,16 @@ class MotionTokenizer(nn.Module):
 
     @torch.no_grad()
     def decode_step(
-        self, state: DecodeState, codes: torch.Tensor
+        self, state: DecodeState, codes: torch.Tensor, *, full: bool = False
     ) -> tuple[torch.Tensor, DecodeState]:
-        """(state, codes (k, P, Q)) -> (features (4k, D), new state); equals `decode`."""
+        """(state, codes (k, P, Q)) -> (features (4k, D), new state); equals `decode`.
+
+        Only the new frames are computed (`decode_last`); ``full=True`` decodes the whole
+        history and keeps the new frames (the reference path, for A/B benchmarks)."""
         assert codes.ndim == 3 and codes.shape[1] == self.num_parts, codes.shape
         buf = torch.cat([state.codes, codes.to(state.codes.device, torch.long)])
-        feats = self.decode(buf[None])[0]  # (4 h, D)
         n_frames = codes.shape[0] * self.config.downsample
+        feats = (self.decode(buf[None]) if full else self.decode_last(buf[None], n_frames))[0]
         keep = self.config.decoder_history_latents
         new = DecodeState(_tail(buf, keep), state.frames_out + n_frames)
         return feats[feats.shape[0] - n_frames :], new
