@@ -525,6 +525,15 @@ def bench(
         str, typer.Option("--mode", help="Several sessions: 'batched' (one pass) or 'threads' "
                                          "(one worker thread each).")
     ] = "batched",
+    limits: Annotated[
+        bool, typer.Option("--limits/--no-limits",
+                           help="Also: FLOPs, kernels and matmul bytes per stage against this "
+                                "machine's BLAS and copy speed, measured in the same run.")
+    ] = True,
+    reference: Annotated[
+        bool, typer.Option("--reference", help="The old motion-decoder path (whole history "
+                                               "decoded), for A/B comparisons.")
+    ] = False,
 ) -> None:
     """Per-stage latency per 266.7 ms step (the paper's Table 6) on this machine."""
     import json
@@ -555,7 +564,8 @@ def bench(
 
     try:
         report = run_bench(preset, pattern=pattern, device=device, steps=steps, warmup=warmup,
-                           sessions=counts, weights=weights, threads=threads, mode=mode)
+                           sessions=counts, weights=weights, threads=threads, mode=mode,
+                           limits=limits, full_decode=reference)
     except (EchoAgentError, ValueError) as err:
         raise _fail(str(err), code=1) from err
     typer.echo(report.markdown())

@@ -83,6 +83,7 @@ class BenchReport:
     rss_per_session_bytes: int
     mode: str = "batched"
     runs: list[RunStats] = field(default_factory=list)
+    limits: LimitsReport | None = None
 
     def to_dict(self) -> dict[str, Any]:
         return {
@@ -92,6 +93,7 @@ class BenchReport:
             "memory_per_session_bytes": self.memory_per_session_bytes,
             "rss_per_session_bytes": self.rss_per_session_bytes, "mode": self.mode,
             "runs": [r.to_dict() for r in self.runs],
+            "limits": None if self.limits is None else self.limits.to_dict(),
         }
 
     def markdown(self) -> str:
@@ -116,7 +118,11 @@ class BenchReport:
                 f"mean ± std over {self.runs[0].steps if self.runs else 0} steps; "
                 f"state per session {self.memory_per_session_bytes / 1e6:.2f} MB "
                 f"(RSS growth per session {self.rss_per_session_bytes / 1e6:.1f} MB)")
-        return "\n".join([info, "", *head, *rows])
+        out = [info, "", *head, *rows]
+        if self.limits is not None:
+            out += ["", "One session, per stage against this machine's limits:", "",
+                    self.limits.markdown()]
+        return "\n".join(out)
 
 
 def _machine() -> str:
@@ -141,8 +147,8 @@ def _rss_bytes() -> int:
     return 0
 
 
-def make_engine(preset: str, pattern: str | None, device: str, weights: str | None) -> tuple[
-        Any, str]:
+def make_engine(preset: str, pattern: str | None, device: str, weights: str | None,
+                full_decode: bool = False) -> tuple[Any, str]:
     """The engine to benchmark: shipped/user weights when they fit, else random init."""
     from echoagent.errors import WeightsError
     from echoagent.generator.local import build_engine, random_engine
@@ -150,13 +156,14 @@ def make_engine(preset: str, pattern: str | None, device: str, weights: str | No
     if preset == "tiny" and weights != "random":
         try:
             engine = build_engine(None if weights in (None, "shipped") else weights,
-                                  device=device)
+                                  device=device, full_decode=full_decode)
             if pattern is None or engine.lm.cfg.pattern == pattern:
                 return engine, "shipped" if weights in (None, "shipped") else str(weights)
         except WeightsError:
             if weights not in (None, "shipped"):
                 raise
-    return random_engine(preset, pattern=pattern or "parallel", device=device), "random init"
+    return random_engine(preset, pattern=pattern or "parallel", device=device,
+                         full_decode=full_decode), "random init"
 
 
 # How several sessions are stepped: as one batch, or each on its own worker thread.
@@ -177,6 +184,8 @@ def run_bench(
     ik: bool = True,
     face: bool = True,
     mode: str = "batched",
+    limits: bool = False,
+    full_decode: bool = False,
 ) -> BenchReport:
     import torch
 
@@ -188,7 +197,7 @@ def run_bench(
         raise ValueError("steps must be >= 1")
     if mode not in BENCH_MODES:
         raise ValueError(f"mode must be one of {', '.join(BENCH_MODES)}, got {mode!r}")
-    engine, source = make_engine(preset, pattern, device, weights)
+    engine, source = make_engine(preset, pattern, device, weights, full_decode)
     audio = bench_audio(steps + warmup).reshape(-1, SAMPLES_PER_STEP)
     report = BenchReport(
         preset=preset, pattern=engine.lm.cfg.pattern, device=device, weights=source,
@@ -233,6 +242,9 @@ def run_bench(
             tick_mean=float(tick_arr.mean()), tick_p99=float(np.percentile(tick_arr, 99)),
             realtime=bool(np.percentile(tick_arr, 99) < STEP_SECONDS * 1e3),
         ))
+    if limits:
+        report.limits = measure_limits(engine, steps=min(steps, 30), warmup=warmup,
+                                       blas_size=4096 if device.startswith("cuda") else 1024)
     return report
 
 
@@ -293,32 +305,43 @@ class LimitsReport:
         return "\n".join(lines)
 
 
-def blas_reference(size: int = 1024, repeats: int = 3) -> float:
+def _device_sync(device: str) -> None:
+    import torch
+
+    if device.startswith("cuda"):
+        torch.cuda.synchronize()
+
+
+def blas_reference(size: int = 1024, repeats: int = 3, device: str = "cpu") -> float:
     """GFLOP/s of the best of ``repeats`` fp32 (size x size) @ (size x size) matmuls."""
     import torch
 
-    a = torch.randn(size, size)
-    b = torch.randn(size, size)
+    a = torch.randn(size, size, device=device)
+    b = torch.randn(size, size, device=device)
     a @ b  # warm the BLAS (thread pool, packing buffers)
+    _device_sync(device)
     best = math.inf
     for _ in range(repeats):
         t0 = time.perf_counter()
         a @ b
+        _device_sync(device)
         best = min(best, time.perf_counter() - t0)
     return 2 * size**3 / best / 1e9
 
 
-def copy_reference(mbytes: int = 64, repeats: int = 3) -> float:
+def copy_reference(mbytes: int = 64, repeats: int = 3, device: str = "cpu") -> float:
     """GB/s (bytes read + written) of the best of ``repeats`` copies of a large tensor."""
     import torch
 
-    src = torch.ones(mbytes * 2**20 // 4)
+    src = torch.ones(mbytes * 2**20 // 4, device=device)
     dst = torch.empty_like(src)
     dst.copy_(src)
+    _device_sync(device)
     best = math.inf
     for _ in range(repeats):
         t0 = time.perf_counter()
         dst.copy_(src)
+        _device_sync(device)
         best = min(best, time.perf_counter() - t0)
     return 2 * src.numel() * 4 / best / 1e9
 
@@ -388,8 +411,9 @@ def measure_limits(engine: Any, *, steps: int = 20, warmup: int = 3, seed: int =
 
     from echoagent.generator.base import GeneratorConfig
 
-    blas = blas_reference(blas_size)
-    copy = copy_reference()
+    dev = str(engine.device)
+    blas = blas_reference(blas_size, device=dev)
+    copy = copy_reference(device=dev)
     audio = bench_audio(steps + warmup + 1, seed=seed).reshape(-1, SAMPLES_PER_STEP)
     state = engine.new_session(GeneratorConfig(seed=seed))
     times: dict[str, list[float]] = {k: [] for k, _ in STAGE_ROWS}

@@ -1,0 +1,132 @@
+"""A/B of the one-session step: this tree's default path vs its reference path vs another
+checkout ("today's" main), interleaved step by step in ONE run.
+
+    python benchmarks/bench_fastpath.py --baseline /path/to/main/checkout --steps 60
+
+On a shared machine absolute times drift by 2x within a minute, so each variant runs in
+its own worker process (same shipped weights, same audio, same seed, one torch thread) and
+the parent steps them in turn: variant A step i, variant B step i, ..., so every variant
+sees the same load. Reported: the median per stage and the median of the per-step ratio
+total(variant) / total(first variant). Also checks that the variants' poses agree (the
+fast path must not change outputs beyond float rounding).
+
+Variants: ``baseline`` (the --baseline checkout, as it is), ``reference`` (this tree,
+``full_decode=True``: the old motion-decoder path) and ``fast`` (this tree's default).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+
+HERE = Path(__file__).resolve().parents[1]
+
+WORKER = r"""
+import json, sys
+import numpy as np, torch
+torch.set_num_threads(1)
+from echoagent.constants import SAMPLES_PER_STEP
+from echoagent.eval.latency import bench_audio
+from echoagent.generator.base import GeneratorConfig
+from echoagent.generator.local import build_engine
+kwargs = json.loads(sys.argv[1])
+engine = build_engine(**kwargs)
+audio = bench_audio(int(sys.argv[2])).reshape(-1, SAMPLES_PER_STEP)
+state = engine.new_session(GeneratorConfig(seed=0))
+print("ready", flush=True)
+for line in sys.stdin:
+    i = int(line)
+    chunk = engine.step(state, audio[i])
+    print(json.dumps({"t": chunk.timings, "rot": float(np.abs(chunk.rotations).sum()),
+                      "root": chunk.root_pos.tolist()}), flush=True)
+"""
+
+STAGES = ("audio_encoder", "model", "decoder", "ik", "face", "total")
+
+
+class Worker:
+    def __init__(self, name: str, tree: Path, kwargs: dict[str, object], n_steps: int) -> None:
+        self.name = name
+        env_path = str(tree)
+        self.proc = subprocess.Popen(
+            [sys.executable, "-c", WORKER, json.dumps(kwargs), str(n_steps)],
+            stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True,
+            env={"PYTHONPATH": env_path, "PATH": "/usr/bin:/bin", "OMP_NUM_THREADS": "1"},
+            cwd=str(tree),
+        )
+        assert self.proc.stdout is not None
+        if self.proc.stdout.readline().strip() != "ready":
+            raise RuntimeError(f"worker {name} ({tree}) did not start")
+
+    def step(self, i: int) -> dict[str, object]:
+        assert self.proc.stdin is not None and self.proc.stdout is not None
+        self.proc.stdin.write(f"{i}\n")
+        self.proc.stdin.flush()
+        out: dict[str, object] = json.loads(self.proc.stdout.readline())
+        return out
+
+    def close(self) -> None:
+        assert self.proc.stdin is not None
+        self.proc.stdin.close()
+        self.proc.wait(timeout=30)
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--baseline", default=None, help="another checkout to compare with")
+    ap.add_argument("--steps", type=int, default=60)
+    ap.add_argument("--warmup", type=int, default=5)
+    ap.add_argument("--json", default=None)
+    args = ap.parse_args(argv)
+    n = args.steps + args.warmup
+    specs: list[tuple[str, Path, dict[str, object]]] = []
+    if args.baseline:
+        specs.append(("baseline", Path(args.baseline).resolve(), {}))
+    specs += [("reference", HERE, {"full_decode": True}), ("fast", HERE, {})]
+    workers = [Worker(name, tree, kw, n) for name, tree, kw in specs]
+    rows: dict[str, list[dict[str, object]]] = {w.name: [] for w in workers}
+    try:
+        for i in range(n):
+            order = workers if i % 2 == 0 else workers[::-1]  # alternate who goes first
+            for w in order:
+                r = w.step(i)
+                if i >= args.warmup:
+                    rows[w.name].append(r)
+    finally:
+        for w in workers:
+            w.close()
+    first = workers[0].name
+    result: dict[str, object] = {"steps": args.steps, "variants": {}}
+    print(f"{args.steps} steps, interleaved, 1 thread each; ms per 266.7 ms step (median)\n")
+    print("| stage | " + " | ".join(w.name for w in workers) + " |")
+    print("|---|" + "---|" * len(workers))
+    med = {w.name: {k: float(np.median([r["t"][k] for r in rows[w.name]]))  # type: ignore[index]
+                    for k in STAGES} for w in workers}
+    for k in STAGES:
+        print(f"| {k} | " + " | ".join(f"{med[w.name][k]:.2f}" for w in workers) + " |")
+    ratios = {}
+    for w in workers:
+        per_step = [float(b["t"]["total"]) / float(a["t"]["total"])  # type: ignore[index]
+                    for a, b in zip(rows[first], rows[w.name], strict=True)]
+        ratios[w.name] = float(np.median(per_step))
+    print(f"| total / {first} (median of per-step ratios) | "
+          + " | ".join(f"{ratios[w.name]:.2f}" for w in workers) + " |")
+    drift = {w.name: float(max(np.abs(np.array(a["root"]) - np.array(b["root"])).max()
+                               for a, b in zip(rows[first], rows[w.name], strict=True)))
+             for w in workers}
+    print("| max root-position difference vs " + first + " (m) | "
+          + " | ".join(f"{drift[w.name]:.1e}" for w in workers) + " |")
+    result["variants"] = {w.name: {"median_ms": med[w.name], "ratio": ratios[w.name],
+                                   "max_root_diff": drift[w.name]} for w in workers}
+    if args.json:
+        Path(args.json).write_text(json.dumps(result, indent=2) + "\n")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
