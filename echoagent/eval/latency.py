@@ -312,6 +312,20 @@ def _device_sync(device: str) -> None:
         torch.cuda.synchronize()
 
 
+def classify(gflops: float, gbps: float, kernels: int, blas_gflops: float,
+             copy_gbps: float) -> str:
+    """What limits a stage: "compute" (near the BLAS reference), "bandwidth" (its matmul
+    operands stream near the copy reference), "overhead" (neither: Python, dispatch, small
+    kernels, allocation) or "numpy" (no torch kernels to count)."""
+    if kernels == 0:
+        return "numpy"
+    if gflops >= COMPUTE_BOUND * blas_gflops:
+        return "compute"
+    if gbps >= BANDWIDTH_BOUND * copy_gbps:
+        return "bandwidth"
+    return "overhead"
+
+
 def blas_reference(size: int = 1024, repeats: int = 3, device: str = "cpu") -> float:
     """GFLOP/s of the best of ``repeats`` fp32 (size x size) @ (size x size) matmuls."""
     import torch
@@ -434,14 +448,7 @@ def measure_limits(engine: Any, *, steps: int = 20, warmup: int = 3, seed: int =
             fl, kern, mb = counts[key]
         sec = max(ms, 1e-6) / 1e3
         gflops, gbps = fl / sec / 1e9, mb / sec / 1e9
-        if key != "total" and kern == 0:
-            bound = "numpy"
-        elif gflops >= COMPUTE_BOUND * blas:
-            bound = "compute"
-        elif gbps >= BANDWIDTH_BOUND * copy:
-            bound = "bandwidth"
-        else:
-            bound = "overhead"
+        bound = classify(gflops, gbps, int(kern), blas, copy)
         out.append(StageLimit(
             stage=key, ms=ms, flops=fl, kernels=int(kern), matmul_bytes=int(mb),
             gflops=gflops, of_blas=gflops / blas, gbps=gbps, of_copy=gbps / copy,

@@ -39,3 +39,58 @@ def test_bench_cli_rejects_bad_arguments() -> None:
     out = subprocess.run([sys.executable, "-m", "echoagent.cli", "bench", "--preset", "huge"],
                          capture_output=True, text=True)
     assert out.returncode == 2
+
+
+def test_limits_count_each_stage_and_add_up() -> None:
+    """FLOPs, kernels and matmul bytes are counted per stage of one real step: the torch
+    stages have work, the numpy ones none, and the stages add up to the whole step."""
+    import torch
+    from torch.utils.flop_counter import FlopCounterMode
+
+    from echoagent.eval.latency import count_step, make_engine, measure_limits
+    from echoagent.generator.base import GeneratorConfig
+
+    engine, _ = make_engine("tiny", None, "cpu", "random")
+    audio = bench_audio(4).reshape(4, -1)
+    state = engine.new_session(GeneratorConfig(seed=0))
+    engine.step(state, audio[0])
+    counts = count_step(engine, state, audio[1])
+    for stage in ("audio_encoder", "model", "decoder"):
+        flops, kernels, nbytes = counts[stage]
+        assert flops > 0 and kernels > 0 and nbytes > 0, stage
+    assert counts["ik"] == (0.0, 0, 0) and counts["face"] == (0.0, 0, 0)
+    assert engine.stage_hook is None  # the counter leaves the engine as it was
+    # The per-stage FLOPs add up to what one counter over the whole step sees.
+    engine.rollback(state, 1)
+    with FlopCounterMode(display=False) as whole:
+        engine.step(state, audio[1])
+    assert sum(c[0] for c in counts.values()) == whole.get_total_flops()
+    # The LM's matmuls are at least its linear layers' 2 * in * out per position fed.
+    lm = engine.lm
+    block_macs = sum(p.numel() for n, p in lm.blocks.named_parameters() if p.ndim == 2)
+    positions = 2 * lm.pattern.positions_per_latent  # two latents per step
+    assert counts["model"][0] >= 2 * block_macs * (positions - 1)
+
+    report = measure_limits(engine, steps=2, warmup=1)
+    assert report.blas_gflops > 0 and report.copy_gbps > 0
+    assert [s.stage for s in report.stages] == [k for k, _ in STAGE_ROWS]
+    assert {s.stage: s.bound for s in report.stages}["ik"] == "numpy"
+    assert "of BLAS" in report.markdown() and torch.get_num_threads() == report.threads
+
+
+def test_classify_names_the_binding_limit() -> None:
+    from echoagent.eval.latency import classify
+
+    assert classify(60.0, 1.0, 10, blas_gflops=100.0, copy_gbps=20.0) == "compute"
+    assert classify(5.0, 15.0, 10, blas_gflops=100.0, copy_gbps=20.0) == "bandwidth"
+    assert classify(5.0, 1.0, 10, blas_gflops=100.0, copy_gbps=20.0) == "overhead"
+    assert classify(0.0, 0.0, 0, blas_gflops=100.0, copy_gbps=20.0) == "numpy"
+
+
+def test_bench_report_carries_the_limits_table() -> None:
+    report = run_bench("tiny", weights="random", steps=2, warmup=1, sessions=(1,),
+                       threads=None, limits=True)
+    assert report.limits is not None
+    assert "One session, per stage against this machine's limits" in report.markdown()
+    assert json.loads(json.dumps(report.to_dict()))["limits"]["stages"][0]["stage"] == (
+        "audio_encoder")

@@ -234,3 +234,25 @@ def test_step_batch_matches_single_stepping(engine) -> None:
     engine.rollback(states[1], 1)
     redo = engine.step(states[1], audios[1][3])
     np.testing.assert_allclose(redo.rotations, single[1][3].rotations, atol=1e-4)
+
+
+def test_fast_decoder_path_matches_the_reference_path_with_rollback(engine) -> None:
+    """`full_decode=True` (the old path: decode the whole history) and the default (only
+    the new frames) give the same poses, step by step, through a rollback and re-run,
+    and in batched stepping."""
+    ref = type(engine)(engine.lm, engine.audio_tokenizer, engine.motion_tokenizer,
+                       full_decode=True)
+    audio = speechy(6, seed=5).reshape(6, SAMPLES_PER_STEP)
+    cfg = GeneratorConfig(seed=3, ik=False, face=False)
+    sa, sb = engine.new_session(cfg), ref.new_session(cfg)
+    for i, a in enumerate(audio):
+        x, y = engine.step(sa, a), ref.step(sb, a)
+        np.testing.assert_allclose(x.rotations, y.rotations, atol=1e-4)
+        np.testing.assert_allclose(x.root_pos, y.root_pos, atol=1e-4)
+        if i == 3:
+            engine.rollback(sa, 2)
+            ref.rollback(sb, 2)
+    batch = engine.step_batch([engine.new_session(cfg), engine.new_session(cfg)], [audio[0]] * 2)
+    single = ref.step(ref.new_session(cfg), audio[0])
+    for c in batch:
+        np.testing.assert_allclose(c.rotations, single.rotations, atol=1e-4)

@@ -166,3 +166,40 @@ def test_states_are_not_mutated_so_rollback_is_keeping_the_old_state() -> None:
     assert torch.equal(s1.codes, snapshot)
     b, _ = m.decode_step(s1, codes[2:4])
     assert torch.equal(a, b)
+
+
+@pytest.mark.parametrize("dec_layers", [1, 2, 3])
+@pytest.mark.parametrize("arch", ["attention", "conv"])
+def test_decode_last_equals_the_tail_of_the_full_decode(arch: str, dec_layers: int) -> None:
+    """The streaming fast path computes only the new frames (and what they depend on):
+    the same frames as decoding everything, for histories shorter and longer than the
+    decoder's look-back."""
+    cfg = MotionTokenizerConfig(**{**TINY.__dict__, "arch": arch, "dec_layers": dec_layers})
+    torch.manual_seed(dec_layers)
+    m = MotionTokenizer(cfg).eval()
+    gen = torch.Generator().manual_seed(3)
+    for latents in (1, 2, 3, m.config.decoder_history_latents + 2, 20):
+        codes = torch.randint(0, cfg.codebook_size, (2, latents, m.num_parts, 6), generator=gen)
+        full = m.decode(codes)
+        for n in (4, 8):
+            last = m.decode_last(codes, n)
+            assert last.shape == (2, min(n, 4 * latents), full.shape[-1])
+            torch.testing.assert_close(last, full[:, -last.shape[1]:], atol=1e-5, rtol=1e-5)
+
+
+def test_decode_step_fast_and_full_paths_agree() -> None:
+    m = MotionTokenizer(MotionTokenizerConfig(**{**TINY.__dict__, "dec_layers": 2})).eval()
+    codes = torch.randint(0, 16, (12, m.num_parts, 6), generator=torch.Generator().manual_seed(4))
+    fast, full = m.init_decode_state(), m.init_decode_state()
+    for i in range(0, 12, 2):
+        a, fast = m.decode_step(fast, codes[i : i + 2])
+        b, full = m.decode_step(full, codes[i : i + 2], full=True)
+        torch.testing.assert_close(a, b, atol=1e-5, rtol=1e-5)
+        assert torch.equal(fast.codes, full.codes) and fast.frames_out == full.frames_out
+
+
+def test_band_mask_is_cached_per_shape_and_right() -> None:
+    a, b = band_mask(7, 3), band_mask(7, 3)
+    assert a is b  # built once: the streaming decoder asks for it every step
+    i, j = torch.arange(7)[:, None], torch.arange(7)[None, :]
+    assert torch.equal(a, (j <= i) & (j > i - 3))
