@@ -11,7 +11,7 @@ total(variant) / total(first variant). Also checks that the variants' poses agre
 fast path must not change outputs beyond float rounding).
 
 Variants: ``baseline`` (the --baseline checkout, as it is), ``reference`` (this tree,
-``full_decode=True``: the old motion-decoder path) and ``fast`` (this tree's default).
+``reference=True``: the old motion-decoder path) and ``fast`` (this tree's default).
 """
 
 from __future__ import annotations
@@ -87,7 +87,7 @@ def main(argv: list[str] | None = None) -> int:
     specs: list[tuple[str, Path, dict[str, object]]] = []
     if args.baseline:
         specs.append(("baseline", Path(args.baseline).resolve(), {}))
-    specs += [("reference", HERE, {"full_decode": True}), ("fast", HERE, {})]
+    specs += [("reference", HERE, {"reference": True}), ("fast", HERE, {})]
     workers = [Worker(name, tree, kw, n) for name, tree, kw in specs]
     rows: dict[str, list[dict[str, object]]] = {w.name: [] for w in workers}
     try:

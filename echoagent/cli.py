@@ -565,7 +565,7 @@ def bench(
     try:
         report = run_bench(preset, pattern=pattern, device=device, steps=steps, warmup=warmup,
                            sessions=counts, weights=weights, threads=threads, mode=mode,
-                           limits=limits, full_decode=reference)
+                           limits=limits, reference=reference)
     except (EchoAgentError, ValueError) as err:
         raise _fail(str(err), code=1) from err
     typer.echo(report.markdown())

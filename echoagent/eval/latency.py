@@ -148,7 +148,7 @@ def _rss_bytes() -> int:
 
 
 def make_engine(preset: str, pattern: str | None, device: str, weights: str | None,
-                full_decode: bool = False) -> tuple[Any, str]:
+                reference: bool = False) -> tuple[Any, str]:
     """The engine to benchmark: shipped/user weights when they fit, else random init."""
     from echoagent.errors import WeightsError
     from echoagent.generator.local import build_engine, random_engine
@@ -156,14 +156,14 @@ def make_engine(preset: str, pattern: str | None, device: str, weights: str | No
     if preset == "tiny" and weights != "random":
         try:
             engine = build_engine(None if weights in (None, "shipped") else weights,
-                                  device=device, full_decode=full_decode)
+                                  device=device, reference=reference)
             if pattern is None or engine.lm.cfg.pattern == pattern:
                 return engine, "shipped" if weights in (None, "shipped") else str(weights)
         except WeightsError:
             if weights not in (None, "shipped"):
                 raise
     return random_engine(preset, pattern=pattern or "parallel", device=device,
-                         full_decode=full_decode), "random init"
+                         reference=reference), "random init"
 
 
 # How several sessions are stepped: as one batch, or each on its own worker thread.
@@ -185,7 +185,7 @@ def run_bench(
     face: bool = True,
     mode: str = "batched",
     limits: bool = False,
-    full_decode: bool = False,
+    reference: bool = False,
 ) -> BenchReport:
     import torch
 
@@ -197,7 +197,7 @@ def run_bench(
         raise ValueError("steps must be >= 1")
     if mode not in BENCH_MODES:
         raise ValueError(f"mode must be one of {', '.join(BENCH_MODES)}, got {mode!r}")
-    engine, source = make_engine(preset, pattern, device, weights, full_decode)
+    engine, source = make_engine(preset, pattern, device, weights, reference)
     audio = bench_audio(steps + warmup).reshape(-1, SAMPLES_PER_STEP)
     report = BenchReport(
         preset=preset, pattern=engine.lm.cfg.pattern, device=device, weights=source,

@@ -143,15 +143,16 @@ class StreamingEngine:
         motion_tokenizer: MotionTokenizer,
         device: str | torch.device = "cpu",
         *,
-        full_decode: bool = False,
+        reference: bool = False,
     ) -> None:
         self.device = torch.device(device)
         self.lm = lm.to(self.device).eval()
         self.audio_tokenizer = audio_tokenizer.to(self.device).eval()
         self.motion_tokenizer = motion_tokenizer.to(self.device).eval()
         self.pattern = lm.pattern
-        # Reference path (A/B benchmarks): decode the motion decoder's whole history.
-        self.full_decode = full_decode
+        # Reference path (A/B benchmarks, the code as it was): the motion decoder decodes
+        # its whole history and the LM runs its reference ops (no fused attention).
+        self.reference = reference
         # Called with a stage name as `step` enters it ("" when done): per-stage counters
         # (`echoagent.eval.latency.measure_limits`); None costs one check per stage.
         self.stage_hook: Callable[[str], None] | None = None
@@ -306,7 +307,7 @@ class StreamingEngine:
         # 3. motion decoder (codes -> features -> poses)
         codes_pq = torch.from_numpy(motion.transpose(0, 2, 1).copy()).to(self.device)  # (2, P, Q)
         feats, s.decode_state = self.motion_tokenizer.decode_step(
-            s.decode_state, codes_pq, full=self.full_decode)
+            s.decode_state, codes_pq, full=self.reference)
         root_pos, rotations = s.integrator.push(feats.cpu().numpy())
         t3 = time.perf_counter()
         timings["decoder"] = (t3 - t2) * 1e3
@@ -448,7 +449,8 @@ class StreamingEngine:
                 sampler = Sampler([s.generator for s in states], t, k)
             else:
                 sampler = _MixedSampler(states)
-            codes, pending = self.lm.decode_latent(batch, pending, ids, sampler)
+            codes, pending = self.lm.decode_latent(batch, pending, ids, sampler,
+                                                   fused=not self.reference)
             out[:, li] = codes.cpu().numpy()
         assert pending is not None
         for i, s in enumerate(states):  # scatter the rows back (in place)
@@ -474,7 +476,7 @@ class StreamingEngine:
         n_frames = self.lm.cfg.layout.latents_per_step * mt.config.downsample
         for idx in by_len.values():
             stacked = torch.stack([bufs[i] for i in idx])
-            feats = mt.decode(stacked) if self.full_decode else mt.decode_last(stacked, n_frames)
+            feats = mt.decode(stacked) if self.reference else mt.decode_last(stacked, n_frames)
             for j, i in enumerate(idx):
                 out[i] = feats[j, -n_frames:].cpu().numpy()
                 st = states[i].decode_state
@@ -491,7 +493,8 @@ class StreamingEngine:
             block = audio_codes[i * lay.audio_frames : (i + 1) * lay.audio_frames]
             ids = torch.from_numpy(self.pattern.audio_block(block))[None].to(self.device)
             guide = None if s.shadow is None else (s.shadow, s.config.exemplar_guidance)
-            codes, s.pending = self.lm.decode_latent(s.cache, s.pending, ids, sampler, guide)
+            codes, s.pending = self.lm.decode_latent(s.cache, s.pending, ids, sampler, guide,
+                                                     fused=not self.reference)
             out.append(codes[0].cpu().numpy())
         return np.stack(out)
 

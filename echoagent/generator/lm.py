@@ -123,6 +123,21 @@ class Rope:
         x1, x2 = x.chunk(2, dim=-1)
         return torch.cat([x1 * cos - x2 * sin, x1 * sin + x2 * cos], dim=-1)
 
+    @staticmethod
+    def widen(cs: tuple[torch.Tensor, torch.Tensor]) -> tuple[torch.Tensor, torch.Tensor]:
+        """cos/sin (..., D/2) -> the full-width tables `apply_wide` takes:
+        [cos, cos] and [-sin, sin] (..., D)."""
+        cos, sin = cs
+        return torch.cat([cos, cos], dim=-1), torch.cat([-sin, sin], dim=-1)
+
+    @staticmethod
+    def apply_wide(x: torch.Tensor, wide: tuple[torch.Tensor, torch.Tensor]) -> torch.Tensor:
+        """`apply` with tables from `widen`, in fewer kernels and bit for bit the same:
+        x1 cos + x2 (-sin) is x1 cos - x2 sin exactly, and addition commutes."""
+        cos2, sin2 = wide
+        x1, x2 = x.chunk(2, dim=-1)
+        return x * cos2 + torch.cat([x2, x1], dim=-1) * sin2
+
 
 class SwiGLU(nn.Module):
     def __init__(self, dim: int, hidden: int) -> None:
@@ -147,6 +162,10 @@ class AttnContext:
     # Per layer: write new K/V, return all context K/V (B, R, Hkv, D).
     update: Callable[[int, torch.Tensor, torch.Tensor], tuple[torch.Tensor, torch.Tensor]]
     prefix_kv: Callable[[int], tuple[torch.Tensor, torch.Tensor] | None]
+    # Inference fast path (`MotionLM.prefill(fused=True)`): `Rope.widen(rope_q)` and one
+    # fused attention kernel when there is a single key set.
+    rope_q_wide: tuple[torch.Tensor, torch.Tensor] | None = None
+    fused: bool = False
 
 
 class Attention(nn.Module):
@@ -170,9 +189,20 @@ class Attention(nn.Module):
         self,
         q: torch.Tensor,  # (B, C, H, D)
         keys: list[tuple[torch.Tensor, torch.Tensor, torch.Tensor, torch.Tensor]],
+        fused: bool = False,
     ) -> torch.Tensor:
-        """Softmax over the union of key sets [(q_rotated, K, V, mask (B, C|1, R))]."""
+        """Softmax over the union of key sets [(q_rotated, K, V, mask (B, C|1, R))].
+
+        ``fused``: one scaled-dot-product-attention kernel (grouped-query) when there is
+        a single key set; the same function up to float rounding."""
         b, c = q.shape[:2]
+        if fused and len(keys) == 1:
+            qr, k, v, mask = keys[0]
+            y = F.scaled_dot_product_attention(
+                qr.transpose(1, 2), k.transpose(1, 2), v.transpose(1, 2),
+                attn_mask=mask[:, None], enable_gqa=self.h != self.hkv)  # (B, H, C, D)
+            out_fused: torch.Tensor = self.o(y.transpose(1, 2).reshape(b, c, self.h * self.d))
+            return out_fused
         g = self.h // self.hkv
         scale = 1.0 / math.sqrt(self.d)
         scores, values = [], []
@@ -202,14 +232,16 @@ class Block(nn.Module):
     def forward(self, x: torch.Tensor, layer: int, ctx: AttnContext) -> torch.Tensor:
         """Context positions x (B, C, dim): attend to the prefix and the sliding window."""
         q, k, v = self.attn.project(self.attn_norm(x))
-        k = Rope.apply(k, ctx.rope_q)
+        wide = ctx.rope_q_wide
+        k = Rope.apply(k, ctx.rope_q) if wide is None else Rope.apply_wide(k, wide)
         k_all, v_all = ctx.update(layer, k, v)
-        keys = [(Rope.apply(q, ctx.rope_q), k_all, v_all, ctx.ctx_mask)]
+        qr = Rope.apply(q, ctx.rope_q) if wide is None else Rope.apply_wide(q, wide)
+        keys = [(qr, k_all, v_all, ctx.ctx_mask)]
         pkv = ctx.prefix_kv(layer)
         if pkv is not None and ctx.pre_mask is not None:
             pm = ctx.pre_mask if ctx.pre_mask.ndim == 3 else ctx.pre_mask[:, None, :]
             keys.append((Rope.apply(q, ctx.rope_pre), pkv[0], pkv[1], pm))
-        x = x + self.drop(self.attn.attend(q, keys))
+        x = x + self.drop(self.attn.attend(q, keys, fused=ctx.fused))
         result: torch.Tensor = x + self.drop(self.mlp(self.mlp_norm(x)))
         return result
 
@@ -571,8 +603,11 @@ class MotionLM(nn.Module):
         cache.pcond[row] = kvm[3]
 
     @torch.no_grad()
-    def prefill(self, cache: KVCache, ids: torch.Tensor) -> torch.Tensor:
-        """Append ids (B, C, W) to every row's stream; returns normed hidden (B, C, dim)."""
+    def prefill(self, cache: KVCache, ids: torch.Tensor, fused: bool = False) -> torch.Tensor:
+        """Append ids (B, C, W) to every row's stream; returns normed hidden (B, C, dim).
+
+        ``fused``: the inference fast path (wide rotary tables, fused attention without a
+        prefix); equal to the reference ops up to float rounding (tested)."""
         b, c, _ = ids.shape
         ring = cache.ring
         qpos = cache.length[:, None] + torch.arange(c, device=ids.device)  # (B, C)
@@ -580,13 +615,16 @@ class MotionLM(nn.Module):
         rows = torch.arange(b, device=ids.device)[:, None]
         cache.kpos[rows, slots] = qpos  # written before attention: new keys see each other
         has_prefix = bool(cache.pmask.any())
+        rope_q = self.rope.angles(qpos)
         ctx = AttnContext(
-            rope_q=self.rope.angles(qpos),
+            rope_q=rope_q,
             rope_pre=self.rope.angles(torch.full((b, 1), self.prefix_capacity)),
             ctx_mask=self._ctx_mask(qpos, cache.kpos, cache.window),
             pre_mask=cache.pmask if has_prefix else None,
             update=lambda layer, k, v: self._write(cache, layer, rows, slots, k, v),
             prefix_kv=lambda layer: (cache.pk[layer], cache.pv[layer]) if has_prefix else None,
+            rope_q_wide=Rope.widen(rope_q) if fused else None,
+            fused=fused,
         )
         x = self.embed_ids(ids)
         if has_prefix:
@@ -618,16 +656,19 @@ class MotionLM(nn.Module):
         audio_ids: torch.Tensor,  # (B, audio_positions, W)
         sample: Callable[[torch.Tensor], torch.Tensor],
         guide: tuple[KVCache, float] | None = None,
+        fused: bool = False,
     ) -> tuple[torch.Tensor, torch.Tensor]:
         """Generate one latent: returns (codes (B, Q, P), new pending ids (B, c, W)).
 
         ``guide = (uncond_cache, scale)`` turns on classifier-free guidance: the same ids
         also go through ``uncond_cache`` (the context without the exemplar) and the logits
-        become ``u + scale * (c - u)``; both caches advance with the sampled codes."""
+        become ``u + scale * (c - u)``; both caches advance with the sampled codes. ``fused``: the inference fast
+        path of `prefill`, and the heads as one matrix product per layer (equal up to
+        float rounding)."""
         lay = self.cfg.layout
         chunk = audio_ids if pending is None else torch.cat([pending, audio_ids], dim=1)
-        h = self.prefill(cache, chunk)[:, -1]  # (B, dim) output at the last audio position
-        hu = None if guide is None else self.prefill(guide[0], chunk)[:, -1]
+        h = self.prefill(cache, chunk, fused)[:, -1]  # (B, dim) at the last audio position
+        hu = None if guide is None else self.prefill(guide[0], chunk, fused)[:, -1]
         scale = 1.0 if guide is None else guide[1]
 
         def mix(cond: torch.Tensor, uncond: torch.Tensor | None) -> torch.Tensor:
@@ -638,12 +679,18 @@ class MotionLM(nn.Module):
         if self.depth is not None:
             before = torch.zeros_like(h)
             layers = []
+            flat = self.heads.view(lay.motion_layers, -1, self.cfg.dim)  # (Q, P K, dim)
+
+            def head(feat: torch.Tensor, q: int) -> torch.Tensor:  # (B, dim) -> (B, P, K)
+                if fused:
+                    return (feat @ flat[q].T).view(b, lay.motion_parts, lay.motion_codebook)
+                return torch.einsum("bd,pkd->bpk", feat, self.heads[q])
+
             for q in range(lay.motion_layers):
                 feat = self.depth.layer(h, before, q)  # (B, dim)
-                logits = torch.einsum("bd,pkd->bpk", feat, self.heads[q])  # (B, P, K)
+                logits = head(feat, q)  # (B, P, K)
                 if hu is not None:
-                    feat_u = self.depth.layer(hu, before, q)
-                    logits = mix(logits, torch.einsum("bd,pkd->bpk", feat_u, self.heads[q]))
+                    logits = mix(logits, head(self.depth.layer(hu, before, q), q))
                 codes_q = sample(logits)  # (B, P)
                 layers.append(codes_q)
                 if q + 1 < lay.motion_layers:
@@ -663,9 +710,9 @@ class MotionLM(nn.Module):
             out[:, i] = sample(logits)[:, 0]  # logits (B, 1, K)
             tok = (out[:, i] + offsets[i]).view(b, 1, 1)
             if i + 1 < n:
-                h = self.prefill(cache, tok)[:, -1]
+                h = self.prefill(cache, tok, fused)[:, -1]
                 if guide is not None:
-                    hu = self.prefill(guide[0], tok)[:, -1]
+                    hu = self.prefill(guide[0], tok, fused)[:, -1]
             else:
                 new_pending = tok
         return out.view(b, lay.motion_layers, lay.motion_parts), new_pending

@@ -56,11 +56,12 @@ def build_engine(
     device: str = "cpu",
     lm_name: str = GENERATOR_WEIGHTS,
     lm_dir: Path | str | None = None,
-    full_decode: bool = False,
+    reference: bool = False,
 ) -> StreamingEngine:
     """A `StreamingEngine` from a weights directory (default: the shipped weights); the LM
     may come from another directory (``lm_dir``) and file (``lm_name``), e.g. a variant.
-    ``full_decode`` selects the reference motion-decoder path (A/B benchmarks)."""
+    ``reference`` selects the reference path (whole-history motion decoding, reference
+    LM ops) for A/B benchmarks."""
     from echoagent.generator.engine import StreamingEngine
     from echoagent.generator.weights import load_audio_tokenizer, load_motion_tokenizer
 
@@ -69,13 +70,13 @@ def build_engine(
         load_audio_tokenizer(weights),
         load_motion_tokenizer(weights),
         device=device,
-        full_decode=full_decode,
+        reference=reference,
     )
 
 
 def random_engine(
     preset: str = "tiny", *, pattern: str = "parallel", seed: int = 0, device: str = "cpu",
-    small_tokenizers: bool = False, full_decode: bool = False, **overrides: Any,
+    small_tokenizers: bool = False, reference: bool = False, **overrides: Any,
 ) -> StreamingEngine:
     """An engine with random-init models of the shipped shapes (tests, GPU benchmarks);
     ``small_tokenizers`` shrinks the tokenizers' widths (same code shapes) for fast tests."""
@@ -98,7 +99,7 @@ def random_engine(
         AudioTokenizer(at_cfg),
         MotionTokenizer(mt_cfg),
         device=device,
-        full_decode=full_decode,
+        reference=reference,
     )
 
 

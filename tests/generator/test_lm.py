@@ -46,22 +46,24 @@ class Forcing:
 
 
 def stream_logits(model: MotionLM, audio: np.ndarray, motion: np.ndarray,
-                  exemplar: np.ndarray | None = None) -> torch.Tensor:
+                  exemplar: np.ndarray | None = None, fused: bool = False) -> torch.Tensor:
     cache = model.new_cache(1, max_rollback_steps=2)
     model.set_prefix(cache, 0, model.prefix_kv(exemplar))
     forcing = Forcing(model.cfg.pattern, motion)
     pending = None
     for t in range(len(audio)):
         a = torch.from_numpy(model.pattern.audio_block(audio[t]))[None]
-        codes, pending = model.decode_latent(cache, pending, a, forcing)
+        codes, pending = model.decode_latent(cache, pending, a, forcing, fused=fused)
         assert np.array_equal(codes[0].numpy(), motion[t])
     out = torch.stack(forcing.logits)  # parallel: (T*Q, P, K); flattened: (T*18, 1, K)
     return out.reshape(len(audio), 6, 3, -1)
 
 
+@pytest.mark.parametrize("fused", [False, True])
 @pytest.mark.parametrize("pattern", ["parallel", "flattened"])
 @pytest.mark.parametrize("with_exemplar", [False, True])
-def test_streaming_equals_batch(pattern: str, with_exemplar: bool) -> None:
+def test_streaming_equals_batch(pattern: str, with_exemplar: bool, fused: bool) -> None:
+    """Both the reference ops and the fused inference path (`fused=True`)."""
     model = small(pattern)
     t = 8  # longer than the 3-latent window: the sliding window is exercised
     audio, motion = random_codes(t)
@@ -73,8 +75,35 @@ def test_streaming_equals_batch(pattern: str, with_exemplar: bool) -> None:
         prefix_mask = torch.ones(prefix_ids.shape[:2], dtype=torch.bool)
     with torch.no_grad():
         batch = model(ids, torch.from_numpy(motion)[None], prefix_ids, prefix_mask)[0]
-    stream = stream_logits(model, audio, motion, exemplar)
+    stream = stream_logits(model, audio, motion, exemplar, fused=fused)
     torch.testing.assert_close(stream, batch, atol=2e-5, rtol=1e-4)
+
+
+def test_wide_rotary_tables_rotate_bit_for_bit_like_the_reference() -> None:
+    from echoagent.generator.lm import Rope
+
+    rope = Rope(16, 10_000.0)
+    cs = rope.angles(torch.tensor([[0, 5, 123_456_789]]))
+    x = torch.randn(1, 3, 4, 16, generator=torch.Generator().manual_seed(0))
+    assert torch.equal(Rope.apply_wide(x, Rope.widen(cs)), Rope.apply(x, cs))
+
+
+@pytest.mark.parametrize("pattern", ["parallel", "flattened"])
+def test_fused_path_samples_the_same_codes(pattern: str) -> None:
+    """Seeded sampling through the fused path draws the codes the reference ops draw (its
+    logits differ only in the last bits)."""
+    model = small(pattern)
+    audio, _ = random_codes(6, seed=2)
+    out = {}
+    for fused in (False, True):
+        cache, pending, codes = model.new_cache(1, max_rollback_steps=2), None, []
+        sampler = Sampler([torch.Generator().manual_seed(7)], temperature=1.0, top_k=0)
+        for t in range(len(audio)):
+            a = torch.from_numpy(model.pattern.audio_block(audio[t]))[None]
+            c, pending = model.decode_latent(cache, pending, a, sampler, fused=fused)
+            codes.append(c[0].numpy())
+        out[fused] = np.stack(codes)
+    assert np.array_equal(out[False], out[True])
 
 
 @pytest.mark.parametrize("pattern", ["parallel", "flattened"])

@@ -170,7 +170,7 @@ def test_states_are_not_mutated_so_rollback_is_keeping_the_old_state() -> None:
 
 @pytest.mark.parametrize("dec_layers", [1, 2, 3])
 @pytest.mark.parametrize("arch", ["attention", "conv"])
-def test_decode_last_equals_the_tail_of_the_full_decode(arch: str, dec_layers: int) -> None:
+def test_decode_last_equals_the_tail_of_the_reference(arch: str, dec_layers: int) -> None:
     """The streaming fast path computes only the new frames (and what they depend on):
     the same frames as decoding everything, for histories shorter and longer than the
     decoder's look-back."""
