@@ -18,6 +18,7 @@ from __future__ import annotations
 import math
 import os
 import time
+from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -252,7 +253,9 @@ def run_bench(
 # Which aten ops move a weight matrix (their operands' bytes are the step's matmul traffic).
 _MATMUL_OPS = ("mm", "addmm", "bmm", "baddbmm", "addmv", "mv", "dot", "linear")
 COMPUTE_BOUND = 0.5  # share of the BLAS reference above which a stage is compute-bound
-BANDWIDTH_BOUND = 0.5  # share of the copy reference above which it is bandwidth-bound
+MATMUL_BOUND = 0.5  # share of a stage's time in matmul kernels above which they bind it
+COUNTED_STEPS = 3  # steps run under the counters (after the timed ones)
+BIG_MATMUL_BYTES = 256 * 1024  # mean operand bytes per matmul above which weights dominate
 
 
 @dataclass
@@ -262,10 +265,12 @@ class StageLimit:
     flops: float  # per step (torch ops; numpy stages count 0)
     kernels: int  # aten kernels dispatched per step
     matmul_bytes: int  # operand + result bytes of the matmuls per step
+    matmul_share: float  # of the counted step's stage time, the part inside matmul kernels
+    matmul_gbps: float  # matmul bytes / time inside matmul kernels
     gflops: float  # achieved
     of_blas: float  # gflops / the BLAS reference
-    gbps: float  # matmul bytes / time
-    of_copy: float  # gbps / the copy reference
+    gbps: float  # matmul bytes / stage time
+    of_copy: float  # matmul_gbps / the copy reference
     us_per_kernel: float
     bound: str  # "compute", "bandwidth", "overhead" or "numpy"
 
@@ -293,15 +298,15 @@ class LimitsReport:
             f"GFLOP/s**; tensor copy **{self.copy_gbps:.1f} GB/s** (read + write).",
             "",
             "| stage | ms | MFLOP | GFLOP/s | of BLAS | kernels | µs / kernel | "
-            "matmul MB | GB/s | of copy | bound |",
-            "|---|---|---|---|---|---|---|---|---|---|---|",
+            "matmul MB | time in matmuls | GB/s in matmuls | of copy | bound |",
+            "|---|---|---|---|---|---|---|---|---|---|---|---|",
         ]
         for s in self.stages:
             lines.append(
                 f"| {s.stage} | {s.ms:.2f} | {s.flops / 1e6:.1f} | {s.gflops:.2f} | "
                 f"{100 * s.of_blas:.1f}% | {s.kernels} | {s.us_per_kernel:.1f} | "
-                f"{s.matmul_bytes / 1e6:.2f} | {s.gbps:.2f} | {100 * s.of_copy:.1f}% | "
-                f"{s.bound} |")
+                f"{s.matmul_bytes / 1e6:.2f} | {100 * s.matmul_share:.0f}% | "
+                f"{s.matmul_gbps:.1f} | {100 * s.of_copy:.1f}% | {s.bound} |")
         return "\n".join(lines)
 
 
@@ -312,17 +317,20 @@ def _device_sync(device: str) -> None:
         torch.cuda.synchronize()
 
 
-def classify(gflops: float, gbps: float, kernels: int, blas_gflops: float,
-             copy_gbps: float) -> str:
-    """What limits a stage: "compute" (near the BLAS reference), "bandwidth" (its matmul
-    operands stream near the copy reference), "overhead" (neither: Python, dispatch, small
-    kernels, allocation) or "numpy" (no torch kernels to count)."""
+def classify(gflops: float, matmul_share: float, kernels: int, blas_gflops: float,
+             bytes_per_matmul: float = 0.0) -> str:
+    """What limits a stage: "compute" (its FLOP rate near the BLAS reference);
+    "weights" (most of its time is in matmuls of one or two rows against big weight
+    matrices, ``bytes_per_matmul`` >= `BIG_MATMUL_BYTES`: reading the weights, not the
+    arithmetic, sets their time); "small matmuls" (most time in matmuls too small for
+    either limit: the BLAS call's own fixed cost); "overhead" (most time outside matmuls:
+    Python, dispatch, elementwise kernels, allocation); "numpy" (no torch kernels)."""
     if kernels == 0:
         return "numpy"
     if gflops >= COMPUTE_BOUND * blas_gflops:
         return "compute"
-    if gbps >= BANDWIDTH_BOUND * copy_gbps:
-        return "bandwidth"
+    if matmul_share >= MATMUL_BOUND:
+        return "weights" if bytes_per_matmul >= BIG_MATMUL_BYTES else "small matmuls"
     return "overhead"
 
 
@@ -360,9 +368,10 @@ def copy_reference(mbytes: int = 64, repeats: int = 3, device: str = "cpu") -> f
     return 2 * src.numel() * 4 / best / 1e9
 
 
-def _counting_mode(buckets: dict[str, list[int]], current: list[str]) -> Any:
-    """A dispatch mode adding (kernels, matmul bytes) of every aten op to the bucket named
-    by ``current[0]`` (no bucket: not counted)."""
+def _counting_mode(buckets: dict[str, list[int]], current: list[str],
+                   sync: Callable[[], None]) -> Any:
+    """A dispatch mode adding [kernels, matmul bytes, ns inside matmuls] of every aten op
+    to the bucket named by ``current[0]`` (no bucket: not counted)."""
     import torch
     from torch.utils._python_dispatch import TorchDispatchMode
 
@@ -372,25 +381,39 @@ def _counting_mode(buckets: dict[str, list[int]], current: list[str]) -> Any:
     class _Count(TorchDispatchMode):
         def __torch_dispatch__(self, func: Any, types: Any, args: Any = (),
                                kwargs: Any = None) -> Any:
-            out = func(*args, **(kwargs or {}))
             bucket = buckets.get(current[0])
-            if bucket is not None:
-                bucket[0] += 1
-                if func.overloadpacket.__name__ in _MATMUL_OPS:
-                    bucket[1] += sum(nbytes(a) for a in args) + nbytes(out)
+            if bucket is None or func.overloadpacket.__name__ not in _MATMUL_OPS:
+                out = func(*args, **(kwargs or {}))
+                if bucket is not None:
+                    bucket[0] += 1
+                return out
+            t0 = time.perf_counter_ns()
+            out = func(*args, **(kwargs or {}))
+            sync()
+            bucket[2] += time.perf_counter_ns() - t0
+            bucket[3] += 1
+            bucket[0] += 1
+            bucket[1] += sum(nbytes(a) for a in args) + nbytes(out)
             return out
 
     return _Count()
 
 
-def count_step(engine: Any, state: Any, audio: np.ndarray) -> dict[str, tuple[float, int, int]]:
+def count_step(engine: Any, state: Any, audio: np.ndarray
+               ) -> dict[str, tuple[float, int, int, float, float, int]]:
     """One `engine.step` with every aten op counted per stage: stage -> (FLOPs, kernels,
-    matmul bytes). FLOPs come from `torch.utils.flop_counter` (matmuls, convolutions,
-    attention); elementwise work and numpy stages (IK, face) count no FLOPs."""
+    matmul bytes, ms inside matmul kernels, ms of the stage in this counted step, matmul
+    calls). FLOPs
+    come from `torch.utils.flop_counter` (matmuls, convolutions, attention); elementwise
+    work and numpy stages (IK, face) count no FLOPs."""
+    import torch
     from torch.utils.flop_counter import FlopCounterMode
 
+    dev = str(engine.device)
+    sync: Callable[[], None] = ((lambda: torch.cuda.synchronize()) if dev.startswith("cuda")
+                                else (lambda: None))
     stages = [k for k, _ in STAGE_ROWS if k != "total"]
-    buckets: dict[str, list[int]] = {k: [0, 0] for k in stages}
+    buckets: dict[str, list[int]] = {k: [0, 0, 0, 0] for k in stages}
     flops: dict[str, float] = dict.fromkeys(stages, 0.0)
     current = [""]
     counter = FlopCounterMode(display=False)
@@ -405,11 +428,12 @@ def count_step(engine: Any, state: Any, audio: np.ndarray) -> dict[str, tuple[fl
 
     engine.stage_hook = hook
     try:
-        with counter, _counting_mode(buckets, current):
-            engine.step(state, audio)
+        with counter, _counting_mode(buckets, current, sync):
+            chunk = engine.step(state, audio)
     finally:
         engine.stage_hook = None
-    return {k: (flops[k], buckets[k][0], buckets[k][1]) for k in stages}
+    return {k: (flops[k], buckets[k][0], buckets[k][1], buckets[k][2] / 1e6,
+                float(chunk.timings.get(k, 0.0)), buckets[k][3]) for k in stages}
 
 
 def measure_limits(engine: Any, *, steps: int = 20, warmup: int = 3, seed: int = 0,
@@ -419,8 +443,9 @@ def measure_limits(engine: Any, *, steps: int = 20, warmup: int = 3, seed: int =
     machine's BLAS and copy references measured in the same run.
 
     A stage is *compute-bound* when it reaches ``COMPUTE_BOUND`` of the BLAS reference,
-    *bandwidth-bound* when its matmul operands stream at ``BANDWIDTH_BOUND`` of the copy
-    reference, else *overhead-bound* (Python, dispatch, small kernels, allocation)."""
+    *weight-bound* when at least ``MATMUL_BOUND`` of its time is inside matmul kernels
+    that run far below the BLAS rate (streaming weights for one or two rows), else
+    *overhead-bound* (Python, dispatch, small kernels, allocation)."""
     import torch
 
     from echoagent.generator.base import GeneratorConfig
@@ -428,7 +453,7 @@ def measure_limits(engine: Any, *, steps: int = 20, warmup: int = 3, seed: int =
     dev = str(engine.device)
     blas = blas_reference(blas_size, device=dev)
     copy = copy_reference(device=dev)
-    audio = bench_audio(steps + warmup + 1, seed=seed).reshape(-1, SAMPLES_PER_STEP)
+    audio = bench_audio(steps + warmup + COUNTED_STEPS, seed=seed).reshape(-1, SAMPLES_PER_STEP)
     state = engine.new_session(GeneratorConfig(seed=seed))
     times: dict[str, list[float]] = {k: [] for k, _ in STAGE_ROWS}
     for i in range(steps + warmup):
@@ -436,22 +461,31 @@ def measure_limits(engine: Any, *, steps: int = 20, warmup: int = 3, seed: int =
         if i >= warmup:
             for k in times:
                 times[k].append(float(chunk.timings.get(k, 0.0)))
-    counts = count_step(engine, state, audio[steps + warmup])
+    counted = [count_step(engine, state, audio[steps + warmup + j]) for j in range(COUNTED_STEPS)]
+    # Counts are the same every step; matmul time is noisy: the least of the counted steps.
+    counts = {k: (*c[:3], min(cc[k][3] for cc in counted), *c[4:]) for k, c in counted[0].items()}
     out = []
     for key, _ in STAGE_ROWS:
         ms = float(np.median(times[key]))
+        best = float(np.min(times[key]))
         if key == "total":
-            fl = sum(c[0] for c in counts.values())
-            kern = sum(c[1] for c in counts.values())
-            mb = sum(c[2] for c in counts.values())
+            fl, kern, mb, mm_ms, counted_ms, calls = (
+                sum(c[i] for c in counts.values()) for i in range(6))
         else:
-            fl, kern, mb = counts[key]
+            fl, kern, mb, mm_ms, counted_ms, calls = counts[key]
         sec = max(ms, 1e-6) / 1e3
         gflops, gbps = fl / sec / 1e9, mb / sec / 1e9
-        bound = classify(gflops, gbps, int(kern), blas, copy)
+        # The counted steps are slowed by counting outside the matmuls, not inside them:
+        # their least matmul time is compared with the least time of the timed steps.
+        share = min(1.0, mm_ms / best) if best > 0 else 0.0
+        mm_gbps = mb / (mm_ms / 1e3) / 1e9 if mm_ms > 0 else 0.0
+        del counted_ms
         out.append(StageLimit(
             stage=key, ms=ms, flops=fl, kernels=int(kern), matmul_bytes=int(mb),
-            gflops=gflops, of_blas=gflops / blas, gbps=gbps, of_copy=gbps / copy,
-            us_per_kernel=ms * 1e3 / kern if kern else 0.0, bound=bound))
+            matmul_share=share, matmul_gbps=mm_gbps,
+            gflops=gflops, of_blas=gflops / blas, gbps=gbps, of_copy=mm_gbps / copy,
+            us_per_kernel=ms * 1e3 / kern if kern else 0.0,
+            bound=classify(gflops, share, int(kern), blas,
+                           mb / calls if calls else 0.0)))
     return LimitsReport(blas_gflops=blas, blas_size=blas_size, copy_gbps=copy,
                         threads=torch.get_num_threads(), stages=out)

@@ -56,9 +56,9 @@ def test_limits_count_each_stage_and_add_up() -> None:
     engine.step(state, audio[0])
     counts = count_step(engine, state, audio[1])
     for stage in ("audio_encoder", "model", "decoder"):
-        flops, kernels, nbytes = counts[stage]
-        assert flops > 0 and kernels > 0 and nbytes > 0, stage
-    assert counts["ik"] == (0.0, 0, 0) and counts["face"] == (0.0, 0, 0)
+        flops, kernels, nbytes, mm_ms, ms, _ = counts[stage]
+        assert flops > 0 and kernels > 0 and nbytes > 0 and 0 < mm_ms <= ms, stage
+    assert counts["ik"][:4] == (0.0, 0, 0, 0.0) and counts["face"][:4] == (0.0, 0, 0, 0.0)
     assert engine.stage_hook is None  # the counter leaves the engine as it was
     # The per-stage FLOPs add up to what one counter over the whole step sees.
     engine.rollback(state, 1)
@@ -81,10 +81,11 @@ def test_limits_count_each_stage_and_add_up() -> None:
 def test_classify_names_the_binding_limit() -> None:
     from echoagent.eval.latency import classify
 
-    assert classify(60.0, 1.0, 10, blas_gflops=100.0, copy_gbps=20.0) == "compute"
-    assert classify(5.0, 15.0, 10, blas_gflops=100.0, copy_gbps=20.0) == "bandwidth"
-    assert classify(5.0, 1.0, 10, blas_gflops=100.0, copy_gbps=20.0) == "overhead"
-    assert classify(0.0, 0.0, 0, blas_gflops=100.0, copy_gbps=20.0) == "numpy"
+    assert classify(60.0, 0.9, 10, blas_gflops=100.0) == "compute"
+    assert classify(5.0, 0.7, 10, blas_gflops=100.0, bytes_per_matmul=1e6) == "weights"
+    assert classify(5.0, 0.7, 10, blas_gflops=100.0, bytes_per_matmul=4e4) == "small matmuls"
+    assert classify(5.0, 0.2, 10, blas_gflops=100.0) == "overhead"
+    assert classify(0.0, 0.0, 0, blas_gflops=100.0) == "numpy"
 
 
 def test_bench_report_carries_the_limits_table() -> None:
