@@ -289,7 +289,8 @@ class PartCodec(nn.Module):
         h = self.up(self.dec_latents(self.dec_in(z)))
         blocks = list(self.dec_frames)
         if not all(isinstance(blk, AttentionBlock) for blk in blocks):
-            return self.dec_out(self.dec_frames(h))[:, -n_frames:]  # conv: no saving
+            full: torch.Tensor = self.dec_out(self.dec_frames(h))
+            return full[:, -n_frames:]  # conv blocks: no saving
         for i, blk in enumerate(blocks):
             assert isinstance(blk, AttentionBlock)
             need = n_frames + (len(blocks) - 1 - i) * (blk.window - 1)  # rows made here
