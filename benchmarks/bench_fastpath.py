@@ -10,6 +10,9 @@ sees the same load. Reported: the median per stage and the median of the per-ste
 total(variant) / total(first variant). Also checks that the variants' poses agree (the
 fast path must not change outputs beyond float rounding).
 
+``--sessions N`` steps N sessions per worker as one batch (`StreamingEngine.step_batch`)
+and adds the tick (the batch's wall time) and its p99.
+
 Variants: ``baseline`` (the --baseline checkout, as it is), ``reference`` (this tree,
 ``reference=True``: the old motion-decoder path) and ``fast`` (this tree's default).
 """
@@ -34,27 +37,33 @@ from echoagent.constants import SAMPLES_PER_STEP
 from echoagent.eval.latency import bench_audio
 from echoagent.generator.base import GeneratorConfig
 from echoagent.generator.local import build_engine
+import time
 kwargs = json.loads(sys.argv[1])
 engine = build_engine(**kwargs)
 audio = bench_audio(int(sys.argv[2])).reshape(-1, SAMPLES_PER_STEP)
-state = engine.new_session(GeneratorConfig(seed=0))
+n = int(sys.argv[3])
+states = [engine.new_session(GeneratorConfig(seed=i)) for i in range(n)]
 print("ready", flush=True)
 for line in sys.stdin:
     i = int(line)
-    chunk = engine.step(state, audio[i])
-    print(json.dumps({"t": chunk.timings, "rot": float(np.abs(chunk.rotations).sum()),
-                      "root": chunk.root_pos.tolist()}), flush=True)
+    t0 = time.perf_counter()
+    chunks = ([engine.step(states[0], audio[i])] if n == 1
+              else engine.step_batch(states, [audio[i]] * n))
+    tick = (time.perf_counter() - t0) * 1e3
+    print(json.dumps({"t": {**chunks[0].timings, "tick": tick},
+                      "root": chunks[0].root_pos.tolist()}), flush=True)
 """
 
-STAGES = ("audio_encoder", "model", "decoder", "ik", "face", "total")
+STAGES = ("audio_encoder", "model", "decoder", "ik", "face", "total", "tick")
 
 
 class Worker:
-    def __init__(self, name: str, tree: Path, kwargs: dict[str, object], n_steps: int) -> None:
+    def __init__(self, name: str, tree: Path, kwargs: dict[str, object], n_steps: int,
+                 sessions: int = 1) -> None:
         self.name = name
         env_path = str(tree)
         self.proc = subprocess.Popen(
-            [sys.executable, "-c", WORKER, json.dumps(kwargs), str(n_steps)],
+            [sys.executable, "-c", WORKER, json.dumps(kwargs), str(n_steps), str(sessions)],
             stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True,
             env={"PYTHONPATH": env_path, "PATH": "/usr/bin:/bin", "OMP_NUM_THREADS": "1"},
             cwd=str(tree),
@@ -81,6 +90,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--baseline", default=None, help="another checkout to compare with")
     ap.add_argument("--steps", type=int, default=60)
     ap.add_argument("--warmup", type=int, default=5)
+    ap.add_argument("--sessions", type=int, default=1,
+                    help="sessions stepped as one batch per worker (tick = the batch)")
     ap.add_argument("--json", default=None)
     args = ap.parse_args(argv)
     n = args.steps + args.warmup
@@ -88,7 +99,7 @@ def main(argv: list[str] | None = None) -> int:
     if args.baseline:
         specs.append(("baseline", Path(args.baseline).resolve(), {}))
     specs += [("reference", HERE, {"reference": True}), ("fast", HERE, {})]
-    workers = [Worker(name, tree, kw, n) for name, tree, kw in specs]
+    workers = [Worker(name, tree, kw, n, args.sessions) for name, tree, kw in specs]
     rows: dict[str, list[dict[str, object]]] = {w.name: [] for w in workers}
     try:
         for i in range(n):
@@ -102,7 +113,8 @@ def main(argv: list[str] | None = None) -> int:
             w.close()
     first = workers[0].name
     result: dict[str, object] = {"steps": args.steps, "variants": {}}
-    print(f"{args.steps} steps, interleaved, 1 thread each; ms per 266.7 ms step (median)\n")
+    print(f"{args.steps} steps, {args.sessions} session(s) per worker, interleaved, 1 thread "
+          "each; ms per 266.7 ms step (median; tick: p99 below)\n")
     print("| stage | " + " | ".join(w.name for w in workers) + " |")
     print("|---|" + "---|" * len(workers))
     med = {w.name: {k: float(np.median([r["t"][k] for r in rows[w.name]]))  # type: ignore[index]
@@ -116,6 +128,9 @@ def main(argv: list[str] | None = None) -> int:
         ratios[w.name] = float(np.median(per_step))
     print(f"| total / {first} (median of per-step ratios) | "
           + " | ".join(f"{ratios[w.name]:.2f}" for w in workers) + " |")
+    print("| tick p99 | " + " | ".join(
+        f"{np.percentile([r['t']['tick'] for r in rows[w.name]], 99):.2f}"  # type: ignore[index]
+        for w in workers) + " |")
     drift = {w.name: float(max(np.abs(np.array(a["root"]) - np.array(b["root"])).max()
                                for a, b in zip(rows[first], rows[w.name], strict=True)))
              for w in workers}
