@@ -531,8 +531,8 @@ def bench(
                                 "machine's BLAS and copy speed, measured in the same run.")
     ] = True,
     reference: Annotated[
-        bool, typer.Option("--reference", help="The old motion-decoder path (whole history "
-                                               "decoded), for A/B comparisons.")
+        bool, typer.Option("--reference", help="The old path (whole-history motion "
+                                               "decoding, reference LM ops), for A/B runs.")
     ] = False,
 ) -> None:
     """Per-stage latency per 266.7 ms step (the paper's Table 6) on this machine."""
