@@ -95,3 +95,16 @@ def test_bench_report_carries_the_limits_table() -> None:
     assert "One session, per stage against this machine's limits" in report.markdown()
     assert json.loads(json.dumps(report.to_dict()))["limits"]["stages"][0]["stage"] == (
         "audio_encoder")
+
+
+def test_bench_cli_reference_path_without_limits() -> None:
+    """`--reference` benchmarks the old path; `--no-limits` leaves the limits table out."""
+    from echoagent.eval.latency import make_engine
+
+    assert make_engine("tiny", None, "cpu", "random", reference=True)[0].reference
+    assert not make_engine("tiny", None, "cpu", "random")[0].reference
+    out = subprocess.run([sys.executable, "-m", "echoagent.cli", "bench", "--weights", "random",
+                          "--steps", "2", "--warmup", "1", "--sessions", "1", "--reference",
+                          "--no-limits"], capture_output=True, text=True, timeout=300)
+    assert out.returncode == 0, out.stderr
+    assert "| total |" in out.stdout and "of BLAS" not in out.stdout
