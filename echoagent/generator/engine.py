@@ -154,7 +154,8 @@ class StreamingEngine:
         # its whole history and the LM runs its reference ops (no fused attention).
         self.reference = reference
         # Called with a stage name as `step` enters it ("" when done): per-stage counters
-        # (`echoagent.eval.latency.measure_limits`); None costs one check per stage.
+        # (`echoagent.eval.latency.measure_limits`); None costs one check per stage. Set
+        # it only while nothing else steps this engine (every session's `step` calls it).
         self.stage_hook: Callable[[str], None] | None = None
         lay = lm.cfg.layout
         if lay.audio_codebook != audio_tokenizer.config.codebook_size:
