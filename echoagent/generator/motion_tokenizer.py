@@ -299,6 +299,108 @@ class PartCodec(nn.Module):
         return result
 
 
+class _StackedDecoder:
+    """The streaming decoders of all body parts as one set of batched kernels: every
+    part has the same block shapes, so each linear layer of the three parts becomes one
+    `baddbmm` over stacked weights, each attention one kernel over parts x batch. Same
+    function as `PartCodec.decode_last` per part, up to float rounding (tested); a third
+    of its kernels, which is what the streaming decoder's time is made of (small
+    matmuls: docs/benchmarks.md). Weights are stacked once and re-stacked when any
+    parameter changes (training between evaluations)."""
+
+    def __init__(self, codecs: list[PartCodec]) -> None:
+        self.codecs = codecs
+        self.key = self._key(codecs)
+
+        def lin(mods: list[nn.Module]) -> tuple[torch.Tensor, torch.Tensor]:
+            lins = [m for m in mods if isinstance(m, nn.Linear) and m.bias is not None]
+            assert len(lins) == len(mods)
+            w = torch.stack([m.weight.detach().t() for m in lins]).contiguous()  # (P, in, out)
+            b = torch.stack([m.bias.detach() for m in lins if m.bias is not None])[:, None]
+            return w, b.contiguous()
+
+        def norm(mods: list[nn.Module]) -> tuple[torch.Tensor, torch.Tensor, float]:
+            lns = [m for m in mods if isinstance(m, nn.LayerNorm)]
+            assert len(lns) == len(mods)
+            w = torch.stack([m.weight.detach() for m in lns])[:, None]
+            b = torch.stack([m.bias.detach() for m in lns])[:, None]
+            return w, b, float(lns[0].eps)
+
+        def block(mods: list[nn.Module]) -> dict[str, Any]:
+            blocks = [m for m in mods if isinstance(m, AttentionBlock)]
+            assert len(blocks) == len(mods)
+            return {"heads": blocks[0].heads, "window": blocks[0].window,
+                    "norm1": norm([b.norm1 for b in blocks]), "qkv": lin([b.qkv for b in blocks]),
+                    "out": lin([b.out for b in blocks]), "norm2": norm([b.norm2 for b in blocks]),
+                    "fc1": lin([b.mlp[0] for b in blocks]), "fc2": lin([b.mlp[2] for b in blocks])}
+
+        def expand(u: DualPathUp, i: int) -> nn.Module:
+            assert u.expand_mlp is not None
+            return u.expand_mlp[i]
+
+        self.dec_in = lin([c.dec_in for c in codecs])
+        self.latent_blocks = [block([c.dec_latents[i] for c in codecs])
+                              for i in range(len(codecs[0].dec_latents))]
+        up = [c.up for c in codecs]
+        self.factor = up[0].factor
+        self.rep = lin([u.rep_proj for u in up])
+        self.exp1 = lin([expand(u, 0) for u in up])
+        self.exp2 = lin([expand(u, 2) for u in up])
+        self.frame_blocks = [block([c.dec_frames[i] for c in codecs])
+                             for i in range(len(codecs[0].dec_frames))]
+
+    @staticmethod
+    def _key(codecs: list[PartCodec]) -> tuple[tuple[int, int], ...]:
+        return tuple((p.data_ptr(), p._version) for c in codecs for p in c.parameters())
+
+    @staticmethod
+    def eligible(codecs: list[PartCodec]) -> bool:
+        return len(codecs) > 1 and all(
+            c.up.expand_mlp is not None
+            and all(isinstance(b, AttentionBlock) for b in (*c.dec_latents, *c.dec_frames))
+            for c in codecs)
+
+    @staticmethod
+    def _linear(x: torch.Tensor, wb: tuple[torch.Tensor, torch.Tensor]) -> torch.Tensor:
+        p, b, t, _ = x.shape  # (P, B, T, C_in) -> (P, B, T, C_out)
+        return torch.baddbmm(wb[1], x.reshape(p, b * t, -1), wb[0]).view(p, b, t, -1)
+
+    @staticmethod
+    def _norm(x: torch.Tensor, wbe: tuple[torch.Tensor, torch.Tensor, float]) -> torch.Tensor:
+        w, b, eps = wbe
+        return F.layer_norm(x, (x.shape[-1],), eps=eps) * w[:, None] + b[:, None]
+
+    def _block(self, x: torch.Tensor, blk: dict[str, Any], n: int) -> torch.Tensor:
+        """`AttentionBlock.forward_last` for all parts: (P, B, T, C) -> (P, B, n, C)."""
+        p, b, t, c = x.shape
+        n = min(n, t)
+        h = blk["heads"]
+        qkv = self._linear(self._norm(x, blk["norm1"]), blk["qkv"])
+        q, k, v = qkv.view(p * b, t, 3, h, c // h).unbind(2)
+        q, k, v = (z.transpose(1, 2) for z in (q, k, v))  # (P B, H, T, Dh)
+        q, k = _rope(q)[:, :, t - n :], _rope(k)
+        mask = band_mask(t, blk["window"], x.device)[t - n :]
+        y = F.scaled_dot_product_attention(q, k, v, attn_mask=mask)  # (P B, H, n, Dh)
+        xt = x[:, :, t - n :] + self._linear(y.transpose(1, 2).reshape(p, b, n, c), blk["out"])
+        m = self._linear(F.gelu(self._linear(self._norm(xt, blk["norm2"]), blk["fc1"])),
+                         blk["fc2"])
+        return xt + m
+
+    def decode_last(self, z: torch.Tensor, n_frames: int) -> list[torch.Tensor]:
+        """Quantized latents of all parts (P, B, T', L) -> per part (B, n_frames, D_p)."""
+        x = self._linear(z, self.dec_in)
+        for blk in self.latent_blocks:
+            x = self._block(x, blk, x.shape[2])
+        p, b, t, c = x.shape
+        rep = self._linear(x, self.rep).repeat_interleave(self.factor, dim=2)
+        exp = self._linear(F.gelu(self._linear(x, self.exp1)), self.exp2)
+        x = rep + exp.reshape(p, b, t * self.factor, c)
+        for i, blk in enumerate(self.frame_blocks):
+            need = n_frames + (len(self.frame_blocks) - 1 - i) * (blk["window"] - 1)
+            x = self._block(x[:, :, max(0, x.shape[2] - need - blk["window"] + 1) :], blk, need)
+        return [codec.dec_out(x[j, :, -n_frames:]) for j, codec in enumerate(self.codecs)]
+
+
 def _tail(x: torch.Tensor, n: int) -> torch.Tensor:
     """The last ``n`` rows of x (all of x when shorter), as a fresh tensor."""
     return x[max(0, x.shape[0] - n) :].clone()
@@ -415,10 +517,27 @@ class MotionTokenizer(nn.Module):
         assert codes.shape[2] == self.num_parts, codes.shape
         n_frames = min(n_frames, codes.shape[1] * self.config.downsample)
         out = self.feat_mean.new_zeros(codes.shape[0], n_frames, self.config.feature_dim)
-        for i, p in enumerate(self.config.parts):
-            z = self.codec(p).rvq.decode(codes[:, :, i])
-            out[..., self.part_index(p)] = self.codec(p).decode_last(z, n_frames)
+        codecs = [self.codec(p) for p in self.config.parts]
+        zs = [c.rvq.decode(codes[:, :, i]) for i, c in enumerate(codecs)]
+        stacked = self._stacked_decoder(codecs)
+        if stacked is not None:
+            parts = stacked.decode_last(torch.stack(zs), n_frames)
+        else:
+            parts = [c.decode_last(z, n_frames) for c, z in zip(codecs, zs, strict=True)]
+        for p, y in zip(self.config.parts, parts, strict=True):
+            out[..., self.part_index(p)] = y
         return self.denormalize(out)
+
+    def _stacked_decoder(self, codecs: list[PartCodec]) -> _StackedDecoder | None:
+        """The parts' decoders stacked (built once, rebuilt when a weight changed), or None
+        when they cannot be (one part, conv blocks, no dual path)."""
+        if not _StackedDecoder.eligible(codecs):
+            return None
+        cached: _StackedDecoder | None = self.__dict__.get("_stacked")
+        if cached is None or cached.key != _StackedDecoder._key(codecs):
+            cached = _StackedDecoder(codecs)
+            self.__dict__["_stacked"] = cached
+        return cached
 
     def forward(self, features: torch.Tensor) -> dict[str, torch.Tensor]:
         """Training pass: features (B, T, D) -> recon (normalised), target, commit, codes."""

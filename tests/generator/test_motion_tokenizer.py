@@ -203,3 +203,21 @@ def test_band_mask_is_cached_per_shape_and_right() -> None:
     assert a is b  # built once: the streaming decoder asks for it every step
     i, j = torch.arange(7)[:, None], torch.arange(7)[None, :]
     assert torch.equal(a, (j <= i) & (j > i - 3))
+
+
+def test_stacked_part_decoders_follow_weight_changes() -> None:
+    """The parts' decoders run as one stacked set of kernels; changing a weight (training
+    between evaluations) re-stacks them, so the fast path never decodes with stale ones."""
+    m = MotionTokenizer(MotionTokenizerConfig(**{**TINY.__dict__, "dec_layers": 2})).eval()
+    codes = torch.randint(0, 16, (1, 9, m.num_parts, 6), generator=torch.Generator().manual_seed(8))
+    before = m.decode_last(codes, 8)
+    assert "_stacked" in m.__dict__  # the stacked path ran
+    with torch.no_grad():
+        m.codec("hands").dec_frames[0].qkv.weight.mul_(1.5)
+        m.codec("upper").dec_in.bias.add_(0.2)
+    after = m.decode_last(codes, 8)
+    torch.testing.assert_close(after, m.decode(codes)[:, -8:], atol=1e-5, rtol=1e-5)
+    assert not torch.allclose(after, before)
+    conv = MotionTokenizer(VARIANTS["conv-parts"]).eval()
+    conv.decode_last(codes[..., :6], 8)
+    assert "_stacked" not in conv.__dict__  # conv blocks decode part by part
