@@ -24,6 +24,7 @@ over all features (the "no body parts" variant).
 
 from __future__ import annotations
 
+import functools
 from dataclasses import asdict, dataclass, field
 from typing import TYPE_CHECKING, Any
 
@@ -105,23 +106,37 @@ def default_part_indices(feature_dim: int, parts: tuple[str, ...]) -> dict[str, 
 
 
 # --- blocks -----------------------------------------------------------------------------
+@functools.lru_cache(maxsize=64)
+def _rope_table(t: int, half: int, device: torch.device, dtype: torch.dtype
+                ) -> tuple[torch.Tensor, torch.Tensor]:
+    """cos, sin (T, half) of `_rope`, computed once per shape (the streaming decoder asks
+    for the same few lengths every step; rebuilding them was a third of its kernels)."""
+    freqs = 1.0 / (10000.0 ** (torch.arange(half, dtype=torch.float32, device=device) / half))
+    ang = torch.arange(t, dtype=torch.float32, device=device)[:, None] * freqs[None]  # (T, half)
+    return ang.cos().to(dtype), ang.sin().to(dtype)
+
+
 def _rope(x: torch.Tensor) -> torch.Tensor:
     """Rotary position embedding over the time axis of x (B, H, T, Dh): relative, so a
     block's output does not depend on where the sequence started (needed for streaming)."""
     t, dh = x.shape[-2], x.shape[-1]
     half = dh // 2
-    freqs = 1.0 / (10000.0 ** (torch.arange(half, dtype=torch.float32, device=x.device) / half))
-    ang = torch.arange(t, dtype=torch.float32, device=x.device)[:, None] * freqs[None]  # (T, half)
-    cos, sin = ang.cos().to(x.dtype), ang.sin().to(x.dtype)
+    cos, sin = _rope_table(t, half, x.device, x.dtype)
     x1, x2 = x[..., :half], x[..., half : 2 * half]
     return torch.cat([x1 * cos - x2 * sin, x1 * sin + x2 * cos, x[..., 2 * half :]], dim=-1)
 
 
-def band_mask(t: int, window: int, device: torch.device | None = None) -> torch.Tensor:
-    """(T, T) bool, True where query i may attend key j: i - window < j <= i."""
+@functools.lru_cache(maxsize=64)
+def _band_mask(t: int, window: int, device: torch.device | None) -> torch.Tensor:
     i = torch.arange(t, device=device)[:, None]
     j = torch.arange(t, device=device)[None, :]
     return (j <= i) & (j > i - window)
+
+
+def band_mask(t: int, window: int, device: torch.device | None = None) -> torch.Tensor:
+    """(T, T) bool, True where query i may attend key j: i - window < j <= i (cached per
+    shape: callers must not modify it)."""
+    return _band_mask(t, window, device)
 
 
 class AttentionBlock(nn.Module):
@@ -149,6 +164,21 @@ class AttentionBlock(nn.Module):
         y = F.scaled_dot_product_attention(q, k, v, attn_mask=mask)  # (B, H, T, Dh)
         x = x + self.out(y.transpose(1, 2).reshape(b, t, c))
         result: torch.Tensor = x + self.mlp(self.norm2(x))
+        return result
+
+    def forward_last(self, x: torch.Tensor, n: int) -> torch.Tensor:
+        """`forward`'s last ``n`` positions only: (B, T, C) -> (B, n, C). Keys and values
+        still come from all of x; queries, the output projection and the MLP run on n rows
+        (the streaming decoder needs 8 new frames, not the whole recomputed history)."""
+        b, t, c = x.shape
+        n = min(n, t)
+        q, k, v = self.qkv(self.norm1(x)).view(b, t, 3, self.heads, c // self.heads).unbind(2)
+        q, k, v = (z.transpose(1, 2) for z in (q, k, v))  # (B, H, T, Dh)
+        q, k = _rope(q)[:, :, t - n :], _rope(k)
+        mask = band_mask(t, self.window, x.device)[t - n :]
+        y = F.scaled_dot_product_attention(q, k, v, attn_mask=mask)  # (B, H, n, Dh)
+        xt = x[:, t - n :] + self.out(y.transpose(1, 2).reshape(b, n, c))
+        result: torch.Tensor = xt + self.mlp(self.norm2(xt))
         return result
 
 
@@ -250,6 +280,125 @@ class PartCodec(nn.Module):
         h = self.up(self.dec_latents(self.dec_in(z)))
         result: torch.Tensor = self.dec_out(self.dec_frames(h))
         return result
+
+    def decode_last(self, z: torch.Tensor, n_frames: int) -> torch.Tensor:
+        """`decode_latent`'s last ``n_frames`` frames, computing only what they depend on:
+        each frame-rate attention block produces just the rows the blocks after it read
+        (``window - 1`` more per later block) from the rows it itself reads. Equal to the
+        full decode up to float rounding (rotary angles start at another offset)."""
+        h = self.up(self.dec_latents(self.dec_in(z)))
+        blocks = list(self.dec_frames)
+        if not all(isinstance(blk, AttentionBlock) for blk in blocks):
+            full: torch.Tensor = self.dec_out(self.dec_frames(h))
+            return full[:, -n_frames:]  # conv blocks: no saving
+        for i, blk in enumerate(blocks):
+            assert isinstance(blk, AttentionBlock)
+            need = n_frames + (len(blocks) - 1 - i) * (blk.window - 1)  # rows made here
+            h = blk.forward_last(h[:, max(0, h.shape[1] - need - blk.window + 1) :], need)
+        result: torch.Tensor = self.dec_out(h[:, -n_frames:])
+        return result
+
+
+class _StackedDecoder:
+    """The streaming decoders of all body parts as one set of batched kernels: every
+    part has the same block shapes, so each linear layer of the three parts becomes one
+    `baddbmm` over stacked weights, each attention one kernel over parts x batch. Same
+    function as `PartCodec.decode_last` per part, up to float rounding (tested); a third
+    of its kernels, which is what the streaming decoder's time is made of (small
+    matmuls: docs/benchmarks.md). Weights are stacked once and re-stacked when any
+    parameter changes (training between evaluations)."""
+
+    def __init__(self, codecs: list[PartCodec]) -> None:
+        self.codecs = codecs
+        self.key = self._key(codecs)
+
+        def lin(mods: list[nn.Module]) -> tuple[torch.Tensor, torch.Tensor]:
+            lins = [m for m in mods if isinstance(m, nn.Linear) and m.bias is not None]
+            assert len(lins) == len(mods)
+            w = torch.stack([m.weight.detach().t() for m in lins]).contiguous()  # (P, in, out)
+            b = torch.stack([m.bias.detach() for m in lins if m.bias is not None])[:, None]
+            return w, b.contiguous()
+
+        def norm(mods: list[nn.Module]) -> tuple[torch.Tensor, torch.Tensor, float]:
+            lns = [m for m in mods if isinstance(m, nn.LayerNorm)]
+            assert len(lns) == len(mods)
+            w = torch.stack([m.weight.detach() for m in lns])[:, None]
+            b = torch.stack([m.bias.detach() for m in lns])[:, None]
+            return w, b, float(lns[0].eps)
+
+        def block(mods: list[nn.Module]) -> dict[str, Any]:
+            blocks = [m for m in mods if isinstance(m, AttentionBlock)]
+            assert len(blocks) == len(mods)
+            return {"heads": blocks[0].heads, "window": blocks[0].window,
+                    "norm1": norm([b.norm1 for b in blocks]), "qkv": lin([b.qkv for b in blocks]),
+                    "out": lin([b.out for b in blocks]), "norm2": norm([b.norm2 for b in blocks]),
+                    "fc1": lin([b.mlp[0] for b in blocks]), "fc2": lin([b.mlp[2] for b in blocks])}
+
+        def expand(u: DualPathUp, i: int) -> nn.Module:
+            assert u.expand_mlp is not None
+            return u.expand_mlp[i]
+
+        self.dec_in = lin([c.dec_in for c in codecs])
+        self.latent_blocks = [block([c.dec_latents[i] for c in codecs])
+                              for i in range(len(codecs[0].dec_latents))]
+        up = [c.up for c in codecs]
+        self.factor = up[0].factor
+        self.rep = lin([u.rep_proj for u in up])
+        self.exp1 = lin([expand(u, 0) for u in up])
+        self.exp2 = lin([expand(u, 2) for u in up])
+        self.frame_blocks = [block([c.dec_frames[i] for c in codecs])
+                             for i in range(len(codecs[0].dec_frames))]
+
+    @staticmethod
+    def _key(codecs: list[PartCodec]) -> tuple[tuple[int, int], ...]:
+        return tuple((p.data_ptr(), p._version) for c in codecs for p in c.parameters())
+
+    @staticmethod
+    def eligible(codecs: list[PartCodec]) -> bool:
+        return len(codecs) > 1 and all(
+            c.up.expand_mlp is not None
+            and all(isinstance(b, AttentionBlock) for b in (*c.dec_latents, *c.dec_frames))
+            for c in codecs)
+
+    @staticmethod
+    def _linear(x: torch.Tensor, wb: tuple[torch.Tensor, torch.Tensor]) -> torch.Tensor:
+        p, b, t, _ = x.shape  # (P, B, T, C_in) -> (P, B, T, C_out)
+        return torch.baddbmm(wb[1], x.reshape(p, b * t, -1), wb[0]).view(p, b, t, -1)
+
+    @staticmethod
+    def _norm(x: torch.Tensor, wbe: tuple[torch.Tensor, torch.Tensor, float]) -> torch.Tensor:
+        w, b, eps = wbe
+        return F.layer_norm(x, (x.shape[-1],), eps=eps) * w[:, None] + b[:, None]
+
+    def _block(self, x: torch.Tensor, blk: dict[str, Any], n: int) -> torch.Tensor:
+        """`AttentionBlock.forward_last` for all parts: (P, B, T, C) -> (P, B, n, C)."""
+        p, b, t, c = x.shape
+        n = min(n, t)
+        h = blk["heads"]
+        qkv = self._linear(self._norm(x, blk["norm1"]), blk["qkv"])
+        q, k, v = qkv.view(p * b, t, 3, h, c // h).unbind(2)
+        q, k, v = (z.transpose(1, 2) for z in (q, k, v))  # (P B, H, T, Dh)
+        q, k = _rope(q)[:, :, t - n :], _rope(k)
+        mask = band_mask(t, blk["window"], x.device)[t - n :]
+        y = F.scaled_dot_product_attention(q, k, v, attn_mask=mask)  # (P B, H, n, Dh)
+        xt = x[:, :, t - n :] + self._linear(y.transpose(1, 2).reshape(p, b, n, c), blk["out"])
+        m = self._linear(F.gelu(self._linear(self._norm(xt, blk["norm2"]), blk["fc1"])),
+                         blk["fc2"])
+        return xt + m
+
+    def decode_last(self, z: torch.Tensor, n_frames: int) -> list[torch.Tensor]:
+        """Quantized latents of all parts (P, B, T', L) -> per part (B, n_frames, D_p)."""
+        x = self._linear(z, self.dec_in)
+        for blk in self.latent_blocks:
+            x = self._block(x, blk, x.shape[2])
+        p, b, t, c = x.shape
+        rep = self._linear(x, self.rep).repeat_interleave(self.factor, dim=2)
+        exp = self._linear(F.gelu(self._linear(x, self.exp1)), self.exp2)
+        x = rep + exp.reshape(p, b, t * self.factor, c)
+        for i, blk in enumerate(self.frame_blocks):
+            need = n_frames + (len(self.frame_blocks) - 1 - i) * (blk["window"] - 1)
+            x = self._block(x[:, :, max(0, x.shape[2] - need - blk["window"] + 1) :], blk, need)
+        return [codec.dec_out(x[j, :, -n_frames:]) for j, codec in enumerate(self.codecs)]
 
 
 def _tail(x: torch.Tensor, n: int) -> torch.Tensor:
@@ -361,6 +510,35 @@ class MotionTokenizer(nn.Module):
         ]
         return self.denormalize(self.decode_normalized(quantized))
 
+    @torch.no_grad()
+    def decode_last(self, codes: torch.Tensor, n_frames: int) -> torch.Tensor:
+        """`decode`'s last ``n_frames`` frames (B, n_frames, D), without computing the
+        others (what streaming needs: the history only feeds the new frames)."""
+        assert codes.shape[2] == self.num_parts, codes.shape
+        n_frames = min(n_frames, codes.shape[1] * self.config.downsample)
+        out = self.feat_mean.new_zeros(codes.shape[0], n_frames, self.config.feature_dim)
+        codecs = [self.codec(p) for p in self.config.parts]
+        zs = [c.rvq.decode(codes[:, :, i]) for i, c in enumerate(codecs)]
+        stacked = self._stacked_decoder(codecs)
+        if stacked is not None:
+            parts = stacked.decode_last(torch.stack(zs), n_frames)
+        else:
+            parts = [c.decode_last(z, n_frames) for c, z in zip(codecs, zs, strict=True)]
+        for p, y in zip(self.config.parts, parts, strict=True):
+            out[..., self.part_index(p)] = y
+        return self.denormalize(out)
+
+    def _stacked_decoder(self, codecs: list[PartCodec]) -> _StackedDecoder | None:
+        """The parts' decoders stacked (built once, rebuilt when a weight changed), or None
+        when they cannot be (one part, conv blocks, no dual path)."""
+        if not _StackedDecoder.eligible(codecs):
+            return None
+        cached: _StackedDecoder | None = self.__dict__.get("_stacked")
+        if cached is None or cached.key != _StackedDecoder._key(codecs):
+            cached = _StackedDecoder(codecs)
+            self.__dict__["_stacked"] = cached
+        return cached
+
     def forward(self, features: torch.Tensor) -> dict[str, torch.Tensor]:
         """Training pass: features (B, T, D) -> recon (normalised), target, commit, codes."""
         latents = self.encode_latents(features)
@@ -403,13 +581,16 @@ class MotionTokenizer(nn.Module):
 
     @torch.no_grad()
     def decode_step(
-        self, state: DecodeState, codes: torch.Tensor
+        self, state: DecodeState, codes: torch.Tensor, *, full: bool = False
     ) -> tuple[torch.Tensor, DecodeState]:
-        """(state, codes (k, P, Q)) -> (features (4k, D), new state); equals `decode`."""
+        """(state, codes (k, P, Q)) -> (features (4k, D), new state); equals `decode`.
+
+        Only the new frames are computed (`decode_last`); ``full=True`` decodes the whole
+        history and keeps the new frames (the reference path, for A/B benchmarks)."""
         assert codes.ndim == 3 and codes.shape[1] == self.num_parts, codes.shape
         buf = torch.cat([state.codes, codes.to(state.codes.device, torch.long)])
-        feats = self.decode(buf[None])[0]  # (4 h, D)
         n_frames = codes.shape[0] * self.config.downsample
+        feats = (self.decode(buf[None]) if full else self.decode_last(buf[None], n_frames))[0]
         keep = self.config.decoder_history_latents
         new = DecodeState(_tail(buf, keep), state.frames_out + n_frames)
         return feats[feats.shape[0] - n_frames :], new
