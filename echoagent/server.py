@@ -23,7 +23,7 @@ import time
 from collections.abc import Callable
 from dataclasses import asdict, dataclass
 from http import HTTPStatus
-from typing import Any
+from typing import Any, Protocol
 
 import anyio
 import numpy as np
@@ -67,10 +67,35 @@ def check_bind(host: str, token: str | None) -> None:
         )
 
 
+def bearer_refusal(header: str, token: str | None) -> HTTPStatus | None:
+    """The HTTP status that refuses a handshake with this ``Authorization`` header, or None
+    when it may go on: no token configured, or ``Bearer <token>`` matching (constant time).
+    A missing header is 401, a wrong one 403. Every front end of the server uses it."""
+    if token is None:
+        return None
+    scheme, _, given = header.partition(" ")
+    if scheme.lower() == "bearer" and hmac.compare_digest(given.strip().encode(), token.encode()):
+        return None
+    return HTTPStatus.FORBIDDEN if header else HTTPStatus.UNAUTHORIZED
+
+
+class Connection(Protocol):
+    """What the session loop needs of an accepted websocket: websockets' own connection,
+    or an adapter over another server's (``echoagent.serve_ray`` wraps Starlette's).
+    ``recv`` and ``send`` raise `websockets.exceptions.ConnectionClosed` once the peer is
+    gone."""
+
+    async def recv(self) -> str | bytes: ...
+
+    async def send(self, message: str | bytes) -> None: ...
+
+    async def close(self, code: int = 1000, reason: str = "") -> None: ...
+
+
 @dataclass
 class _Conn:
     id: int
-    ws: ServerConnection
+    ws: Connection
     session: GeneratorSession | None = None
     busy: bool = False
     tokens: float = 0.0
@@ -146,9 +171,18 @@ class MotionServer:
         """Stop accepting, finish in-flight steps, close every connection (1012)."""
         if self._server is None:
             return
-        self._draining = True
         server, self._server = self._server, None
         server.close(close_connections=False)
+        await self.drain(timeout)
+        await server.wait_closed()
+        self._done.set()
+
+    async def drain(self, timeout: float = 10.0) -> None:
+        """Refuse new connections, let in-flight steps finish and close every connection
+        with 1012 (service restart) so its client reconnects elsewhere. `shutdown` does
+        this after it stops listening; a front end that owns no listener (a Ray Serve
+        replica going away) calls it directly."""
+        self._draining = True
         for conn in list(self._conns.values()):
             if not conn.busy:
                 await _close(conn.ws, 1012, "server shutting down")
@@ -157,29 +191,27 @@ class MotionServer:
                 await anyio.sleep(0.01)
         for conn in list(self._conns.values()):
             await _close(conn.ws, 1012, "server shutting down")
-        await server.wait_closed()
-        self._done.set()
 
     # --- handshake --------------------------------------------------------------------
 
     def _authorize(self, connection: ServerConnection, request: Request) -> Response | None:
-        if self.token is None:
+        status = bearer_refusal(request.headers.get("Authorization", ""), self.token)
+        if status is None:
             return None
-        header = request.headers.get("Authorization", "")
-        scheme, _, given = header.partition(" ")
-        ok = scheme.lower() == "bearer" and hmac.compare_digest(
-            given.strip().encode(), self.token.encode()
-        )
-        if ok:
-            return None
-        status = HTTPStatus.FORBIDDEN if header else HTTPStatus.UNAUTHORIZED
         response = connection.respond(status, "a valid bearer token is required\n")
         response.headers["WWW-Authenticate"] = 'Bearer realm="echoagent"'
         return response
 
     # --- one connection ---------------------------------------------------------------
 
-    async def _handle(self, ws: ServerConnection) -> None:
+    async def serve_connection(self, ws: Connection) -> None:
+        """Run the protocol on one accepted websocket until it ends (hello, requests,
+        limits, session cleanup). The websockets listener calls it for each connection;
+        another front end (``echoagent.serve_ray``) calls it after its own handshake and
+        token check (`bearer_refusal`)."""
+        await self._handle(ws)
+
+    async def _handle(self, ws: Connection) -> None:
         if self._draining:
             await _close(ws, 1012, "server shutting down")
             return
@@ -223,7 +255,7 @@ class MotionServer:
                 with anyio.CancelScope(shield=True):
                     await conn.session.close()
 
-    async def _send_error(self, ws: ServerConnection, code: str, message: str, **extra: Any) -> None:
+    async def _send_error(self, ws: Connection, code: str, message: str, **extra: Any) -> None:
         self.errors_sent += 1
         with contextlib.suppress(ConnectionClosed):
             await ws.send(p.encode_json(p.error(code, message, **extra)))
@@ -312,7 +344,7 @@ class MotionServer:
         return p.encode_motion(seq, chunk, conn.session.steps_done)
 
 
-async def _close(ws: ServerConnection, code: int, reason: str) -> None:
+async def _close(ws: Connection, code: int, reason: str) -> None:
     with contextlib.suppress(ConnectionClosed):
         await ws.close(code, reason)
 
@@ -345,5 +377,6 @@ async def serve_until_signalled(
         tg.cancel_scope.cancel()
 
 
-__all__ = ["TOKEN_ENV", "MotionServer", "ServerLimits", "check_bind", "is_loopback",
+__all__ = ["TOKEN_ENV", "Connection", "MotionServer", "ServerLimits", "bearer_refusal", "check_bind",
+           "is_loopback",
            "serve_until_signalled", "token_from_env"]
