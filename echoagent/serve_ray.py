@@ -187,6 +187,17 @@ def make_generator(config: RayServeConfig) -> MotionGenerator:
     return gen
 
 
+async def _deny(websocket: WebSocket, status: int) -> None:
+    """Refuse the handshake with ``status`` (401/403) where the server can send an HTTP
+    response; otherwise close before accepting, which the ASGI server answers with 403."""
+    if "websocket.http.response" in websocket.scope.get("extensions", {}):
+        response = PlainTextResponse("a valid bearer token is required\n", status_code=status,
+                                     headers={"WWW-Authenticate": 'Bearer realm="echoagent"'})
+        await websocket.send_denial_response(response)
+    else:
+        await websocket.close(code=1008, reason="a valid bearer token is required")
+
+
 api = FastAPI(title="echoagent motion server", docs_url=None, redoc_url=None, openapi_url=None)
 
 
@@ -229,17 +240,6 @@ class MotionReplica:
         # Serve calls this when the replica is shut down (downscale, redeploy,
         # serve.shutdown): finish in-flight steps, close with 1012 so clients reconnect.
         await self.server.drain(timeout=max(0.0, self.config.graceful_shutdown_timeout_s - 1.0))
-
-
-async def _deny(websocket: WebSocket, status: int) -> None:
-    """Refuse the handshake with ``status`` (401/403) where the server can send an HTTP
-    response; otherwise close before accepting, which the ASGI server answers with 403."""
-    if "websocket.http.response" in websocket.scope.get("extensions", {}):
-        response = PlainTextResponse("a valid bearer token is required\n", status_code=status,
-                                     headers={"WWW-Authenticate": 'Bearer realm="echoagent"'})
-        await websocket.send_denial_response(response)
-    else:
-        await websocket.close(code=1008, reason="a valid bearer token is required")
 
 
 def deployment_options(config: RayServeConfig) -> dict[str, Any]:

@@ -1,0 +1,282 @@
+"""The motion server on Ray Serve (``echoagent.serve_ray``), on a local Ray instance.
+
+One Ray instance (2 CPUs) and one Serve instance for the module, with two applications:
+``/`` runs one replica of the shipped model with a token, ``/fake`` two replicas of the
+fake generator (cheap processes for the fault and capacity tests). Starting it takes about
+20 s on the 2-core build machine; the whole file about a minute. Marked ``ray``: CI runs it
+(the test extra installs ``ray[serve]``).
+"""
+
+from __future__ import annotations
+
+import os
+import signal
+import socket
+import time
+from collections.abc import Iterator
+from typing import Any
+
+import anyio
+import numpy as np
+import pytest
+
+ray = pytest.importorskip("ray", reason="needs the ray extra: pip install 'echoagent[ray]'")
+serve = pytest.importorskip("ray.serve")
+
+from websockets.asyncio.client import connect  # noqa: E402
+
+from echoagent import protocol as p  # noqa: E402
+from echoagent.client import MotionClient  # noqa: E402
+from echoagent.constants import SAMPLES_PER_STEP  # noqa: E402
+from echoagent.errors import AuthenticationError, ConfigurationError, ConnectionError_  # noqa: E402
+from echoagent.generator.base import GeneratorConfig  # noqa: E402
+from echoagent.generator.local import LocalGenerator  # noqa: E402
+from echoagent.generator.remote import RemoteGenerator, RemoteGeneratorSession  # noqa: E402
+from echoagent.motion.clip import MotionClip  # noqa: E402
+from echoagent.motion.skeleton import NUM_JOINTS  # noqa: E402
+from echoagent.packets import ActionStarted  # noqa: E402
+from echoagent.serve_ray import (  # noqa: E402
+    DEPLOYMENT_NAME,
+    REPLICA_HEADER,
+    RayServeConfig,
+    deployment_options,
+    motion_app,
+    parse_autoscale,
+)
+from echoagent.testing import tone  # noqa: E402
+
+pytestmark = [pytest.mark.ray, pytest.mark.anyio]
+TOKEN = "ray-s3cret"
+FAKE_SESSIONS = 3  # connections per fake replica
+
+
+@pytest.fixture
+def anyio_backend() -> str:
+    return "asyncio"
+
+
+def _free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return int(s.getsockname()[1])
+
+
+@pytest.fixture(scope="module")
+def cluster() -> Iterator[dict[str, str]]:
+    ray.init(num_cpus=2, include_dashboard=False, log_to_driver=False,
+             configure_logging=False)
+    try:
+        port = _free_port()
+        serve.start(http_options={"host": "127.0.0.1", "port": port})
+        serve.run(motion_app(RayServeConfig(host="127.0.0.1", token=TOKEN, replicas=1)),
+                  name="local", route_prefix="/")
+        serve.run(motion_app(RayServeConfig(generator="fake", host="127.0.0.1", replicas=2,
+                                            sessions=FAKE_SESSIONS, waiting=1, num_cpus=0.5)),
+                  name="fake", route_prefix="/fake")
+        yield {"local": f"ws://127.0.0.1:{port}/", "fake": f"ws://127.0.0.1:{port}/fake/"}
+    finally:
+        serve.shutdown()
+        ray.shutdown()
+
+
+def _steps(n: int) -> list[np.ndarray]:
+    audio = np.concatenate([tone(1.0), np.zeros(SAMPLES_PER_STEP * n, np.float32)])
+    return [audio[i * SAMPLES_PER_STEP : (i + 1) * SAMPLES_PER_STEP] for i in range(n)]
+
+
+def _clip(frames: int = 16) -> MotionClip:
+    rot = np.zeros((frames, NUM_JOINTS, 4), np.float32)
+    rot[..., 0] = 1.0
+    rot[:, 7] = (0.9, 0.0, 0.0, 0.43)
+    return MotionClip(np.zeros((frames, 3), np.float32), rot)
+
+
+def _replica_of(session: RemoteGeneratorSession) -> str:
+    assert session._channel is not None
+    response = session._channel.ws.response
+    assert response is not None
+    return str(response.headers[REPLICA_HEADER])
+
+
+def _replica_actors(app: str) -> dict[str, Any]:
+    """replica id -> actor handle of the app's live replicas."""
+    out = {}
+    for entry in ray.util.list_named_actors(all_namespaces=True):
+        prefix = f"SERVE_REPLICA::{app}#{DEPLOYMENT_NAME}#"
+        if entry["name"].startswith(prefix):
+            out[entry["name"][len(prefix):]] = ray.get_actor(entry["name"],
+                                                            namespace=entry["namespace"])
+    return out
+
+
+def _kill_process_of(app: str, replica_id: str) -> int:
+    actor = _replica_actors(app)[replica_id]
+    pid = int(ray.get(actor.__ray_call__.remote(lambda _self: os.getpid())))
+    os.kill(pid, signal.SIGKILL)
+    return pid
+
+
+def _wait_for_idle_replicas(app: str, n: int, timeout: float = 120.0) -> None:
+    """Until the app has ``n`` running replicas and none holds a connection (earlier
+    tests' connections are closed)."""
+    deadline = time.monotonic() + timeout
+    while True:
+        actors = _replica_actors(app)
+        ongoing = [ray.get(a.get_num_ongoing_requests.remote()) for a in actors.values()]
+        if _running_replicas(app) == n and len(actors) == n and not any(ongoing):
+            return
+        assert time.monotonic() < deadline, f"replicas of {app}: {ongoing}"
+        time.sleep(0.5)
+
+
+def _running_replicas(app: str) -> int:
+    status = serve.status().applications[app].deployments[DEPLOYMENT_NAME]
+    return int(status.replica_states.get("RUNNING", 0))
+
+
+# --- the application and its configuration (no Ray instance needed) ------------------
+
+
+def test_the_config_maps_onto_serve_options() -> None:
+    fixed = deployment_options(RayServeConfig(sessions=6, waiting=2, replicas=3, num_gpus=0.5))
+    assert fixed["max_ongoing_requests"] == 6 and fixed["max_queued_requests"] == 2
+    assert fixed["num_replicas"] == 3 and "autoscaling_config" not in fixed
+    assert fixed["ray_actor_options"] == {"num_cpus": 1.0, "num_gpus": 0.5}
+    assert RayServeConfig(num_gpus=0.5).resolved_device == "cuda"
+    assert RayServeConfig().resolved_device == "cpu"
+    scaled = deployment_options(RayServeConfig(sessions=8, autoscale=parse_autoscale("1:4")))
+    assert "num_replicas" not in scaled
+    assert scaled["autoscaling_config"]["min_replicas"] == 1
+    assert scaled["autoscaling_config"]["max_replicas"] == 4
+    assert scaled["autoscaling_config"]["target_ongoing_requests"] == 6.0
+    assert RayServeConfig.from_args({"autoscale": [0, 2]}).autoscale == (0, 2)
+
+
+def test_bad_configs_and_an_exposed_app_without_a_token_are_refused(
+        monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.delenv("ECHOAGENT_TOKEN", raising=False)
+    with pytest.raises(ConfigurationError, match="without a token"):
+        motion_app(RayServeConfig(host="0.0.0.0"))
+    with pytest.raises(ConfigurationError, match="unknown echoagent Serve args: replica\\b"):
+        RayServeConfig.from_args({"replica": 2})
+    with pytest.raises(ConfigurationError, match="MIN:MAX"):
+        parse_autoscale("4")
+    with pytest.raises(ConfigurationError, match="autoscale"):
+        RayServeConfig(autoscale=(3, 1))
+    with pytest.raises(ConfigurationError, match="generator"):
+        RayServeConfig(generator="gpt")
+    monkeypatch.setenv("ECHOAGENT_TOKEN", "from-env")
+    motion_app(RayServeConfig(host="0.0.0.0"))  # the environment's token counts
+
+
+# --- on the local Ray instance --------------------------------------------------------
+
+
+async def test_a_session_through_ray_serve_equals_the_model_in_process(
+        cluster: dict[str, str]) -> None:
+    local = LocalGenerator(threads=1)
+    async with RemoteGenerator(cluster["local"], token=TOKEN) as remote:
+        assert remote.info.name == local.info.name
+        assert remote.info.joint_names == local.info.joint_names
+        sl = await local.open(GeneratorConfig(seed=4))
+        sr = await remote.open(GeneratorConfig(seed=4))
+        for audio in _steps(6):
+            a, b = await sl.step(audio), await sr.step(audio)
+            np.testing.assert_allclose(a.rotations, b.rotations, atol=1e-5)
+            np.testing.assert_allclose(a.root_pos, b.root_pos, atol=1e-5)
+            np.testing.assert_allclose(a.face, b.face, atol=1e-5)
+        await sl.rollback(2)
+        await sr.rollback(2)
+        assert sr.steps_done == sl.steps_done == 4
+        a, b = await sl.step(_steps(1)[0]), await sr.step(_steps(1)[0])
+        np.testing.assert_allclose(a.rotations, b.rotations, atol=1e-5)
+        ex_l = await local.encode_exemplar("raise_up_left_hand", _clip())
+        ex_r = await remote.encode_exemplar("raise_up_left_hand", _clip())
+        np.testing.assert_array_equal(ex_l.tokens, ex_r.tokens)
+
+
+async def test_the_token_is_checked_before_the_websocket_opens(cluster: dict[str, str]) -> None:
+    with pytest.raises(AuthenticationError, match="no token"):
+        await RemoteGenerator(cluster["local"]).connect()
+    with pytest.raises(AuthenticationError, match="refused"):
+        await RemoteGenerator(cluster["local"], token="wrong").connect()
+
+
+async def test_protocol_errors_behind_ray_are_those_of_echoagent_serve(
+        cluster: dict[str, str]) -> None:
+    async with connect(cluster["fake"], compression=None) as ws:
+        hello = p.decode_json(str(await ws.recv()))
+        assert hello["type"] == "hello" and hello["limits"]["max_sessions"] == FAKE_SESSIONS
+        await ws.send(p.encode_step(0, np.zeros(SAMPLES_PER_STEP, np.float32), None))
+        assert p.decode_json(str(await ws.recv()))["code"] == p.NOT_OPEN
+        await ws.send("{not json")
+        assert p.decode_json(str(await ws.recv()))["code"] == p.BAD_MESSAGE
+        await ws.send(p.encode_json({"type": "ping", "t": 7}))
+        assert p.decode_json(str(await ws.recv())) == {"type": "pong", "t": 7}
+
+
+async def test_a_killed_replica_costs_one_reconnect_and_the_session_goes_on(
+        cluster: dict[str, str]) -> None:
+    """Kill the process of the replica that holds the session, mid-run: the client sees
+    the dropped connection, reconnects through the same address onto the live replica and
+    the motion goes on from silence; a tool call after the kill still starts its action,
+    and Serve replaces the dead replica."""
+    async with RemoteGenerator(cluster["fake"]) as remote, MotionClient(
+        remote, realtime=False, config=GeneratorConfig(seed=2), exemplar_loader=lambda _: _clip()
+    ) as client:
+        client.push_audio(tone(6.0), response_id="r")
+        seqs: list[int] = []
+        killed = started = None
+        async for packet in client:
+            seqs.append(packet.seq)
+            if packet.seq == 4:
+                session = client._session  # the RemoteGeneratorSession the client steps
+                assert isinstance(session, RemoteGeneratorSession)
+                killed = _replica_of(session)
+                _kill_process_of("fake", killed)
+            if packet.seq == 10:
+                await client.send_action("raise_up_right_hand")
+            if any(isinstance(e, ActionStarted) for e in packet.events):
+                started = packet.seq
+            if packet.seq == 16:
+                break
+        assert seqs == list(range(17))  # no packet lost or repeated
+        assert started is not None and started > 10
+        assert session.reconnects == 1
+        assert _replica_of(session) != killed  # placed on the live replica
+        assert session._server_steps < session.steps_done  # the server side began anew
+    deadline = time.monotonic() + 120
+    while _running_replicas("fake") < 2 or killed in _replica_actors("fake"):
+        assert time.monotonic() < deadline, "Serve did not replace the killed replica"
+        time.sleep(0.5)
+
+
+async def test_beyond_capacity_a_session_waits_for_a_free_place(
+        cluster: dict[str, str]) -> None:
+    """Ray routes a connection only to a replica below ``max_ongoing_requests``: with every
+    place taken the next one waits in Ray's queue (never a too_many_sessions error from an
+    overfull replica), and is served once a place frees up."""
+    _wait_for_idle_replicas("fake", 2)
+    held = [await connect(cluster["fake"], compression=None, open_timeout=30)
+            for _ in range(2 * FAKE_SESSIONS)]
+    try:
+        for ws in held:
+            assert p.decode_json(str(await ws.recv()))["type"] == "hello"
+        # Every place is taken: the next session waits in Ray's queue, and is served as
+        # soon as another one ends.
+        served: list[str] = []
+
+        async def wait_for_a_place() -> None:
+            async with RemoteGenerator(cluster["fake"], connect_timeout=60.0) as gen:
+                served.append(gen.info.name)
+
+        async with anyio.create_task_group() as tg:
+            tg.start_soon(wait_for_a_place)
+            await anyio.sleep(1.0)
+            assert not served  # every place is still taken
+            await held.pop().close()
+        assert served == ["fake"]
+    finally:
+        for ws in held:
+            await ws.close()
+
