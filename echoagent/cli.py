@@ -582,6 +582,21 @@ def serve(
         int | None,
         typer.Option("--viewer", help="Also serve the live viewer page on this port (loopback)."),
     ] = None,
+    ray: Annotated[
+        bool, typer.Option("--ray", help="Run on Ray Serve: replicas behind one address "
+                           "(needs echoagent[ray]; docs/deploy.md). --max-sessions is per replica.")
+    ] = False,
+    replicas: Annotated[int | None, typer.Option(help="--ray: a fixed number of replicas (default 1).")] = None,
+    autoscale: Annotated[
+        str | None, typer.Option(help="--ray: MIN:MAX replicas, scaled on open connections.")
+    ] = None,
+    num_gpus: Annotated[float, typer.Option(help="--ray: GPUs per replica (may be fractional; "
+                                            "a GPU replica runs on cuda).")] = 0.0,
+    num_cpus: Annotated[float, typer.Option(help="--ray: CPUs each replica reserves.")] = 1.0,
+    ray_address: Annotated[
+        str | None, typer.Option(help="--ray: join this Ray cluster (default: $RAY_ADDRESS, "
+                                 "else start a local instance).")
+    ] = None,
 ) -> None:
     """Serve the motion generator over websockets (protocol: docs/protocol.md)."""
     import logging
@@ -592,6 +607,14 @@ def serve(
     from echoagent.server import MotionServer, ServerLimits, serve_until_signalled, token_from_env
 
     logging.basicConfig(level=logging.INFO, format="%(asctime)s %(name)s %(message)s")
+    if ray:
+        _serve_ray(host=host, port=port, token=token_from_env(token), generator=generator,
+                   weights=weights, device=device, max_sessions=max_sessions,
+                   idle_timeout=idle_timeout, replicas=replicas, autoscale=autoscale,
+                   num_gpus=num_gpus, num_cpus=num_cpus, address=ray_address, viewer=viewer)
+        return
+    if replicas is not None or autoscale is not None or num_gpus or ray_address is not None:
+        raise _fail("--replicas, --autoscale, --num-gpus and --ray-address need --ray")
     if generator == "fake":
         from echoagent.testing import FakeGenerator
 
@@ -640,6 +663,43 @@ def serve(
         raise _fail(str(err)) from err
     except OSError as err:
         raise _fail(f"cannot listen on {host}:{port}: {err}", 1) from err
+
+
+def _serve_ray(*, host: str, port: int, token: str | None, generator: str,
+               weights: str | None, device: str, max_sessions: int, idle_timeout: float,
+               replicas: int | None, autoscale: str | None, num_gpus: float, num_cpus: float,
+               address: str | None, viewer: int | None) -> None:
+    """``echoagent serve --ray``: the motion server as a Ray Serve application."""
+    from echoagent.errors import EchoAgentError
+
+    if viewer is not None:
+        raise _fail("--viewer taps one process's sessions; it does not work with --ray")
+    if replicas is not None and autoscale is not None:
+        raise _fail("pass --replicas N or --autoscale MIN:MAX, not both")
+    try:
+        from echoagent import serve_ray
+    except ImportError as err:
+        raise _fail(f"--ray needs Ray Serve: pip install 'echoagent[ray]' ({err})", 1) from err
+    try:
+        config = serve_ray.RayServeConfig(
+            generator=generator, weights=weights,
+            device=None if device == "cpu" and num_gpus > 0 else device,
+            sessions=max_sessions, replicas=replicas or 1,
+            autoscale=serve_ray.parse_autoscale(autoscale) if autoscale else None,
+            num_gpus=num_gpus, num_cpus=num_cpus, host=host, token=token,
+            idle_timeout=idle_timeout,
+        )
+
+        def ready(url: str) -> None:
+            shape = (f"autoscaling {config.autoscale[0]}-{config.autoscale[1]} replicas"
+                     if config.autoscale else f"{config.replicas} replica(s)")
+            typer.echo(f"echoagent motion server on Ray Serve at {url} ({shape}, "
+                       f"{config.sessions} connections each, generator {generator}); "
+                       "Ctrl-C to stop")
+
+        serve_ray.run_local(config, port=port, address=address, ready=ready)
+    except EchoAgentError as err:
+        raise _fail(str(err)) from err
 
 
 # --- simulate (echoagent.sim) ---------------------------------------------------------

@@ -37,7 +37,7 @@ from typing import Any
 
 from fastapi import FastAPI, WebSocket
 from ray import serve
-from ray.serve.deployment import Application
+from ray.serve.deployment import Application, Deployment
 from starlette.responses import PlainTextResponse
 from websockets.exceptions import ConnectionClosed
 from websockets.frames import Close
@@ -201,7 +201,6 @@ async def _deny(websocket: WebSocket, status: int) -> None:
 api = FastAPI(title="echoagent motion server", docs_url=None, redoc_url=None, openapi_url=None)
 
 
-@serve.deployment(name=DEPLOYMENT_NAME)
 @serve.ingress(api)
 class MotionReplica:
     """One replica: one generator and the motion server's connection loop, no listener
@@ -242,6 +241,9 @@ class MotionReplica:
         await self.server.drain(timeout=max(0.0, self.config.graceful_shutdown_timeout_s - 1.0))
 
 
+motion_deployment: Deployment = serve.deployment(name=DEPLOYMENT_NAME)(MotionReplica)
+
+
 def deployment_options(config: RayServeConfig) -> dict[str, Any]:
     """The Serve deployment options the config stands for."""
     options: dict[str, Any] = {
@@ -271,7 +273,8 @@ def motion_app(config: RayServeConfig) -> Application:
     Refuses a non-loopback ``host`` without a token before anything starts."""
     token = config.token or os.environ.get(TOKEN_ENV) or None
     check_bind(config.host, token)
-    return MotionReplica.options(**deployment_options(config)).bind(replace(config, token=token))
+    options = deployment_options(config)
+    return motion_deployment.options(**options).bind(replace(config, token=token))
 
 
 def build_app(args: dict[str, Any]) -> Application:
@@ -313,7 +316,7 @@ def run_local(
         for sig, handler in previous.items():
             signal.signal(sig, handler)
         with contextlib.suppress(Exception):
-            serve.shutdown()
+            serve.shutdown()  # type: ignore[no-untyped-call]
         ray.shutdown()
 
 
@@ -323,6 +326,6 @@ def url_for(host: str, port: int) -> str:
     return f"ws://{shown}:{port}/"
 
 
-__all__ = ["APP_NAME", "DEPLOYMENT_NAME", "REPLICA_HEADER", "MotionReplica", "RayServeConfig",
+__all__ = ["APP_NAME", "DEPLOYMENT_NAME", "REPLICA_HEADER", "MotionReplica", "RayServeConfig", "motion_deployment",
            "build_app", "deployment_options", "make_generator", "motion_app", "parse_autoscale",
            "run_local", "url_for"]

@@ -47,8 +47,9 @@ ALLOWED: dict[str, set[str]] = {
 # covers every module under the first that imports any module under the second.
 KNOWN_VIOLATIONS: set[tuple[str, str]] = set()
 
-# Modules that must not be loaded by `import echoagent` (rule c).
-HEAVY = ("torch",)
+# Modules that must not be loaded by `import echoagent` (rule c): torch, and the optional
+# Ray Serve stack (`echoagent.serve_ray`, the `ray` extra).
+HEAVY = ("torch", "ray", "fastapi")
 
 
 @dataclass

@@ -12,6 +12,8 @@ from __future__ import annotations
 import os
 import signal
 import socket
+import subprocess
+import sys
 import time
 from collections.abc import Iterator
 from typing import Any
@@ -28,7 +30,7 @@ from websockets.asyncio.client import connect  # noqa: E402
 from echoagent import protocol as p  # noqa: E402
 from echoagent.client import MotionClient  # noqa: E402
 from echoagent.constants import SAMPLES_PER_STEP  # noqa: E402
-from echoagent.errors import AuthenticationError, ConfigurationError, ConnectionError_  # noqa: E402
+from echoagent.errors import AuthenticationError, ConfigurationError  # noqa: E402
 from echoagent.generator.base import GeneratorConfig  # noqa: E402
 from echoagent.generator.local import LocalGenerator  # noqa: E402
 from echoagent.generator.remote import RemoteGenerator, RemoteGeneratorSession  # noqa: E402
@@ -167,6 +169,49 @@ def test_bad_configs_and_an_exposed_app_without_a_token_are_refused(
         RayServeConfig(generator="gpt")
     monkeypatch.setenv("ECHOAGENT_TOKEN", "from-env")
     motion_app(RayServeConfig(host="0.0.0.0"))  # the environment's token counts
+
+
+def _cli(*args: str, **kwargs: Any) -> subprocess.Popen[str]:
+    env = {k: v for k, v in os.environ.items() if k not in ("ECHOAGENT_TOKEN", "RAY_ADDRESS")}
+    return subprocess.Popen([sys.executable, "-m", "echoagent.cli", "serve", *args], env=env,
+                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, **kwargs)
+
+
+def test_serve_ray_options_are_checked_before_ray_starts() -> None:
+    out, _ = _cli("--replicas", "2").communicate(timeout=60)
+    assert "need --ray" in out
+    out, _ = _cli("--ray", "--host", "0.0.0.0").communicate(timeout=60)
+    assert "without a token" in out
+    proc = _cli("--ray", "--replicas", "2", "--autoscale", "1:3")
+    assert "not both" in proc.communicate(timeout=60)[0] and proc.returncode == 2
+
+
+async def test_echoagent_serve_ray_serves_and_stops_on_sigint() -> None:
+    """The one command: a local Ray instance, the app on the given port, a session
+    served, Ctrl-C shuts the app and Ray down (exit 0). Runs before the module's
+    instance starts (one Ray instance at a time on a small machine)."""
+    port = _free_port()
+    proc = _cli("--ray", "--generator", "fake", "--replicas", "1", "--num-cpus", "0.5",
+                "--port", str(port))
+    lines: list[str] = []
+    try:
+        assert proc.stdout is not None
+        for line in proc.stdout:
+            lines.append(line)
+            if "Ctrl-C to stop" in line:
+                break
+        assert any(f"ws://127.0.0.1:{port}/" in line for line in lines), "".join(lines)
+        async with RemoteGenerator(f"ws://127.0.0.1:{port}/") as gen:
+            session = await gen.open()
+            chunk = await session.step(np.zeros(SAMPLES_PER_STEP, np.float32))
+            assert chunk.rotations.shape == (8, NUM_JOINTS, 4)
+        proc.send_signal(signal.SIGINT)
+        rest, _ = proc.communicate(timeout=120)
+        assert proc.returncode == 0, "".join(lines) + rest
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait()
 
 
 # --- on the local Ray instance --------------------------------------------------------
