@@ -239,42 +239,50 @@ async def bench_roundtrip(gen: MotionGenerator, steps: int) -> dict[str, Any]:
 
 async def bench_concurrency(gen: MotionGenerator, n: int, duration: float) -> dict[str, Any]:
     """``n`` realtime clients on one server, speech fed continuously, for ``duration`` s."""
-    results: list[dict[str, Any]] = []
     limits = ServerLimits(max_sessions=max(64, n))
     async with MotionServer(gen, port=0, limits=limits) as server:
+        return await concurrent_clients(server.url, n, duration)
 
-        async def one(k: int) -> None:
-            async with RemoteGenerator(server.url) as remote, MotionClient(
-                remote, realtime=True, exemplar_loader=exemplar_loader
-            ) as client:
-                speech = tone(4.0, freq=180 + 20 * k)
-                t_end = time.monotonic() + duration
-                drift = 0.0
-                count = 0
-                mismatched = 0
-                async with anyio.create_task_group() as tg:
 
-                    async def feed() -> None:
-                        while True:
-                            client.push_audio(speech)
-                            await anyio.sleep(4.0)
+async def concurrent_clients(url: str, n: int, duration: float,
+                             token: str | None = None) -> dict[str, Any]:
+    """``n`` realtime `MotionClient`s over `RemoteGenerator` on the motion server at
+    ``url`` (``echoagent serve`` or its Ray Serve app), speech fed continuously."""
+    results: list[dict[str, Any]] = []
 
-                    tg.start_soon(feed)
-                    async for p in client:
-                        count += 1
-                        drift = max(drift, abs(p.pts - step_pts(p.seq)))
-                        if p.audio.size != SAMPLES_PER_STEP or p.motion.rotations.shape[0] != 8:
-                            mismatched += 1
-                        if time.monotonic() >= t_end:
-                            break
-                    tg.cancel_scope.cancel()
-                s = client.stats
-                results.append({"packets": count, "late": s.late_steps, "max_late_ms": s.max_late_ms,
-                                "drift_s": drift, "mismatched": mismatched})
+    async def one(k: int) -> None:
+        async with RemoteGenerator(url, token=token) as remote, MotionClient(
+            remote, realtime=True, exemplar_loader=exemplar_loader
+        ) as client:
+            speech = tone(4.0, freq=180 + 20 * k)
+            t_end = time.monotonic() + duration
+            drift = 0.0
+            count = 0
+            mismatched = 0
+            async with anyio.create_task_group() as tg:
 
-        async with anyio.create_task_group() as tg:
-            for k in range(n):
-                tg.start_soon(one, k)
+                async def feed() -> None:
+                    while True:
+                        client.push_audio(speech)
+                        await anyio.sleep(4.0)
+
+                tg.start_soon(feed)
+                async for p in client:
+                    count += 1
+                    drift = max(drift, abs(p.pts - step_pts(p.seq)))
+                    if p.audio.size != SAMPLES_PER_STEP or p.motion.rotations.shape[0] != 8:
+                        mismatched += 1
+                    if time.monotonic() >= t_end:
+                        break
+                tg.cancel_scope.cancel()
+            s = client.stats
+            results.append({"packets": count, "late": s.late_steps, "max_late_ms": s.max_late_ms,
+                            "drift_s": drift, "mismatched": mismatched,
+                            "reconnects": getattr(client._session, "reconnects", 0)})
+
+    async with anyio.create_task_group() as tg:
+        for k in range(n):
+            tg.start_soon(one, k)
     return {
         "sessions": n,
         "duration_s": duration,
@@ -283,6 +291,7 @@ async def bench_concurrency(gen: MotionGenerator, n: int, duration: float) -> di
         "max_late_ms": max(r["max_late_ms"] for r in results),
         "pts_drift_s": max(r["drift_s"] for r in results),
         "audio_motion_mismatch": sum(r["mismatched"] for r in results),
+        "reconnects": sum(r["reconnects"] for r in results),
         "realtime": all(r["late"] == 0 for r in results),
     }
 

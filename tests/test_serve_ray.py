@@ -16,6 +16,7 @@ import subprocess
 import sys
 import time
 from collections.abc import Iterator
+from pathlib import Path
 from typing import Any
 
 import anyio
@@ -169,6 +170,30 @@ def test_bad_configs_and_an_exposed_app_without_a_token_are_refused(
         RayServeConfig(generator="gpt")
     monkeypatch.setenv("ECHOAGENT_TOKEN", "from-env")
     motion_app(RayServeConfig(host="0.0.0.0"))  # the environment's token counts
+
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+@pytest.mark.parametrize("name", ["serve.yaml", "rayservice.yaml"])
+def test_the_example_configs_are_valid_serve_configs_of_this_app(
+        name: str, monkeypatch: pytest.MonkeyPatch) -> None:
+    import yaml
+    from ray.serve.schema import ServeDeploySchema
+
+    doc = yaml.safe_load((ROOT / "examples" / "ray" / name).read_text())
+    if doc.get("kind") == "RayService":
+        assert doc["apiVersion"] == "ray.io/v1"
+        doc = yaml.safe_load(doc["spec"]["serveConfigV2"])
+    schema = ServeDeploySchema.model_validate(doc)
+    (app,) = schema.applications
+    assert app.import_path == "echoagent.serve_ray:build_app" and app.route_prefix == "/"
+    config = RayServeConfig.from_args(app.args)
+    assert config.autoscale is not None and config.target is not None
+    assert config.target <= config.sessions
+    monkeypatch.delenv("ECHOAGENT_TOKEN", raising=False)
+    with pytest.raises(ConfigurationError, match="without a token"):
+        motion_app(config)  # host 0.0.0.0: only with a token
 
 
 def _cli(*args: str, **kwargs: Any) -> subprocess.Popen[str]:
