@@ -39,6 +39,7 @@ from fastapi import FastAPI, WebSocket
 from ray import serve
 from ray.serve.deployment import Application, Deployment
 from starlette.responses import PlainTextResponse
+from starlette.websockets import WebSocketDisconnect
 from websockets.exceptions import ConnectionClosed
 from websockets.frames import Close
 
@@ -160,12 +161,9 @@ class _StarletteConnection:
                 await self._ws.send_text(message)
             else:
                 await self._ws.send_bytes(message)
-        except (RuntimeError, OSError) as err:  # the peer is gone (Starlette's state check)
+        except (WebSocketDisconnect, RuntimeError, OSError) as err:
+            # the peer is gone (Starlette raises RuntimeError for a send after the close)
             raise ConnectionClosed(None, None) from err
-        except Exception as err:
-            if type(err).__name__ in ("WebSocketDisconnect", "ClientDisconnected"):
-                raise ConnectionClosed(None, None) from err
-            raise
 
     async def close(self, code: int = 1000, reason: str = "") -> None:
         with contextlib.suppress(RuntimeError, OSError):
