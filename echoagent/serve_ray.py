@@ -314,7 +314,7 @@ def run_local(
         for sig, handler in previous.items():
             signal.signal(sig, handler)
         with contextlib.suppress(Exception):
-            serve.shutdown()  # type: ignore[no-untyped-call]
+            serve.shutdown()
         ray.shutdown()
 
 
