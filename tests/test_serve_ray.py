@@ -289,8 +289,9 @@ async def test_a_killed_replica_costs_one_reconnect_and_the_session_goes_on(
         cluster: dict[str, str]) -> None:
     """Kill the process of the replica that holds the session, mid-run: the client sees
     the dropped connection, reconnects through the same address onto the live replica and
-    the motion goes on from silence; a tool call after the kill still starts its action,
-    and Serve replaces the dead replica."""
+    the motion goes on from silence; the tool call made just before the kill still starts
+    its action (its step is resent to the new replica), and Serve replaces the dead
+    replica."""
     async with RemoteGenerator(cluster["fake"]) as remote, MotionClient(
         remote, realtime=False, config=GeneratorConfig(seed=2), exemplar_loader=lambda _: _clip()
     ) as client:
@@ -303,15 +304,15 @@ async def test_a_killed_replica_costs_one_reconnect_and_the_session_goes_on(
                 session = client._session  # the RemoteGeneratorSession the client steps
                 assert isinstance(session, RemoteGeneratorSession)
                 killed = _replica_of(session)
-                _kill_process_of("fake", killed)
-            if packet.seq == 10:
+                # A tool call whose first step goes to the replica about to die.
                 await client.send_action("raise_up_right_hand")
+                _kill_process_of("fake", killed)
             if any(isinstance(e, ActionStarted) for e in packet.events):
                 started = packet.seq
             if packet.seq == 16:
                 break
         assert seqs == list(range(17))  # no packet lost or repeated
-        assert started is not None and started > 10
+        assert started is not None and started > 4  # the action was not lost
         assert session.reconnects == 1
         assert _replica_of(session) != killed  # placed on the live replica
         assert session._server_steps < session.steps_done  # the server side began anew
