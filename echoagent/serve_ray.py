@@ -21,8 +21,8 @@ handshake of any beyond that with HTTP 503.
 If a replica dies, its connections close; `RemoteGenerator` reconnects through the same
 address, Ray places the new connection on a live replica and the session goes on from
 silence (``session.reconnects`` counts it). A replica that is shut down (a downscale, a
-redeploy) closes its connections with 1012 after their in-flight steps, as
-``echoagent serve`` does on SIGTERM.
+redeploy) is drained by Serve, which waits up to ``graceful_shutdown_timeout_s`` for its
+connections to end and then kills it: the sessions still open reconnect the same way.
 """
 
 # No `from __future__ import annotations`: Serve rebuilds the ingress methods' signatures
@@ -234,8 +234,11 @@ class MotionReplica:
                 "steps_served": self.server.steps_served}
 
     async def __del__(self) -> None:
-        # Serve calls this when the replica is shut down (downscale, redeploy,
-        # serve.shutdown): finish in-flight steps, close with 1012 so clients reconnect.
+        # Serve calls this when the replica is shut down, after its own drain (which
+        # waits for connections to end, up to graceful_shutdown_timeout_s): whatever is
+        # still open finishes its in-flight step and is closed with 1012 so its client
+        # reconnects. When Serve's drain used the whole budget, the replica is killed
+        # instead and the clients reconnect after the drop.
         await self.server.drain(timeout=max(0.0, self.config.graceful_shutdown_timeout_s - 1.0))
 
 
