@@ -3,7 +3,7 @@
 One Ray instance (2 CPUs) and one Serve instance for the module, with two applications:
 ``/`` runs one replica of the shipped model with a token, ``/fake`` two replicas of the
 fake generator (cheap processes for the fault and capacity tests). Starting it takes about
-20 s on the 2-core build machine; the whole file about a minute. Marked ``ray``: CI runs it
+20 s on the 2-core build machine; the whole file one to two minutes. Marked ``ray``: CI runs it
 (the test extra installs ``ray[serve]``).
 """
 
@@ -351,3 +351,30 @@ async def test_beyond_capacity_a_session_waits_for_a_free_place(
         for ws in held:
             await ws.close()
 
+
+
+async def test_a_redeploy_moves_open_sessions_onto_the_new_replicas(
+        cluster: dict[str, str]) -> None:
+    """Serve replaces replicas on a redeploy (and a downscale) by draining them: it waits up
+    to graceful_shutdown_timeout_s for their connections to end, then stops them. An open
+    session loses its connection then and goes on on a new replica. (Last in the module:
+    it changes the fake app's config.)"""
+    _wait_for_idle_replicas("fake", 2)
+    async with RemoteGenerator(cluster["fake"]) as remote:
+        session = await remote.open(GeneratorConfig(seed=1))
+        for audio in _steps(3):
+            await session.step(audio)
+        before = _replica_of(session)
+        config = RayServeConfig(generator="fake", host="127.0.0.1", replicas=2,
+                                sessions=FAKE_SESSIONS, waiting=1, num_cpus=0.5,
+                                graceful_shutdown_timeout_s=2.0)
+        await anyio.to_thread.run_sync(
+            lambda: serve.run(motion_app(config), name="fake", route_prefix="/fake"))
+        deadline = time.monotonic() + 120
+        while before in _replica_actors("fake"):  # the old replica is stopped
+            assert time.monotonic() < deadline, "the redeploy kept the old replica"
+            await anyio.sleep(0.5)
+        for audio in _steps(3):
+            await session.step(audio)
+        assert session.reconnects == 1 and session.steps_done == 6
+        assert _replica_of(session) != before
