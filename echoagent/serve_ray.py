@@ -34,6 +34,7 @@ import os
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field, fields, replace
 from typing import Any
+from urllib.parse import urlsplit
 
 from fastapi import FastAPI, WebSocket
 from ray import serve
@@ -70,7 +71,9 @@ class RayServeConfig:
     num_cpus / num_gpus: what each replica reserves (a GPU replica runs on ``cuda``);
     host:        the address Ray's proxy listens on; anything but loopback needs a token
                  (the same rule as ``echoagent serve``);
-    token:       bearer token (default ``ECHOAGENT_TOKEN`` in the replica's environment).
+    token:       bearer token (default ``ECHOAGENT_TOKEN`` in the replica's environment);
+    allow_origins: a handshake with an ``Origin`` header (a web page) is refused unless its
+                 origin is listed (the motion server has no page of its own).
     """
 
     generator: str = "local"
@@ -88,6 +91,7 @@ class RayServeConfig:
     host: str = "0.0.0.0"
     token: str | None = None
     idle_timeout: float = 120.0
+    allow_origins: tuple[str, ...] = ()  # browser origins that may connect ("*": any)
     graceful_shutdown_timeout_s: float = 20.0
     batch: bool = True
     extra: dict[str, Any] = field(default_factory=dict)  # more Serve deployment options
@@ -125,6 +129,8 @@ class RayServeConfig:
                                      f"known: {', '.join(sorted(known))}")
         if "autoscale" in data and data["autoscale"] is not None:
             data["autoscale"] = parse_autoscale(data["autoscale"])
+        if isinstance(data.get("allow_origins"), (list, tuple)):
+            data["allow_origins"] = tuple(str(o) for o in data["allow_origins"])
         return cls(**data)
 
 
@@ -185,6 +191,28 @@ def make_generator(config: RayServeConfig) -> MotionGenerator:
     return gen
 
 
+def _normalize_origin(origin: str) -> str:
+    parts = urlsplit(origin.strip())
+    if not parts.scheme or not parts.hostname:
+        raise ValueError(origin)
+    default = {"http": 80, "https": 443}.get(parts.scheme.lower())
+    port = f":{parts.port}" if parts.port and parts.port != default else ""
+    return f"{parts.scheme.lower()}://{parts.hostname.lower()}{port}"
+
+
+def origin_refusal(origin: str | None, allow_origins: tuple[str, ...]) -> str | None:
+    """Why a handshake with this ``Origin`` is refused, or None. No ``Origin``: not a
+    browser, the token rules decide. A browser page must be in ``allow_origins``."""
+    if origin is None or "*" in allow_origins:
+        return None
+    try:
+        if _normalize_origin(origin) in {_normalize_origin(o) for o in allow_origins}:
+            return None
+    except ValueError:
+        return f"malformed Origin header {origin!r}"
+    return f"origin {origin} is not allowed (no web page by default; allow it in allow_origins)"
+
+
 async def _deny(websocket: WebSocket, status: int) -> None:
     """Refuse the handshake with ``status`` (401/403) where the server can send an HTTP
     response; otherwise close before accepting, which the ASGI server answers with 403."""
@@ -220,6 +248,9 @@ class MotionReplica:
 
     @api.websocket("/")
     async def motion(self, websocket: WebSocket) -> None:
+        if origin_refusal(websocket.headers.get("origin"), self.config.allow_origins):
+            await _deny(websocket, 403)
+            return
         refusal = bearer_refusal(websocket.headers.get("authorization", ""), self.server.token)
         if refusal is not None:
             await _deny(websocket, int(refusal))
@@ -328,5 +359,5 @@ def url_for(host: str, port: int) -> str:
 
 
 __all__ = ["APP_NAME", "DEPLOYMENT_NAME", "REPLICA_HEADER", "MotionReplica", "RayServeConfig", "motion_deployment",
-           "build_app", "deployment_options", "make_generator", "motion_app", "parse_autoscale",
+           "build_app", "deployment_options", "make_generator", "motion_app", "origin_refusal", "parse_autoscale",
            "run_local", "url_for"]

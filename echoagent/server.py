@@ -195,9 +195,16 @@ class MotionServer:
     # --- handshake --------------------------------------------------------------------
 
     def _authorize(self, connection: ServerConnection, request: Request) -> Response | None:
-        status = bearer_refusal(request.headers.get("Authorization", ""), self.token)
-        if status is None:
+        if self.token is None:
             return None
+        header = request.headers.get("Authorization", "")
+        scheme, _, given = header.partition(" ")
+        ok = scheme.lower() == "bearer" and hmac.compare_digest(
+            given.strip().encode(), self.token.encode()
+        )
+        if ok:
+            return None
+        status = HTTPStatus.FORBIDDEN if header else HTTPStatus.UNAUTHORIZED
         response = connection.respond(status, "a valid bearer token is required\n")
         response.headers["WWW-Authenticate"] = 'Bearer realm="echoagent"'
         return response

@@ -44,6 +44,7 @@ from echoagent.serve_ray import (  # noqa: E402
     RayServeConfig,
     deployment_options,
     motion_app,
+    origin_refusal,
     parse_autoscale,
 )
 from echoagent.testing import tone  # noqa: E402
@@ -270,6 +271,20 @@ async def test_the_token_is_checked_before_the_websocket_opens(cluster: dict[str
         await RemoteGenerator(cluster["local"]).connect()
     with pytest.raises(AuthenticationError, match="refused"):
         await RemoteGenerator(cluster["local"], token="wrong").connect()
+
+
+async def test_a_web_page_may_connect_only_from_an_allowed_origin(
+        cluster: dict[str, str]) -> None:
+    from websockets.exceptions import InvalidStatus
+
+    with pytest.raises(InvalidStatus, match="403"):
+        await connect(cluster["fake"], origin="https://evil.example")  # type: ignore[arg-type]
+    assert origin_refusal("https://evil.example", ()) is not None
+    assert origin_refusal("https://app.example:443", ("https://APP.example",)) is None
+    assert origin_refusal("not an origin", ("https://app.example",)) is not None
+    assert origin_refusal(None, ()) is None  # not a browser: the token decides
+    async with connect(cluster["fake"]) as ws:  # no Origin: served
+        assert p.decode_json(str(await ws.recv()))["type"] == "hello"
 
 
 async def test_protocol_errors_behind_ray_are_those_of_echoagent_serve(

@@ -28,4 +28,5 @@ applications:
       num_gpus: 0                  # e.g. 0.25: four replicas share a GPU, device cuda
       host: 0.0.0.0                # where the proxies listen (the token rule checks it)
       idle_timeout: 120
+      allow_origins: []            # web pages that may connect, e.g. ["https://app.example"]
       graceful_shutdown_timeout_s: 20
