@@ -584,7 +584,7 @@ def serve(
     ] = None,
     ray: Annotated[
         bool, typer.Option("--ray", help="Run on Ray Serve: replicas behind one address "
-                           "(needs echoagent[ray]; docs/deploy.md). --max-sessions is per replica.")
+                           "(needs echoagent\\[ray]; docs/deploy.md). --max-sessions is per replica.")
     ] = False,
     replicas: Annotated[int | None, typer.Option(help="--ray: a fixed number of replicas (default 1).")] = None,
     autoscale: Annotated[
