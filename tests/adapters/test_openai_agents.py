@@ -73,9 +73,10 @@ async def test_realtime_session_drives_the_avatar(tmp_path: Path) -> None:
     assert avatar.late_audio_dropped == 1  # the fake's stale chunk after the barge-in
     (truncate,) = fake.truncates
     played = barge.result.audio_end_ms
-    assert played is not None and 0 < played < 1500  # not what was received (1.5 s)
+    assert played is not None and played < 1500  # not what was received (1.5 s)
+    assert 0 < truncate["audio_end_ms"] < 1500
     if truncate["item_id"] == barge.result.item_id:
-        assert 0 < truncate["audio_end_ms"] <= played
+        assert truncate["audio_end_ms"] <= played
     else:
         # The SDK read the tracker a moment before the bridge saw `audio_interrupted`; on
         # a loaded machine a step boundary can fall between the two, and the avatar was
