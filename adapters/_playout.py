@@ -10,17 +10,34 @@ packet's audio, and a barge-in has nothing stale to flush downstream.
 from __future__ import annotations
 
 import math
-from collections.abc import AsyncIterator
+from collections.abc import AsyncIterator, Mapping, Sequence
+from typing import Any
 
 import anyio
 
 from echoagent.constants import SAMPLE_RATE, SAMPLES_PER_STEP
 from echoagent.embed import Avatar, BargeIn
+from echoagent.generator.base import MotionGenerator
 from echoagent.packets import Packet
+from echoagent.sinks.base import Sink
 
 # Hand each packet to the framework this much before it is due, so its output (a transport
 # writing 10-40 ms chunks, an rtc.AudioSource) never runs dry between two packets.
 DEFAULT_LEAD = 0.04
+
+
+def avatar_or_build(avatar: Avatar | None, generator: MotionGenerator | None, sinks: Sequence[Sink],
+                    avatar_options: Mapping[str, Any] | None) -> Avatar:
+    """The given `Avatar`, or one built from the options (default: the bundled model)."""
+    if avatar is not None and (generator is not None or sinks or avatar_options):
+        raise ValueError("pass either an Avatar or the options to build one, not both")
+    if avatar is not None:
+        return avatar
+    if generator is None:
+        from echoagent.generator.local import LocalGenerator
+
+        generator = LocalGenerator()
+    return Avatar(generator, sinks=sinks, **dict(avatar_options or {}))
 
 
 class Playout:
@@ -75,4 +92,4 @@ class Playout:
         return client.next_seq - 1 + (math.ceil(queued / SAMPLES_PER_STEP) if queued > 0 else 0)
 
 
-__all__ = ["DEFAULT_LEAD", "Playout"]
+__all__ = ["avatar_or_build", "DEFAULT_LEAD", "Playout"]

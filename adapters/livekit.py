@@ -52,7 +52,7 @@ try:
 except ImportError as err:  # pragma: no cover - the message is the point
     raise ImportError("adapters.livekit needs LiveKit Agents: pip install 'echoagent[livekit]'") from err
 
-from adapters._playout import DEFAULT_LEAD, Playout
+from adapters._playout import DEFAULT_LEAD, Playout, avatar_or_build
 from echoagent.avatar.stream import flush_message, hello_message, packet_message, pcm16
 from echoagent.constants import SAMPLE_RATE, SAMPLES_PER_STEP
 from echoagent.embed import Avatar
@@ -354,14 +354,7 @@ class AvatarWorker:
     def __init__(self, audio_recv: AudioReceiver, generator: MotionGenerator | None = None, *,
                  output: WorkerOutput, avatar: Avatar | None = None, sinks: Sequence[Sink] = (),
                  avatar_options: Mapping[str, Any] | None = None, lead: float = DEFAULT_LEAD) -> None:
-        if avatar is not None and (generator is not None or sinks or avatar_options):
-            raise ValueError("pass either an Avatar or the options to build one, not both")
-        if avatar is None:
-            if generator is None:
-                from echoagent.generator.local import LocalGenerator
-
-                generator = LocalGenerator()
-            avatar = Avatar(generator, sinks=sinks, **dict(avatar_options or {}))
+        avatar = avatar_or_build(avatar, generator, sinks, avatar_options)
         self.audio_recv = audio_recv
         self.avatar = avatar
         self.output = output

@@ -65,7 +65,7 @@ except ImportError as err:  # pragma: no cover - the message is the point
         "adapters.pipecat needs Pipecat: pip install 'echoagent[pipecat]'"
     ) from err
 
-from adapters._playout import DEFAULT_LEAD, Playout
+from adapters._playout import DEFAULT_LEAD, Playout, avatar_or_build
 from echoagent.avatar.stream import (
     end_message,
     flush_message,
@@ -116,14 +116,7 @@ class EchoAvatarService(AIService):  # type: ignore[misc,unused-ignore]
         **kwargs: Any,
     ) -> None:
         super().__init__(settings=ServiceSettings(model=None), **kwargs)
-        if avatar is not None and (generator is not None or sinks or avatar_options):
-            raise ValueError("pass either an Avatar or the options to build one, not both")
-        if avatar is None:
-            if generator is None:
-                from echoagent.generator.local import LocalGenerator
-
-                generator = LocalGenerator()
-            avatar = Avatar(generator, sinks=sinks, **dict(avatar_options or {}))
+        avatar = avatar_or_build(avatar, generator, sinks, avatar_options)
         self.avatar = avatar
         self.playout = Playout(avatar, lead=lead)
         self.drain_timeout = drain_timeout
