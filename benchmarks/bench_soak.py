@@ -331,7 +331,7 @@ def summarise(args: argparse.Namespace, samples: list[dict[str, float]], reports
         **totals,
         "unanswered": [c for r in reports for c in r.unanswered],
         "server_exit": server_exit,
-        "samples": len(samples),
+        "samples": samples,  # the RSS / fd curve, every --sample-every seconds
     }
 
 

@@ -654,7 +654,7 @@ def serve(
     if generator == "fake":
         from echoagent.testing import FakeGenerator
 
-        gen: echoagent.MotionGenerator = FakeGenerator()
+        gen: echoagent.MotionGenerator = FakeGenerator(record=False)  # runs for days
     elif generator == "local":
         from echoagent.generator.local import LocalGenerator
 

@@ -182,7 +182,7 @@ def make_generator(config: RayServeConfig) -> MotionGenerator:
     if config.generator == "fake":
         from echoagent.testing import FakeGenerator
 
-        return FakeGenerator()
+        return FakeGenerator(record=False)  # a replica runs for days
     from echoagent.generator.local import LocalGenerator
 
     gen = LocalGenerator(config.weights, device=config.resolved_device, threads=1,

@@ -121,8 +121,10 @@ _SWAY_JOINTS = (
 class FakeGeneratorSession:
     """One fake motion stream; see `FakeGenerator`."""
 
-    def __init__(self, config: GeneratorConfig, compute_seconds: float, blendshapes: int) -> None:
+    def __init__(self, config: GeneratorConfig, compute_seconds: float, blendshapes: int,
+                 record: bool = True) -> None:
         self._config = config
+        self._record = record
         self._compute_seconds = compute_seconds
         self._state = _FakeState()
         self._history: deque[_FakeState] = deque(maxlen=max(config.max_rollback_steps, 0))
@@ -145,7 +147,8 @@ class FakeGeneratorSession:
         state = _FakeState() if control is not None and control.reset else self._state
         chunk, self._state = self._generate(a, control, state)
         self._steps += 1
-        self.controls.append(control)
+        if self._record:
+            self.controls.append(control)
         return chunk
 
     def _generate(
@@ -206,7 +209,8 @@ class FakeGeneratorSession:
         for _ in range(n_steps):
             self._state = self._history.pop()
             self._steps -= 1
-            self.controls.pop()
+            if self._record:
+                self.controls.pop()
 
     async def close(self) -> None:
         self._closed = True
@@ -216,10 +220,15 @@ class FakeGenerator:
     """A deterministic in-memory `MotionGenerator` (no torch, microseconds per step).
 
     compute_seconds: simulated compute time per step (to exercise late steps and jitter).
+    record: keep every session, every step's control and every exemplar name for a test to
+        inspect afterwards (``sessions``, ``controls``, ``exemplars_encoded``). That grows with
+        every step, so a long-running server (``echoagent serve --generator fake``) passes
+        ``record=False`` and keeps nothing once a session closes.
     """
 
-    def __init__(self, *, compute_seconds: float = 0.0) -> None:
+    def __init__(self, *, compute_seconds: float = 0.0, record: bool = True) -> None:
         self.compute_seconds = compute_seconds
+        self.record = record
         self._info = GeneratorInfo("fake", "1", JOINT_NAMES, blendshape_names())
         assert len(self._info.blendshape_names) == NUM_BLENDSHAPES
         self.exemplars_encoded: list[str] = []  # names, in call order (to check caching)
@@ -230,12 +239,15 @@ class FakeGenerator:
         return self._info
 
     async def open(self, config: GeneratorConfig | None = None) -> FakeGeneratorSession:
-        s = FakeGeneratorSession(config or GeneratorConfig(), self.compute_seconds, NUM_BLENDSHAPES)
-        self.sessions.append(s)
+        s = FakeGeneratorSession(config or GeneratorConfig(), self.compute_seconds, NUM_BLENDSHAPES,
+                                 record=self.record)
+        if self.record:
+            self.sessions.append(s)
         return s
 
     async def encode_exemplar(self, name: str, clip: MotionClip) -> Exemplar:
-        self.exemplars_encoded.append(name)
+        if self.record:
+            self.exemplars_encoded.append(name)
         q = np.asarray(clip.rotations, dtype=np.float64)
         n_lat = max(1, math.ceil(clip.num_frames / 4))
         tokens = np.zeros((n_lat, 3), dtype=np.int64)

@@ -421,3 +421,41 @@ async def test_played_position_follows_the_consumer_and_matches_the_barge_in_rep
     assert c.played_position("r1") == ("i1", ms(first.size))  # the latest heard of r1
     # what a playback tracker reports is what the barge-in then reports
     assert before == (result.item_id, result.audio_end_ms) == ("i2", ms(4 * N - first.size))
+
+
+async def test_a_barge_in_too_late_in_a_packet_lets_the_next_one_play() -> None:
+    """Near the end of a packet there is no time to regenerate the next one before its
+    pts: that packet plays as made and the barge-in takes back from the one after it, so
+    the playout clock does not slip (the hour-long soak's late steps)."""
+    import anyio
+
+    now = [100.0]
+    speech = tone(6.0)
+
+    async def interrupt_at(fraction: float) -> tuple[int, int, object]:
+        gen = FakeGenerator()
+        async with MotionClient(gen, realtime=True, exemplar_loader=clip_loader,
+                                clock=lambda: now[0]) as c:
+            c.push_audio(speech, response_id="r1", item_id="i1")
+            async for p in c:
+                if p.seq == 0:
+                    break
+            t0 = now[0]
+            for playing_now, at in ((0, 0.1), (1, 0.1), (2, fraction)):
+                now[0] = t0 + (playing_now + at) * STEP_SECONDS
+                with anyio.fail_after(5):  # one packet is kept ahead of the one playing
+                    while c._next_seq < playing_now + 2:
+                        await anyio.sleep(0.005)
+            assert c.stats.late_steps == 0
+            assert c.playing_seq() == 2
+            result = c.interrupt("r1")
+            return c.playing_seq(), c.stats.late_steps, result
+
+    playing, late, mid = await interrupt_at(0.5)
+    assert mid.from_seq == playing + 1  # type: ignore[attr-defined]
+    assert mid.audio_end_ms == int((2.5 * STEP_SECONDS) * 1000)  # type: ignore[attr-defined]
+    playing, late, end = await interrupt_at(0.99)
+    assert end.from_seq == playing + 2  # type: ignore[attr-defined]
+    # packet 3 will be heard whole: the truncation point is its end
+    assert end.audio_end_ms == int(4 * STEP_SECONDS * 1000)  # type: ignore[attr-defined]
+    assert end.flushed_packets == mid.flushed_packets - 1  # type: ignore[attr-defined]

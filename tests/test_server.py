@@ -417,3 +417,48 @@ async def test_motion_client_streams_through_a_server_restart() -> None:
     assert seqs == list(range(10))
     await gen.aclose()
     await restarted[0].shutdown()
+
+
+async def test_a_long_running_fake_server_keeps_nothing_of_closed_sessions() -> None:
+    """`echoagent serve --generator fake` runs for hours (the soak): the fake it serves must
+    not keep a session, a step's control or an exemplar name once the session is gone."""
+    import gc
+    import weakref
+
+    gen = FakeGenerator(record=False)
+    opened: list[weakref.ref[object]] = []
+    real_open = gen.open
+
+    async def open_and_watch(config: GeneratorConfig | None = None) -> object:
+        session = await real_open(config)
+        opened.append(weakref.ref(session))
+        return session
+
+    gen.open = open_and_watch  # type: ignore[method-assign]
+    async with MotionServer(gen, port=0) as server:
+        for _ in range(3):
+            async with RemoteGenerator(server.url) as remote:
+                ex = await remote.encode_exemplar("raise_up_left_hand", _clip())
+                session = await remote.open(GeneratorConfig(seed=1))
+                for audio in _steps(6):
+                    await session.step(audio, Control(exemplar=ex))
+                await session.rollback(2)  # rollback still works without the record
+                assert session.steps_done == 4
+                await session.close()
+        with anyio.fail_after(5):
+            while server.sessions:
+                await anyio.sleep(0.01)
+    gc.collect()
+    assert len(opened) == 3
+    assert [ref() for ref in opened] == [None, None, None]
+    assert gen.sessions == [] and gen.exemplars_encoded == []
+
+
+async def test_a_recording_fake_keeps_what_tests_inspect() -> None:
+    gen = FakeGenerator()
+    session = await gen.open(GeneratorConfig())
+    for i, audio in enumerate(_steps(4)):
+        await session.step(audio, Control(reset=True) if i == 1 else None)
+    await session.rollback(1)
+    assert gen.sessions == [session]
+    assert [c is not None and c.reset for c in session.controls] == [False, True, False]

@@ -27,11 +27,15 @@ the playout position are taken back (the generator rolls back those steps; music
 and action state rewind to that point, requests applied in them are applied again); the
 next packet carries a ``flush`` event; a running gesture ends there (it belonged to the
 interrupted response; a posture stays); the stream continues on silence so the avatar
-settles to idle. `interrupt` itself is synchronous, so the flush is immediate.
+settles to idle. `interrupt` itself is synchronous, so the flush is immediate. In real
+time, a barge-in that comes too late in a packet to regenerate the next one before its
+pts (less than two recent step times and a margin left) takes back from the packet after
+it instead: that packet plays as made (and counts as heard), and the clock never slips.
 """
 
 from __future__ import annotations
 
+import itertools
 import logging
 import math
 import time
@@ -89,6 +93,8 @@ if TYPE_CHECKING:
 
 log = logging.getLogger("echoagent.client")
 FloatArray = npt.NDArray[np.float32]
+# a barge-in this close to the next packet's pts (plus two recent steps) lets that packet play
+REGENERATE_MARGIN_SECONDS = 0.015
 
 
 @dataclass
@@ -379,10 +385,16 @@ class MotionClient:
     def interrupt(self, response_id: str | None = None) -> InterruptResult:
         """Barge-in (see the module docstring). ``response_id`` None: all queued speech."""
         playing = self.clock.playing_seq()
+        fraction = self.clock.fraction_played(playing)
+        if self.clock.realtime and playing >= 0 \
+                and (1.0 - fraction) * STEP_SECONDS < self._regenerate_seconds():
+            # too close to the next packet's pts to regenerate it in time: it plays as
+            # made, and the barge-in takes back from the one after (no slip of the clock)
+            playing, fraction = playing + 1, 1.0
         last = self._in_progress if self._in_progress is not None else self._next_seq - 1
         result = plan_barge_in(
             self._log, self._queue, response_id=response_id, playing=playing,
-            fraction=self.clock.fraction_played(playing), last_started=last,
+            fraction=fraction, last_started=last,
             first_rewindable=self._next_seq - min(len(self._log), self.config.max_rollback_steps),
         )
         self._queue.drop(response_id)
@@ -403,6 +415,13 @@ class MotionClient:
         self._pending_events.append(Interrupted(result.from_seq, result.dropped_samples))
         self._wake.set()
         return result
+
+    def _regenerate_seconds(self) -> float:
+        """How long a barge-in's rollback plus the first regenerated step may take: twice
+        the slowest of the recent steps (a remote generator pays a round trip for each)
+        and a margin for the scheduler."""
+        recent = list(itertools.islice(reversed(self.stats.step_ms), 16))
+        return REGENERATE_MARGIN_SECONDS + 2.0 * max(recent, default=0.0) / 1000.0
 
     async def _apply_rewind(self, rewind: _Rewind) -> None:
         assert self._session is not None
