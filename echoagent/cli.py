@@ -154,14 +154,28 @@ def corpus_build(
     include_wave: Annotated[
         bool, typer.Option("--include-wave", help="Do not hold out the 'wave' action.")
     ] = False,
+    mix: Annotated[
+        list[str] | None,
+        typer.Option("--mix", help="KIND=SHARE, repeatable: change one kind's share of the "
+                     "seconds (the others keep the default's), e.g. --mix turns=0.25."),
+    ] = None,
 ) -> None:
     """Generate shards + manifest.json of seeded speech, music, idle and action clips."""
     from rich.progress import BarColumn, Progress, TextColumn, TimeRemainingColumn
 
-    from echoagent.corpus import build_corpus
+    from echoagent.corpus import DEFAULT_MIX, build_corpus
     from echoagent.errors import EchoAgentError
 
     exclude = () if include_wave else ("wave",)
+    shares = dict(DEFAULT_MIX)
+    for item in mix or ():
+        kind, sep, value = item.partition("=")
+        try:
+            shares[kind.strip()] = float(value)
+        except ValueError:
+            raise _fail(f"--mix takes KIND=SHARE (e.g. turns=0.25), got {item!r}") from None
+        if not sep:
+            raise _fail(f"--mix takes KIND=SHARE (e.g. turns=0.25), got {item!r}")
     with Progress(TextColumn("corpus"), BarColumn(), TextColumn("{task.fields[done]}"),
                   TimeRemainingColumn(), transient=False) as bar:
         task = bar.add_task("build", total=hours * 3600.0, done="")
@@ -171,7 +185,8 @@ def corpus_build(
 
         try:
             manifest = build_corpus(out, hours, seed=seed, exclude_actions=exclude,
-                                    workers=workers, progress=report)
+                                    mix=shares if mix else None, workers=workers,
+                                    progress=report)
         except EchoAgentError as err:
             raise _fail(str(err)) from err
     typer.echo(f"wrote {manifest}")
@@ -775,6 +790,10 @@ def simulate(
         str, typer.Option("--generator", help="local (reference model), fake, random (untrained "
                           "model: timing only), or ws://host:port / wss://host:port.")
     ] = "local",
+    weights: Annotated[
+        str | None, typer.Option("--weights", help="A weights directory for --generator "
+                                 "local (default: the shipped weights).")
+    ] = None,
     realtime: Annotated[
         bool | None,
         typer.Option("--realtime/--fast",
@@ -828,7 +847,8 @@ def simulate(
         script=script, interactive=interactive, agent=agent, llm=llm, llm_model=llm_model,
         llm_api_key=os.environ.get("ECHOAGENT_LLM_API_KEY") or os.environ.get("OPENAI_API_KEY")
         if llm else None,
-        generator=generator, realtime=rt, seed=seed, out=out, live=live, live_port=port,
+        generator=generator, weights=weights, realtime=rt, seed=seed, out=out, live=live,
+        live_port=port,
         live_allow_origins=tuple(allow_origin or ()),
         live_wait=60.0 if live else 0.0, linger=live and not interactive and sys.stdin.isatty(),
         avatar=avatar,
@@ -863,7 +883,7 @@ def simulate(
                                    style="bold")
 
     if agent in ("elevenlabs-sdk", "openai-agents"):
-        _simulate_sdk(agent, generator, out, quiet, console)
+        _simulate_sdk(agent, generator, weights, out, quiet, console)
         return
     if interactive and not quiet:
         console.print("Type what the user says, Enter to send (while the agent talks: a "
@@ -1026,7 +1046,8 @@ def render(
 
 
 
-def _simulate_sdk(agent: str, generator: str, out: str | None, quiet: bool, console: Any) -> None:
+def _simulate_sdk(agent: str, generator: str, weights: str | None, out: str | None,
+                  quiet: bool, console: Any) -> None:
     """``simulate --agent elevenlabs-sdk|openai-agents``: `adapters.sdk_demo.run_sdk_demo`."""
     import anyio
     from rich.table import Table
@@ -1049,7 +1070,7 @@ def _simulate_sdk(agent: str, generator: str, out: str | None, quiet: bool, cons
         console.print(line.text, style="red", markup=False, highlight=False)
 
     async def run() -> Any:
-        gen, _fallback = await open_generator(generator, note)
+        gen, _fallback = await open_generator(generator, note, weights)
         try:
             return await run_sdk_demo(agent, gen, out or default_out_dir(), say=say)
         finally:

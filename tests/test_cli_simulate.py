@@ -170,3 +170,15 @@ def test_demo_through_an_official_sdk(agent: str, tmp_path: Path) -> None:
     assert abs(audio.size / rate - clip.num_frames / clip.fps) < 1 / 30
     packets, flushes = read_timeline(out / "timeline.jsonl")
     assert flushes  # the barge-in flushed the recording too
+
+
+def test_weights_option_uses_the_given_weights_or_fails_clearly(tmp_path):
+    """``--weights DIR``: the user's own weights, never a silent fallback to the fake."""
+    missing = run_cli("simulate", "--fast", "--weights", str(tmp_path / "nope"),
+                      "--out", str(tmp_path / "o1"), timeout=120)
+    assert missing.returncode != 0
+    assert "nope" in missing.stderr + missing.stdout
+    assert "Traceback" not in missing.stderr + missing.stdout
+    wrong = run_cli("simulate", "--fast", "--generator", "fake", "--weights", str(tmp_path),
+                    "--out", str(tmp_path / "o2"), timeout=120)
+    assert wrong.returncode == 2 and "--weights goes with --generator local" in wrong.stderr

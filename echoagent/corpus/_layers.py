@@ -6,7 +6,7 @@ quaternions. Angles in radians, times in seconds, `rng` a numpy Generator.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 import numpy.typing as npt
@@ -312,10 +312,12 @@ def _foot_track(t: F64, starts: list[tuple[float, float, float, float, float]],
 
 
 def add_dance(ch: Channels, rng: np.random.Generator, beat_times: F64, downbeat_times: F64,
-              genre: str, bpm: float) -> None:
+              genre: str, bpm: float, turns: bool = True) -> None:
     """Dance locked to the beats: steps that land on beats, knee bounces with the lowest
-    point on the beat, arm patterns, head nods, hip sway, occasional turns."""
+    point on the beat, arm patterns, head nods, hip sway, occasional turns (``turns``)."""
     style = DANCE_STYLES.get(genre, DANCE_STYLES["pop"])
+    if not turns:
+        style = replace(style, turn_prob=0.0)
     t = ch.t
     spb = 60.0 / bpm
     beats = np.asarray(beat_times, dtype=np.float64)

@@ -6,7 +6,12 @@ Kinds:
 - ``idle``: room tone with idle motion (breathing, sway, glances);
 - ``action_episode``: an action performed mid-audio (speech by default), plus an exemplar
   (a *different* seeded variation of the same action) on `CorpusClip.exemplar`;
-- ``exemplar``: one variation of an action alone, over room tone.
+- ``exemplar``: one variation of an action alone, over room tone;
+- ``turns``: a conversation's stretches one after another (speech, silence, music) with
+  abrupt cuts, as a live agent produces them: a reply cut off by a barge-in, music that
+  stops mid-bar. Each stretch's motion layer fades in with it and decelerates to idle
+  within 0.35-0.6 s of its cut, so the motion follows what is heard *now*, not what the
+  clip was about (the lesson the single-domain kinds cannot teach).
 
 Audio is float32 at 24 kHz with exactly ``motion.num_frames * 800`` samples; motion is
 30 fps. Everything is a pure function of (kind, seed, options).
@@ -32,7 +37,7 @@ from .actions import ACTION_FAMILIES
 
 F32 = npt.NDArray[np.float32]
 
-KINDS: tuple[str, ...] = ("speech", "music", "idle", "action_episode", "exemplar")
+KINDS: tuple[str, ...] = ("speech", "music", "idle", "action_episode", "exemplar", "turns")
 DEFAULT_EXCLUDE: tuple[str, ...] = ("wave",)  # held out: the example plugin's action
 DEFAULT_ESPEAK_SHARE = 0.3  # of speech audio spoken by espeak-ng (when it is installed)
 _KIND_CODE = {k: i + 1 for i, k in enumerate(KINDS)}
@@ -146,6 +151,117 @@ def _music_layer(ch: Channels, rng: np.random.Generator, T: int, meta: dict[str,
     return audio
 
 
+# --- turns: stretches of speech, silence and music with abrupt cuts -------------------------
+
+TURN_STRETCH_SECONDS = {"speech": (1.2, 5.0), "silence": (1.0, 3.5), "music": (2.5, 7.0)}
+
+
+def _stretch_kinds(rng: np.random.Generator, dur: float) -> list[tuple[str, float, float]]:
+    """(kind, start, cut) of each stretch; silence never follows silence."""
+    out: list[tuple[str, float, float]] = []
+    t, last = 0.0, ""
+    while t < dur - 0.5:
+        kind = str(rng.choice(["speech", "speech", "silence", "music"]))
+        if kind == last == "silence":
+            kind = "speech"
+        lo, hi = TURN_STRETCH_SECONDS[kind]
+        cut = min(dur, t + float(rng.uniform(lo, hi)))
+        out.append((kind, t, cut))
+        t, last = cut, kind
+    if out:  # the last stretch runs to the end of the clip
+        out[-1] = (out[-1][0], out[-1][1], dur)
+    return out
+
+
+def _layer_delta(ch: Channels, apply: Any) -> dict[str, npt.NDArray[np.float64]]:
+    """What ``apply(fresh_channels)`` adds to a rest pose, channel by channel."""
+    fresh = Channels(ch.T, ch.fps)
+    rest = fresh.copy()
+    apply(fresh)
+    return {k: v - rest.c[k] for k, v in fresh.c.items() if np.any(v != rest.c[k])}
+
+
+def _rise_and_settle(t: npt.NDArray[np.float64], d: npt.NDArray[np.float64], t0: float,
+                     cut: float, attack: float, omega: float, fps: int,
+                     wrap: bool = False) -> npt.NDArray[np.float64]:
+    """A stretch's layer ``d``: eased in from ``t0``; from ``cut`` on, a critically damped
+    return to zero (rate ``omega``) that starts from the layer's pose and velocity at the
+    cut, so the body decelerates without a pop and is idle ~0.6 s later. Yaw offsets
+    (a dance turn) return the short way round."""
+    out = d * smoothstep((t - t0) / max(attack, 1e-3))
+    i = int(np.searchsorted(t, cut))
+    if i >= len(t) or i < 2:
+        return out
+    x0, v0 = float(out[i - 1]), float(out[i - 1] - out[i - 2]) * fps
+    if wrap:
+        x0 = float(np.mod(x0 + np.pi, 2 * np.pi) - np.pi)
+    tau = t[i:] - t[i - 1]
+    out[i:] = (x0 + (v0 + omega * x0) * tau) * np.exp(-omega * tau)
+    return out
+
+
+def _turns_layer(ch: Channels, rng: np.random.Generator, T: int, meta: dict[str, Any],
+                 opts: dict[str, Any]) -> F32:
+    n = T * SAMPLES_PER_FRAME
+    dur = T / FPS
+    audio = room_tone(n, rng)
+    add_idle(ch, rng, energy=float(rng.uniform(0.6, 1.0)))
+    stretches = _stretch_kinds(rng, dur)
+    syllables: list[float] = []
+    beats: list[float] = []
+    downbeats: list[float] = []
+    for kind, t0, cut in stretches:
+        if kind == "silence":
+            continue
+        a, b = int(round(t0 * SAMPLE_RATE)), min(n, int(round(cut * SAMPLE_RATE)))
+        length = (b - a) / SAMPLE_RATE
+        track = np.zeros(n, dtype=np.float32)
+        if kind == "speech":
+            voice = opts.get("voice") or ("espeak" if rng.random() < DEFAULT_ESPEAK_SHARE else "babble")
+            if voice == "espeak" and not espeak_available():
+                voice = "babble"
+            seed = int(rng.integers(0, 2**31))
+            speech = (synthesize_speech(length, seed=seed, engine="espeak") if voice == "espeak"
+                      else synthesize_babble(length, seed=seed))
+            track[a:b] = _fit(speech.audio, b - a)
+            keep = speech.syllable_times < length
+            syl = speech.syllable_times[keep] + t0
+            pauses = [(0.0, t0), *[(p0 + t0, p1 + t0) for p0, p1 in speech.pauses], (cut, dur + 1.0)]
+            timing = SpeechTiming(syl, speech.stressed[keep], pauses, frame_loudness(track))
+            energy = float(rng.uniform(0.7, 1.15))
+            delta = _layer_delta(ch, lambda c, tm=timing, e=energy: add_cospeech(c, rng, tm, e))
+            syllables.extend(float(x) for x in syl)
+        else:
+            genre = str(rng.choice(sorted(GENRES)))
+            lo, hi = GENRES[genre].bpm_range
+            bpm = round(float(rng.uniform(max(70, lo), min(150, hi))), 1)
+            music = render_music(genre, bpm, length, seed=int(rng.integers(0, 2**31)))
+            track[a:b] = _fit(music.audio, b - a)
+            bt = np.asarray(music.beat_times) + t0
+            db = np.asarray(music.downbeat_times) + t0
+            bt, db = bt[bt < cut], db[db < cut]
+            # no turns: a cut while facing away would need a slow turn back, not a stop
+            delta = _layer_delta(ch, lambda c, bt=bt, db=db, g=genre, bpm=bpm:
+                                 add_dance(c, rng, bt, db, g, bpm, turns=False))
+            beats.extend(float(x) for x in bt)
+            downbeats.extend(float(x) for x in db)
+        # a 5 ms fade at the cut: abrupt to the ear, but no click
+        fade = min(b - a, int(0.005 * SAMPLE_RATE))
+        if fade:
+            track[b - fade:b] *= np.linspace(1.0, 0.0, fade, dtype=np.float32)
+        audio += track
+        attack, omega = float(rng.uniform(0.15, 0.3)), float(rng.uniform(8.0, 12.0))
+        for name, d in delta.items():
+            ch.add(name, _rise_and_settle(ch.t, d, t0, cut, attack, omega, ch.fps,
+                                          wrap="yaw" in name))
+    meta.update(
+        stretches=[[k, round(t0, 4), round(c, 4)] for k, t0, c in stretches],
+        onset_times=_times(syllables), syllable_times=_times(syllables),
+        beat_times=_times(beats), downbeat_times=_times(downbeats),
+    )
+    return np.clip(audio, -1.0, 1.0).astype(np.float32)
+
+
 def _idle_layer(ch: Channels, rng: np.random.Generator, T: int) -> F32:
     add_idle(ch, rng, energy=float(rng.uniform(0.6, 1.2)))
     return room_tone(T * SAMPLES_PER_FRAME, rng)
@@ -224,6 +340,8 @@ def generate_clip(kind: str, seed: int, seconds: float | None = None, **opts: An
         audio = _music_layer(ch, rng, T, meta, opts.get("genre"), opts.get("bpm"))
     elif kind == "idle":
         audio = _idle_layer(ch, rng, T)
+    elif kind == "turns":
+        audio = _turns_layer(ch, rng, T, meta, opts)
     else:  # action_episode
         source = opts.get("audio") or str(rng.choice(["speech", "music", "idle"],
                                                      p=[0.7, 0.15, 0.15]))

@@ -99,6 +99,7 @@ class SimulationOptions:
     llm_model: str = "gpt-4o-mini"
     llm_api_key: str | None = None
     generator: str = "local"  # local | fake | ws://host:port
+    weights: str | Path | None = None  # local: a weights directory (default: the shipped one)
     realtime: bool = False
     seed: int = 0
     out: str | Path | None = None  # default ./echoagent-out/<timestamp>/
@@ -466,9 +467,14 @@ class _Director:
 # --- building the parts ---------------------------------------------------------------
 
 
-async def open_generator(spec: str, say: Callable[[LiveLine], None]) -> tuple[MotionGenerator, bool]:
-    """``local`` (the reference model; FakeGenerator only when its weights are missing),
-    ``fake``, ``ws://host:port``, or ``random`` (the reference model untrained: timing only). Returns the generator and whether it is the fallback."""
+async def open_generator(spec: str, say: Callable[[LiveLine], None],
+                         weights: str | Path | None = None) -> tuple[MotionGenerator, bool]:
+    """``local`` (the reference model from ``weights``, default the shipped ones;
+    FakeGenerator only when the shipped weights are missing), ``fake``, ``ws://host:port``,
+    or ``random`` (the reference model untrained: timing only). Returns the generator and
+    whether it is the fallback."""
+    if weights is not None and spec != "local":
+        raise ConfigurationError(f"--weights goes with --generator local, not {spec!r}")
     if spec.startswith(("ws://", "wss://")):
         from echoagent.generator.remote import RemoteGenerator
 
@@ -492,10 +498,12 @@ async def open_generator(spec: str, say: Callable[[LiveLine], None]) -> tuple[Mo
     try:
         from echoagent.generator.local import LocalGenerator
 
-        local = LocalGenerator(threads=1)  # the CLI owns the process: one torch thread
+        local = LocalGenerator(weights, threads=1)  # the CLI owns the process: one thread
         await anyio.to_thread.run_sync(local.load)
         return local, False
     except (WeightsError, ImportError) as err:
+        if weights is not None:  # the user's own weights: no silent fallback
+            raise
         log.warning("%s (%s)", FAKE_FALLBACK_WARNING, err)
         say(LiveLine(0.0, "note", "WARNING: " + FAKE_FALLBACK_WARNING))
         from echoagent.testing import FakeGenerator
@@ -566,7 +574,7 @@ async def run_simulation(
                                      "builds the adapter from the environment)")
         real_adapter = agent_factory(registry)
 
-    generator, fallback = await open_generator(options.generator, say)
+    generator, fallback = await open_generator(options.generator, say, options.weights)
     t_wall = time.monotonic()
     async with _maybe_sim(options, registry) as sim:
         inner: Any = sim if sim is not None else real_adapter

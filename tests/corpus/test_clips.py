@@ -162,3 +162,62 @@ def test_very_short_clips_still_align(kind: str, seconds: float) -> None:
     if kind == "action_episode":
         assert 0 <= clip.meta["action_start_frame"] < clip.meta["action_end_frame"]
         assert clip.meta["action_end_frame"] <= clip.motion.num_frames
+
+
+def _joint_speed(clip):  # mean joint speed per frame (m/s), (T-1,)
+    pos = _pos(clip)
+    return np.linalg.norm(np.diff(pos, axis=0), axis=-1).mean(-1) * clip.motion.fps
+
+
+def test_turns_clips_follow_what_is_heard_now() -> None:
+    """Stretches of speech, silence and music one after another: loud where something
+    plays, room tone in silence; the body moves with the loud stretches, is calm in the
+    silences, and after a cut it decelerates to idle (no pop) within 0.6 s."""
+    loud_speed, calm_speed, settled, jerks, inside = [], [], [], [], []
+    for seed in range(8):
+        clip = generate_clip("turns", seed=seed, seconds=20.0)
+        stretches = clip.meta["stretches"]
+        assert stretches[0][1] == 0.0 and stretches[-1][2] == pytest.approx(20.0)
+        assert all(a[2] == b[1] for a, b in zip(stretches, stretches[1:]))
+        assert not any(a[0] == b[0] == "silence" for a, b in zip(stretches, stretches[1:]))
+        speed = _joint_speed(clip)
+        acc = np.abs(np.diff(speed)) * 30
+        for i, (kind, t0, t1) in enumerate(stretches):
+            a, b = int(t0 * 30) + 9, int(t1 * 30)
+            rms = float(np.sqrt(np.mean(clip.audio[a * 800 : b * 800] ** 2))) if b > a else 0.0
+            if kind == "silence":
+                assert rms < 10 ** (-38 / 20)  # room tone only
+                if b - a > 24:  # past the previous stretch's 0.6 s settling
+                    calm_speed.append(speed[a + 9 : b].mean())
+                continue
+            if b - a > 30:  # (a stretch cut short by the clip's end may be a breath)
+                assert rms > 10 ** (-36 / 20), (seed, kind)
+                loud_speed.append(speed[a:b].mean())
+                inside.append(np.percentile(acc[a:b], 99))
+            nxt = stretches[i + 1][0] if i + 1 < len(stretches) else None
+            if nxt == "silence" and stretches[i + 1][2] - t1 > 1.0:
+                settled.append(speed[b + 18 : b + 30].mean())  # 0.6-1.0 s after the cut
+                jerks.append(acc[b - 2 : b + 30].max())
+    idle = float(np.median(calm_speed))
+    assert np.median(loud_speed) > 3.0 * idle
+    assert np.median(settled) < 1.5 * idle
+    assert max(jerks) < 2.0 * max(inside)  # the stop is no harder than the motion itself
+
+
+def test_corpus_build_mix_option_adds_turns(tmp_path) -> None:  # type: ignore[no-untyped-def]
+    from typer.testing import CliRunner
+
+    from echoagent.cli import app
+    from echoagent.corpus import read_manifest
+
+    runner = CliRunner()
+    out = tmp_path / "c"
+    res = runner.invoke(app, ["corpus", "build", "--hours", "0.05", "--out", str(out),
+                              "--mix", "turns=0.5"])
+    assert res.exit_code == 0, res.output
+    m = read_manifest(out)
+    assert m["counts"]["turns"] > 0 and m["mix"]["turns"] == 0.5
+    assert m["mix"]["speech"] == 0.38  # the other kinds keep the default's shares
+    bad = runner.invoke(app, ["corpus", "build", "--hours", "0.05", "--out", str(out),
+                              "--mix", "turns"])
+    assert bad.exit_code != 0 and "KIND=SHARE" in bad.output
