@@ -9,8 +9,8 @@ Kinds:
 - ``exemplar``: one variation of an action alone, over room tone;
 - ``turns``: a conversation's stretches one after another (speech, silence, music) with
   abrupt cuts, as a live agent produces them: a reply cut off by a barge-in, music that
-  stops mid-bar. Each stretch's motion layer fades in with it and decelerates to idle
-  within 0.35-0.6 s of its cut, so the motion follows what is heard *now*, not what the
+  stops mid-bar. Each stretch's motion layer fades in with it and winds down to idle
+  within 0.45-0.6 s of its cut, so the motion follows what is heard *now*, not what the
   clip was about (the lesson the single-domain kinds cannot teach).
 
 Audio is float32 at 24 kHz with exactly ``motion.num_frames * 800`` samples; motion is
@@ -182,21 +182,24 @@ def _layer_delta(ch: Channels, apply: Any) -> dict[str, npt.NDArray[np.float64]]
 
 
 def _rise_and_settle(t: npt.NDArray[np.float64], d: npt.NDArray[np.float64], t0: float,
-                     cut: float, attack: float, omega: float, fps: int,
+                     cut: float, attack: float, settle: float, fps: int,
                      wrap: bool = False) -> npt.NDArray[np.float64]:
-    """A stretch's layer ``d``: eased in from ``t0``; from ``cut`` on, a critically damped
-    return to zero (rate ``omega``) that starts from the layer's pose and velocity at the
-    cut, so the body decelerates without a pop and is idle ~0.6 s later. Yaw offsets
-    (a dance turn) return the short way round."""
+    """A stretch's layer ``d``: eased in from ``t0``; after ``cut`` the body winds down:
+    the layer's own motion goes on with its clock slowing to a stop (its speed decays as
+    exp(-tau / 0.12 s)), while its amplitude eases to zero over ``settle`` seconds. Position
+    and velocity stay continuous at the cut (no pop), the body is idle ``settle`` later.
+    Yaw offsets return the short way round."""
     out = d * smoothstep((t - t0) / max(attack, 1e-3))
     i = int(np.searchsorted(t, cut))
-    if i >= len(t) or i < 2:
+    if i >= len(t) or i < 1:
         return out
-    x0, v0 = float(out[i - 1]), float(out[i - 1] - out[i - 2]) * fps
-    if wrap:
-        x0 = float(np.mod(x0 + np.pi, 2 * np.pi) - np.pi)
     tau = t[i:] - t[i - 1]
-    out[i:] = (x0 + (v0 + omega * x0) * tau) * np.exp(-omega * tau)
+    slow = 0.12 * (1.0 - np.exp(-tau / 0.12))  # the layer's own time since the cut
+    src = t[i - 1] + slow
+    x = np.interp(src, t, out)  # the layer's pose at its slowed clock (d is known past the cut)
+    if wrap:
+        x = np.mod(x + np.pi, 2 * np.pi) - np.pi
+    out[i:] = x * (1.0 - smoothstep(tau / settle))
     return out
 
 
@@ -250,9 +253,9 @@ def _turns_layer(ch: Channels, rng: np.random.Generator, T: int, meta: dict[str,
         if fade:
             track[b - fade:b] *= np.linspace(1.0, 0.0, fade, dtype=np.float32)
         audio += track
-        attack, omega = float(rng.uniform(0.15, 0.3)), float(rng.uniform(8.0, 12.0))
+        attack, settle = float(rng.uniform(0.15, 0.3)), float(rng.uniform(0.45, 0.6))
         for name, d in delta.items():
-            ch.add(name, _rise_and_settle(ch.t, d, t0, cut, attack, omega, ch.fps,
+            ch.add(name, _rise_and_settle(ch.t, d, t0, cut, attack, settle, ch.fps,
                                           wrap="yaw" in name))
     meta.update(
         stretches=[[k, round(t0, 4), round(c, 4)] for k, t0, c in stretches],

@@ -49,6 +49,8 @@ class EvalSpec:
     n_speech: int = 6
     n_music: int = 6
     n_idle: int = 2
+    n_turns: int = 6  # clips with cuts (speech / music, then silence) for the stop measures
+    turns_seconds: float = 20.0
     seconds: float = 12.0
     action_seeds: int = 20
     action_lead_steps: int = 4  # speech before the action is sent (~1.07 s)
@@ -280,11 +282,16 @@ class QualityReport:
     seconds: float
     command: str
     notes: list[str] = field(default_factory=list)
+    domains: dict[str, dict[str, dict[str, Any]]] = field(default_factory=dict)
+    stops: dict[str, dict[str, dict[str, float]]] = field(default_factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
         return {"rows": self.rows, "silence_stream_ratio": self.silence_stream_ratio,
                 "actions": self.actions, "spec": self.spec.__dict__, "seconds": self.seconds,
-                "command": self.command, "notes": self.notes}
+                "command": self.command, "notes": self.notes,
+                "domains": {m: {k: {r: vars(v) for r, v in rows.items()}
+                                for k, rows in d.items()} for m, d in self.domains.items()},
+                "stops": self.stops}
 
     def markdown(self) -> str:
         def f(x: float, nd: int = 3) -> str:
@@ -313,6 +320,33 @@ class QualityReport:
             lines += ["", "Pure-silence stream (10+ s of zeros) mean joint speed / speed while "
                       "speaking: " + ", ".join(f"{k}: {v:.2f}" for k, v in
                                                 self.silence_stream_ratio.items()) + "."]
+        for model, per_kind in self.domains.items():
+            lines += ["", f"Per domain, {model} against the ground truth of the same clips "
+                      "(joint speed of the body joints; wrist height above the hips and in "
+                      "front of the chest; hip bounce = std of the hips' height):", "",
+                      "| domain | FID_k ↓ | FID_g ↓ | joint speed cm/s (GT) | wrist height cm "
+                      "(GT) | wrist forward cm (GT) | hip bounce cm (GT) |",
+                      "|---|---|---|---|---|---|---|"]
+            for kind, rows in per_kind.items():
+                m, g = rows["model"], rows["ground truth"]
+                lines.append(
+                    f"| {kind} | {f(m.fid_k, 2)} | {f(m.fid_g, 2)} | {f(m.speed_cm_s, 1)} "
+                    f"({f(g.speed_cm_s, 1)}) | {f(m.wrist_height_cm, 1)} ({f(g.wrist_height_cm, 1)}) "
+                    f"| {f(m.wrist_forward_cm, 1)} ({f(g.wrist_forward_cm, 1)}) "
+                    f"| {f(m.hip_bounce_cm, 2)} ({f(g.hip_bounce_cm, 2)}) |")
+        for model, stops in self.stops.items():
+            lines += ["", f"Clean stops, {model}: held-out `turns` clips ({self.spec.n_turns} "
+                      f"x {self.spec.turns_seconds:g} s), every cut followed by >= 1 s of "
+                      "silence; largest body-joint acceleration in the second after the cut "
+                      "against the ground truth's 99th percentile; time until the smoothed "
+                      "speed is at idle level:", "",
+                      "| cut | stops | under GT p99 | peak acceleration median (m/s²) | "
+                      "GT p99 | time to idle, median (s) | idle within 0.6 s |",
+                      "|---|---|---|---|---|---|---|"]
+            for name, r in stops.items():
+                lines.append(f"| {name} | {r['stops']:.0f} | {r['under_gt_p99']:.0%} | "
+                             f"{r['peak_acc_median']:.1f} | {r['gt_p99']:.1f} | "
+                             f"{r['idle_s_median']:.2f} | {r['idle_within_0_6']:.0%} |")
         for model, acts in self.actions.items():
             lines += ["", f"`send_action` adherence, {model} ({self.spec.action_seeds} seeds; "
                       "detector hit rate in the action's window from the moment it is sent, "
@@ -341,12 +375,25 @@ def run_quality(
     say("tokenizer reconstruction ...")
     rows["tokenizer reconstruction (ceiling)"] = score_row(
         [reconstruct(first, c) for c in gt], held, gt_pos)
+    from echoagent.eval.domains import domain_rows, heldout_turns, stop_rows
+
+    turns = heldout_turns(spec.n_turns, spec.turns_seconds, SEED_BASE + 800_000)
+    turns_gt = [_positions(m) for _a, m, _meta in turns]
     ratio: dict[str, float] = {}
+    domains: dict[str, dict[str, dict[str, Any]]] = {}
+    stops: dict[str, dict[str, dict[str, float]]] = {}
     for name, engine in models.items():
         say(f"generating with {name} ...")
         gen = generate_many(engine, [h.audio for h in held], list(range(len(held))), spec)
         rows[name] = score_row(gen, held, gt_pos)
         ratio[name] = silence_ratio(engine, spec, rows[name]["speech_speed"])
+        domains[name] = domain_rows([_positions(c) for c in gen], gt_pos, [h.kind for h in held])
+        if turns:
+            gen_turns = generate_many(engine, [a for a, _m, _meta in turns],
+                                      list(range(len(turns))), spec)
+            stops[name] = stop_rows([_positions(c) for c in gen_turns], turns_gt,
+                                    [meta for _a, _m, meta in turns],
+                                    rows["ground truth"]["idle_speed"])
     rows["baseline: static mean pose"] = score_row([mean_pose_clip(gt, c) for c in gt], held,
                                                    gt_pos)
     shuffled = []
@@ -362,7 +409,8 @@ def run_quality(
     for name in action_models:
         say(f"send_action adherence with {name} ...")
         acts[name] = action_adherence(models[name], spec)
-    return QualityReport(rows, ratio, acts, spec, time.perf_counter() - t0, command)
+    return QualityReport(rows, ratio, acts, spec, time.perf_counter() - t0, command,
+                         domains=domains, stops=stops)
 
 
 def write_section(path: Path, markdown: str) -> None:
@@ -401,7 +449,7 @@ def main(argv: list[str] | None = None) -> int:
     args = ap.parse_args(argv)
     torch.set_num_threads(args.threads)
     spec = EvalSpec() if not args.quick else EvalSpec(n_speech=2, n_music=2, n_idle=1,
-                                                       seconds=8.0, action_seeds=4)
+                                                       n_turns=2, seconds=8.0, action_seeds=4)
     spec = replace(spec, temperature=args.temperature,
                    exemplar_strength=args.exemplar_strength,
                    exemplar_guidance=args.exemplar_guidance)

@@ -189,9 +189,13 @@ def motion_windows(
     return out
 
 
-def _fid(gen: F64, ref: F64) -> float:
-    mean = ref.mean(axis=0)
-    std = ref.std(axis=0)
+def _fid(gen: F64, ref: F64, norm: F64 | None = None) -> float:
+    """Frechet distance after standardising every feature by ``norm``'s statistics (the
+    reference's by default; a per-domain FID passes the pooled reference, so a feature
+    that barely varies within one domain does not blow the distance up)."""
+    base = ref if norm is None else norm
+    mean = base.mean(axis=0)
+    std = base.std(axis=0)
     std = np.where(std > 1e-8, std, 1.0)
     g, r = (gen - mean) / std, (ref - mean) / std
     return frechet_distance(*feature_stats(g), *feature_stats(r))
@@ -203,11 +207,14 @@ def fid_k(
     fps: float = FPS,
     window: int = WINDOW_FRAMES,
     hop: int = WINDOW_HOP,
+    norm: MotionSet | None = None,
 ) -> float:
-    """FID on kinetic features of windows of the generated vs. the reference motion."""
-    gen = np.stack([kinetic_features(w, fps) for w in motion_windows(generated, window, hop)])
-    ref = np.stack([kinetic_features(w, fps) for w in motion_windows(reference, window, hop)])
-    return _fid(gen, ref)
+    """FID on kinetic features of windows of the generated vs. the reference motion
+    (features standardised by ``norm``'s windows, default the reference's)."""
+    def feats(m: MotionSet) -> F64:
+        return np.stack([kinetic_features(w, fps) for w in motion_windows(m, window, hop)])
+
+    return _fid(feats(generated), feats(reference), None if norm is None else feats(norm))
 
 
 def fid_g(
@@ -215,11 +222,14 @@ def fid_g(
     reference: MotionSet,
     window: int = WINDOW_FRAMES,
     hop: int = WINDOW_HOP,
+    norm: MotionSet | None = None,
 ) -> float:
-    """FID on geometric features of windows of the generated vs. the reference motion."""
-    gen = np.stack([geometric_features(w) for w in motion_windows(generated, window, hop)])
-    ref = np.stack([geometric_features(w) for w in motion_windows(reference, window, hop)])
-    return _fid(gen, ref)
+    """FID on geometric features of windows of the generated vs. the reference motion
+    (features standardised by ``norm``'s windows, default the reference's)."""
+    def feats(m: MotionSet) -> F64:
+        return np.stack([geometric_features(w) for w in motion_windows(m, window, hop)])
+
+    return _fid(feats(generated), feats(reference), None if norm is None else feats(norm))
 
 
 # --- beat alignment ---------------------------------------------------------------------
