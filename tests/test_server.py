@@ -462,3 +462,25 @@ async def test_a_recording_fake_keeps_what_tests_inspect() -> None:
     await session.rollback(1)
     assert gen.sessions == [session]
     assert [c is not None and c.reset for c in session.controls] == [False, True, False]
+
+
+async def test_a_long_lived_remote_generator_keeps_only_its_open_sessions() -> None:
+    """An operator's process keeps one RemoteGenerator for many user sessions over a day:
+    a closed session must not stay referenced by it."""
+    import gc
+    import weakref
+
+    async with MotionServer(FakeGenerator(record=False), port=0) as server, \
+            RemoteGenerator(server.url) as remote:
+        refs = []
+        for _ in range(3):
+            session = await remote.open(GeneratorConfig())
+            await session.step(_steps(1)[0])
+            await session.close()
+            refs.append(weakref.ref(session))
+            del session
+        still_open = await remote.open(GeneratorConfig())
+        gc.collect()
+        assert [r() for r in refs] == [None, None, None]
+        assert remote._sessions == [still_open]
+    assert still_open._closed  # closed by the generator's aclose

@@ -209,6 +209,7 @@ class RemoteGeneratorSession:
         if self._closed:
             return
         self._closed = True
+        self._gen._forget(self)  # a long-lived generator keeps only its open sessions
         ch, self._channel = self._channel, None
         if ch is not None:
             try:
@@ -313,8 +314,12 @@ class RemoteGenerator:
             raise RemoteProtocolError(f"expected exemplar reply {req}, got {msg.get('type')!r}")
         return Exemplar(str(msg["name"]), np.asarray(msg["tokens"], dtype=np.int64).reshape(-1, 3))
 
+    def _forget(self, session: RemoteGeneratorSession) -> None:
+        with contextlib.suppress(ValueError):
+            self._sessions.remove(session)
+
     async def aclose(self) -> None:
-        for s in self._sessions:
+        for s in list(self._sessions):
             await s.close()
         self._sessions.clear()
         if self._control is not None:
