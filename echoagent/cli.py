@@ -389,9 +389,17 @@ def export(
 
 
 # --- eval (echoagent.eval) ------------------------------------------------------------
-@app.command("eval")
+eval_app = typer.Typer(help="Motion-quality metrics of a recording (echoagent eval --motion "
+                       "...), and side-by-side preference pages (echoagent eval compare).")
+app.add_typer(eval_app, name="eval")
+
+
+@eval_app.callback(invoke_without_command=True)
 def eval_motion(
-    motion: Annotated[str, typer.Option("--motion", help="Recorded motion (.bvh or .npz).")],
+    ctx: typer.Context,
+    motion: Annotated[
+        str | None, typer.Option("--motion", help="Recorded motion (.bvh or .npz).")
+    ] = None,
     audio: Annotated[
         str | None, typer.Option("--audio", help="The audio the motion was made from (.wav).")
     ] = None,
@@ -407,6 +415,10 @@ def eval_motion(
 ) -> None:
     """Motion-quality metrics for a recording: FID_k/FID_g (with --reference), BA_D and
     BA_G (with --audio), L1 diversity, idleness, and action adherence (with --action)."""
+    if ctx.invoked_subcommand is not None:
+        return
+    if motion is None:
+        raise _fail("echoagent eval needs --motion FILE (or a command: compare)")
     import json
     import math
 
@@ -967,6 +979,24 @@ def _print_result(console: Console, result: Any) -> None:
     if result.fallback:
         typer.secho("warning: motion from FakeGenerator (reference weights missing)", err=True,
                     fg=typer.colors.YELLOW)
+
+
+@eval_app.command("compare")
+def eval_compare(
+    a: Annotated[str, typer.Argument(help="Recording A (a folder `simulate` wrote).")],
+    b: Annotated[str, typer.Argument(help="Recording B, made from the same audio.")],
+    out: Annotated[str, typer.Option("--out", "-o", help="The page to write.")] = "compare.html",
+) -> None:
+    """Write a page that plays A and B side by side (in an order the rater is not told)
+    and saves a 5-point preference (-2 ... 2, for A over B) as JSON."""
+    from echoagent.errors import EchoAgentError
+    from echoagent.eval.compare import write_compare_html
+
+    try:
+        page = write_compare_html(out, a, b)
+    except (EchoAgentError, OSError) as err:
+        raise _fail(str(err)) from err
+    typer.echo(f"wrote {page}: open it in a browser, watch both, rate, save the JSON")
 
 
 @app.command("recover")

@@ -98,14 +98,11 @@ def frame_labels(audio: npt.NDArray[np.float32], sr: int, timeline: Path, n_fram
 def stretch_stats(recording: Path | str) -> dict[str, StretchStats]:
     """`StretchStats` per label present in ``recording`` (a directory)."""
     from echoagent.audio.wav import read_wav
-    from echoagent.motion.bvh import read_bvh
+    from echoagent.avatar.export import load_recording
 
     rec = Path(recording)
-    clip = read_bvh(rec / "motion.bvh")
-    if clip.fps != FPS:  # the recorder writes 60 fps BVH; steps and labels are at 30
-        from echoagent.motion.resample import resample_clip
-
-        clip = resample_clip(clip, FPS)
+    played = load_recording(rec)  # the generated 30 fps frames (the BVH is upsampled)
+    clip = MotionClip(played.root_pos.astype(np.float32), played.rotations.astype(np.float32))
     audio, sr = read_wav(rec / "audio.wav")
     labels = frame_labels(audio, sr, rec / "timeline.jsonl", clip.num_frames)
     return {label: _clip_stats(clip, labels == label) for label in LABELS
