@@ -34,7 +34,6 @@ import os
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field, fields, replace
 from typing import Any
-from urllib.parse import urlsplit
 
 from fastapi import FastAPI, WebSocket
 from ray import serve
@@ -46,6 +45,7 @@ from websockets.frames import Close
 
 from echoagent.errors import ConfigurationError
 from echoagent.generator.base import MotionGenerator
+from echoagent.handshake import normalize_origin
 from echoagent.server import TOKEN_ENV, MotionServer, ServerLimits, bearer_refusal, check_bind
 
 log = logging.getLogger("echoagent.serve_ray")
@@ -191,22 +191,13 @@ def make_generator(config: RayServeConfig) -> MotionGenerator:
     return gen
 
 
-def _normalize_origin(origin: str) -> str:
-    parts = urlsplit(origin.strip())
-    if not parts.scheme or not parts.hostname:
-        raise ValueError(origin)
-    default = {"http": 80, "https": 443}.get(parts.scheme.lower())
-    port = f":{parts.port}" if parts.port and parts.port != default else ""
-    return f"{parts.scheme.lower()}://{parts.hostname.lower()}{port}"
-
-
 def origin_refusal(origin: str | None, allow_origins: tuple[str, ...]) -> str | None:
     """Why a handshake with this ``Origin`` is refused, or None. No ``Origin``: not a
     browser, the token rules decide. A browser page must be in ``allow_origins``."""
     if origin is None or "*" in allow_origins:
         return None
     try:
-        if _normalize_origin(origin) in {_normalize_origin(o) for o in allow_origins}:
+        if normalize_origin(origin) in {normalize_origin(o) for o in allow_origins}:
             return None
     except ValueError:
         return f"malformed Origin header {origin!r}"

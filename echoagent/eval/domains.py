@@ -37,7 +37,7 @@ class DomainStats:
 
 
 def _body(pos: F64) -> F64:
-    from echoagent.eval.metrics import BODY_JOINTS
+    from echoagent.eval.geometry import BODY_JOINTS
 
     return pos[:, BODY_JOINTS]
 
@@ -109,8 +109,7 @@ def _acceleration(pos: F64) -> F64:
 
 def _smoothed_speed(pos: F64) -> F64:
     from echoagent.eval.geometry import joint_speeds
-
-    from echoagent.eval.metrics import BODY_JOINTS
+    from echoagent.eval.geometry import BODY_JOINTS
 
     speed = joint_speeds(pos, FPS)[:, BODY_JOINTS].mean(axis=1)
     k = max(1, int(round(0.2 * FPS)))

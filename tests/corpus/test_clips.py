@@ -178,8 +178,8 @@ def test_turns_clips_follow_what_is_heard_now() -> None:
         clip = generate_clip("turns", seed=seed, seconds=20.0)
         stretches = clip.meta["stretches"]
         assert stretches[0][1] == 0.0 and stretches[-1][2] == pytest.approx(20.0)
-        assert all(a[2] == b[1] for a, b in zip(stretches, stretches[1:]))
-        assert not any(a[0] == b[0] == "silence" for a, b in zip(stretches, stretches[1:]))
+        assert all(a[2] == b[1] for a, b in zip(stretches, stretches[1:], strict=False))
+        assert not any(a[0] == b[0] == "silence" for a, b in zip(stretches, stretches[1:], strict=False))
         speed = _joint_speed(clip)
         acc = np.abs(np.diff(speed)) * 30
         for i, (kind, t0, t1) in enumerate(stretches):
