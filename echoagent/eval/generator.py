@@ -50,6 +50,7 @@ class EvalSpec:
     n_music: int = 6
     n_idle: int = 2
     n_turns: int = 6  # clips with cuts (speech / music, then silence) for the stop measures
+    confusion_seeds: int = 6  # clips of each confusing kind of speech (the dance detector)
     turns_seconds: float = 20.0
     seconds: float = 12.0
     action_seeds: int = 20
@@ -284,6 +285,7 @@ class QualityReport:
     notes: list[str] = field(default_factory=list)
     domains: dict[str, dict[str, dict[str, Any]]] = field(default_factory=dict)
     stops: dict[str, dict[str, dict[str, float]]] = field(default_factory=dict)
+    dancing: dict[str, dict[str, float]] = field(default_factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
         return {"rows": self.rows, "silence_stream_ratio": self.silence_stream_ratio,
@@ -291,7 +293,7 @@ class QualityReport:
                 "command": self.command, "notes": self.notes,
                 "domains": {m: {k: {r: vars(v) for r, v in rows.items()}
                                 for k, rows in d.items()} for m, d in self.domains.items()},
-                "stops": self.stops}
+                "stops": self.stops, "dancing": self.dancing}
 
     def markdown(self) -> str:
         def f(x: float, nd: int = 3) -> str:
@@ -347,6 +349,16 @@ class QualityReport:
                 lines.append(f"| {name} | {r['stops']:.0f} | {r['under_gt_p99']:.0%} | "
                              f"{r['peak_acc_median']:.1f} | {r['gt_p99']:.1f} | "
                              f"{r['idle_s_median']:.2f} | {r['idle_within_0_6']:.0%} |")
+        if self.dancing:
+            cols = max((list(r) for r in self.dancing.values()), key=len)
+            lines += ["", "Domain confusion: share of clips the dance detector "
+                      "(`echoagent.eval.dance`: lower-body speed and the hips' bounce at a "
+                      "dance tempo) calls dancing; held-out music and speech clips, and "
+                      f"{self.spec.confusion_seeds} clips of each confusing kind of speech:", "",
+                      "| method | " + " | ".join(cols) + " |", "|---|" + "---|" * len(cols)]
+            for name, r in self.dancing.items():
+                lines.append(f"| {name} | " + " | ".join(
+                    f"{r[c]:.0%}" if c in r else "–" for c in cols) + " |")
         for model, acts in self.actions.items():
             lines += ["", f"`send_action` adherence, {model} ({self.spec.action_seeds} seeds; "
                       "detector hit rate in the action's window from the moment it is sent, "
@@ -375,6 +387,7 @@ def run_quality(
     say("tokenizer reconstruction ...")
     rows["tokenizer reconstruction (ceiling)"] = score_row(
         [reconstruct(first, c) for c in gt], held, gt_pos)
+    from echoagent.eval.dance import confusion_rows
     from echoagent.eval.domains import domain_rows, heldout_turns, stop_rows
 
     turns = heldout_turns(spec.n_turns, spec.turns_seconds, SEED_BASE + 800_000)
@@ -382,6 +395,12 @@ def run_quality(
     ratio: dict[str, float] = {}
     domains: dict[str, dict[str, dict[str, Any]]] = {}
     stops: dict[str, dict[str, dict[str, float]]] = {}
+    from echoagent.eval.dance import is_dancing
+
+    dancing: dict[str, dict[str, float]] = {"ground truth": {
+        "music": float(np.mean([is_dancing(p) for p, h in zip(gt_pos, held, strict=True) if h.kind == "music"])),
+        "speech": float(np.mean([is_dancing(p) for p, h in zip(gt_pos, held, strict=True) if h.kind == "speech"])),
+    }}
     for name, engine in models.items():
         say(f"generating with {name} ...")
         gen = generate_many(engine, [h.audio for h in held], list(range(len(held))), spec)
@@ -394,6 +413,17 @@ def run_quality(
             stops[name] = stop_rows([_positions(c) for c in gen_turns], turns_gt,
                                     [meta for _a, _m, meta in turns],
                                     rows["ground truth"]["idle_speed"])
+        if spec.confusion_seeds:
+            def made(audios: list[np.ndarray], engine: Any = engine) -> list[np.ndarray]:
+                n = SAMPLES_PER_STEP * (min(a.size for a in audios) // SAMPLES_PER_STEP)
+                clips = generate_many(engine, [a[:n] for a in audios], list(range(len(audios))), spec)
+                return [_positions(c) for c in clips]
+
+            gen_pos = [_positions(c) for c in gen]
+            dancing[name] = confusion_rows(
+                made, [p for p, h in zip(gen_pos, held, strict=True) if h.kind == "music"],
+                [p for p, h in zip(gen_pos, held, strict=True) if h.kind == "speech"],
+                spec.seconds, spec.confusion_seeds)
     rows["baseline: static mean pose"] = score_row([mean_pose_clip(gt, c) for c in gt], held,
                                                    gt_pos)
     shuffled = []
@@ -410,7 +440,7 @@ def run_quality(
         say(f"send_action adherence with {name} ...")
         acts[name] = action_adherence(models[name], spec)
     return QualityReport(rows, ratio, acts, spec, time.perf_counter() - t0, command,
-                         domains=domains, stops=stops)
+                         domains=domains, stops=stops, dancing=dancing)
 
 
 def write_section(path: Path, markdown: str) -> None:
@@ -449,7 +479,8 @@ def main(argv: list[str] | None = None) -> int:
     args = ap.parse_args(argv)
     torch.set_num_threads(args.threads)
     spec = EvalSpec() if not args.quick else EvalSpec(n_speech=2, n_music=2, n_idle=1,
-                                                       n_turns=2, seconds=8.0, action_seeds=4)
+                                                       n_turns=2, confusion_seeds=2, seconds=8.0,
+                                                       action_seeds=4)
     spec = replace(spec, temperature=args.temperature,
                    exemplar_strength=args.exemplar_strength,
                    exemplar_guidance=args.exemplar_guidance)
