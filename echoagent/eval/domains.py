@@ -108,8 +108,7 @@ def _acceleration(pos: F64) -> F64:
 
 
 def _smoothed_speed(pos: F64) -> F64:
-    from echoagent.eval.geometry import joint_speeds
-    from echoagent.eval.geometry import BODY_JOINTS
+    from echoagent.eval.geometry import BODY_JOINTS, joint_speeds
 
     speed = joint_speeds(pos, FPS)[:, BODY_JOINTS].mean(axis=1)
     k = max(1, int(round(0.2 * FPS)))
