@@ -49,7 +49,7 @@ class EvalSpec:
     n_speech: int = 6
     n_music: int = 6
     n_idle: int = 2
-    n_turns: int = 6  # clips with cuts (speech / music, then silence) for the stop measures
+    n_turns: int = 12  # clips with cuts (speech / music, then silence) for the stop measures
     confusion_seeds: int = 6  # clips of each confusing kind of speech (the dance detector)
     turns_seconds: float = 20.0
     seconds: float = 12.0
