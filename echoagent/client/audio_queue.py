@@ -31,6 +31,10 @@ class Segment:
         return response_id is None or self.response_id == response_id
 
 
+# Items whose play position is kept (for truncation reports); older ones get no more audio.
+MAX_TRACKED_ITEMS = 256
+
+
 class AudioQueue:
     """Agent speech waiting to be played, tagged by response and item."""
 
@@ -43,8 +47,10 @@ class AudioQueue:
         if audio.size == 0:
             return
         key = item_id if item_id is not None else response_id
-        pos = self._item_pos.get(key, 0)
-        self._item_pos[key] = pos + audio.size
+        pos = self._item_pos.pop(key, 0)
+        self._item_pos[key] = pos + audio.size  # now the newest item
+        while len(self._item_pos) > MAX_TRACKED_ITEMS:  # a session may run for days
+            del self._item_pos[next(iter(self._item_pos))]
         self._segments.append(Segment(audio, response_id, item_id, pos, now))
         self.samples += audio.size
 

@@ -70,3 +70,21 @@ def test_steps_the_generator_can_no_longer_undo_are_kept() -> None:
                            last_started=5, first_rewindable=4)
     assert result.from_seq == 4 and result.flushed_packets == 2
     assert result.dropped_samples == 2 * N
+
+
+def test_the_queue_keeps_item_offsets_of_recent_items_only() -> None:
+    """A session that runs for days must not grow by every item it ever played; the
+    items still being spoken keep their running offsets."""
+    from echoagent.client.audio_queue import MAX_TRACKED_ITEMS
+
+    queue = AudioQueue()
+    chunk = np.ones(100, np.float32)
+    queue.push(chunk, "r-live", "live", 0.0)
+    for i in range(3 * MAX_TRACKED_ITEMS):
+        queue.push(chunk, f"r{i}", f"item{i}", 0.0)
+        if i % 50 == 0:
+            queue.push(chunk, "r-live", "live", 0.0)  # an item that keeps talking stays
+        queue.take(queue.samples)
+    assert len(queue._item_pos) <= MAX_TRACKED_ITEMS
+    queue.push(chunk, "r-live", "live", 0.0)
+    assert queue.segments()[-1].item_offset == 100 * (1 + len(range(0, 3 * MAX_TRACKED_ITEMS, 50)))
