@@ -130,6 +130,42 @@ def _clip_stats(clip: MotionClip, mask: npt.NDArray[np.bool_] | None = None) -> 
     )
 
 
+def _longest_run(mask: npt.NDArray[np.bool_]) -> tuple[int, int]:
+    edges = np.flatnonzero(np.diff(np.r_[0, mask.astype(np.int8), 0]))
+    runs = list(zip(edges[::2], edges[1::2], strict=True))
+    return max(runs, key=lambda r: r[1] - r[0]) if runs else (0, 0)
+
+
+def contact_sheets(recording: Path | str, out_dir: Path | str, name: str | None = None,
+                   labels: tuple[str, ...] = ("talking", "silence", "music"),
+                   frames: int = 6) -> list[Path]:
+    """A stick-figure contact sheet (front and side views, the audio underneath) of the
+    longest stretch of each label in ``recording``: ``out_dir/NAME-LABEL.png``. Needs
+    matplotlib (`echoagent.corpus.preview`)."""
+    from echoagent.audio.wav import read_wav
+    from echoagent.avatar.export import load_recording
+    from echoagent.corpus.preview import render_preview
+
+    rec = Path(recording)
+    played = load_recording(rec)
+    clip = MotionClip(played.root_pos.astype(np.float32), played.rotations.astype(np.float32))
+    audio, sr = read_wav(rec / "audio.wav")
+    marks = frame_labels(audio, sr, rec / "timeline.jsonl", clip.num_frames)
+    out = []
+    for label in labels:
+        a, b = _longest_run(marks == label)
+        if b - a < frames:
+            continue
+        picks = [int(v) for v in np.linspace(a, b - 1, frames)]
+        lo, hi = max(0, a - FPS), min(clip.num_frames, b + FPS)  # a second either side
+        sub = clip.slice(lo, hi)
+        out.append(render_preview(
+            sub, Path(out_dir) / f"{name or rec.name}-{label}.png", [f - lo for f in picks],
+            audio=audio[lo * sr // FPS : hi * sr // FPS],
+            title=f"{name or rec.name}: {label}, {a / FPS:.1f}-{b / FPS:.1f} s"))
+    return out
+
+
 def corpus_reference(clips_per_kind: int = 6, seconds: float = 12.0) -> dict[str, StretchStats]:
     """The same measures on held-out corpus ground truth: speech clips as ``talking``,
     idle clips as ``silence``, music clips as ``music`` (what the model learnt from)."""
@@ -166,7 +202,12 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--corpus-reference", action="store_true",
                     help="also measure held-out corpus clips (speech, idle, music)")
     ap.add_argument("--json", default=None)
+    ap.add_argument("--sheets", default=None,
+                    help="also write a contact sheet of each stretch here (needs matplotlib)")
     args = ap.parse_args(argv)
+    for r in args.recordings if args.sheets else ():
+        for path in contact_sheets(r, args.sheets):
+            print(f"wrote {path}")
     rows = {str(Path(r).name): stretch_stats(r) for r in args.recordings}
     if args.corpus_reference:
         rows["corpus ground truth"] = corpus_reference()

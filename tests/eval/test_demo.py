@@ -62,3 +62,17 @@ def test_corpus_reference_is_calm_in_idle_and_dances_with_raised_arms() -> None:
     assert ref["silence"].speed_cm_s < 0.5 * ref["talking"].speed_cm_s
     assert ref["music"].speed_cm_s > ref["talking"].speed_cm_s
     assert ref["music"].wrist_height_cm > ref["silence"].wrist_height_cm + 10
+
+
+def test_contact_sheets_of_each_stretch(tmp_path: Path) -> None:
+    from typer.testing import CliRunner
+
+    from echoagent.cli import app
+    from echoagent.eval.demo import contact_sheets
+
+    out = tmp_path / "rec"
+    res = CliRunner().invoke(app, ["simulate", "--generator", "fake", "--out", str(out), "-q"])
+    assert res.exit_code == 0, res.output
+    sheets = contact_sheets(out, tmp_path / "sheets", name="demo")
+    assert [p.name for p in sheets] == ["demo-talking.png", "demo-silence.png", "demo-music.png"]
+    assert all(p.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" for p in sheets)
