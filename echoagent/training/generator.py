@@ -558,6 +558,11 @@ def recreate_command(corpus: Path | str | None, variant: str, steps: int, seed: 
             build = f"echoagent corpus build --hours {m['hours']} --out {corpus} --seed {m['seed']}"
             if not m.get("exclude_actions", ["wave"]):
                 build += " --include-wave"
+            from echoagent.corpus import DEFAULT_MIX
+
+            for kind, share in sorted((m.get("mix") or {}).items()):
+                if DEFAULT_MIX.get(kind) != share:  # a kind whose share was changed
+                    build += f" --mix {kind}={share:g}"
         except (OSError, ValueError, KeyError):
             pass
     train = (f"echoagent train generator --corpus {corpus or 'CORPUS'} --variant {variant} "

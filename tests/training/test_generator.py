@@ -209,3 +209,15 @@ def test_recreate_command_rebuilds_the_corpus_as_it_was(tmp_path) -> None:
         assert cmd.startswith(f"echoagent corpus build --hours 2.0 --out {tmp_path} --seed 5")
         assert ("--include-wave" in cmd) is flag
         assert cmd.endswith("--variant tiny-finetune --steps 1600 --seed 0 --threads 1 --out W")
+
+
+def test_recreate_command_keeps_a_changed_mix(tmp_path) -> None:
+    from echoagent.corpus import DEFAULT_MIX
+
+    (tmp_path / "manifest.json").write_text(json.dumps(
+        {"hours": 1.0, "seed": 2, "exclude_actions": ["wave"], "mix": {**DEFAULT_MIX, "turns": 0.3}}))
+    cmd = recreate_command(tmp_path, "tiny-finetune", 10, 0)
+    assert " --mix turns=0.3 " in cmd and cmd.count("--mix") == 1
+    (tmp_path / "manifest.json").write_text(json.dumps(
+        {"hours": 1.0, "seed": 2, "exclude_actions": ["wave"], "mix": dict(DEFAULT_MIX)}))
+    assert "--mix" not in recreate_command(tmp_path, "tiny-finetune", 10, 0)
