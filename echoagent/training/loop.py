@@ -132,6 +132,18 @@ register_stage(
 )
 
 
+register_stage(
+    "reward-quality",
+    "echoagent.training.rewards:train_quality_reward",
+    "motion-quality reward: scores how natural a 2 s window is (real vs graded degradations)",
+)
+register_stage(
+    "reward-align",
+    "echoagent.training.rewards:train_alignment_reward",
+    "audio-motion alignment reward: contrastive audio and motion embeddings",
+)
+
+
 def run_stage(name: str, options: TrainOptions) -> TrainResult:
     if name not in STAGES:
         raise ConfigurationError(f"unknown training stage {name!r}; one of {sorted(STAGES)}")

@@ -108,11 +108,17 @@ MOTION_TOKENIZER_RECIPES: dict[str, Recipe[Mapping[str, Any]]] = {
                     "window": 8, "latent_dim": 8, "codebook_size": 16, "num_quantizers": 6}),
 }
 
+REWARD_RECIPES: dict[str, Recipe[Mapping[str, Any]]] = {
+    "default": Recipe("a causal conv net on 2 s windows (see echoagent.training.rewards)", {}),
+}
+
 # stage name -> (the recipe used without --variant, the stage's recipes)
 STAGE_RECIPES: dict[str, tuple[str, Mapping[str, Recipe[Any]]]] = {
     "audio-tokenizer": ("default", AUDIO_TOKENIZER_RECIPES),
     "motion-tokenizer": ("parts", MOTION_TOKENIZER_RECIPES),
     "generator": ("tiny", GENERATOR_RECIPES),
+    "reward-quality": ("default", REWARD_RECIPES),
+    "reward-align": ("default", REWARD_RECIPES),
 }
 
 
