@@ -377,7 +377,7 @@ def train_quality_reward(opts: TrainOptions) -> TrainResult:
         optim.zero_grad()
         loss.backward()
         optim.step()
-        return {"loss": float(loss)}
+        return {"loss": float(loss.detach())}
 
     running = loop.run(step_fn)
     model.eval()
@@ -406,7 +406,7 @@ def train_alignment_reward(opts: TrainOptions) -> TrainResult:
         optim.zero_grad()
         loss.backward()
         optim.step()
-        return {"loss": float(loss)}
+        return {"loss": float(loss.detach())}
 
     running = loop.run(step_fn)
     model.eval()
