@@ -284,6 +284,21 @@ class EpisodeSampler:
         return out
 
 
+def drop_audio(batch: EpisodeBatch, room_tone: list[np.ndarray], share: float,
+               rng: np.random.Generator) -> np.ndarray:
+    """Replace the audio codes of ``share`` of the plain (exemplar-free) rows, in place,
+    with a window of room tone (idle clips' codes); returns the rows it replaced."""
+    rows = np.flatnonzero((batch.prefix_len == 0) & (rng.random(len(batch.audio)) < share))
+    t = batch.audio.shape[1]
+    for r in rows:
+        src = room_tone[int(rng.integers(0, len(room_tone)))]
+        reps = int(np.ceil(t / len(src)))
+        tiled = np.concatenate([src] * reps) if reps > 1 else src
+        s = int(rng.integers(0, len(tiled) - t + 1))
+        batch.audio[r] = tiled[s : s + t]
+    return rows
+
+
 def onset_mask(span: np.ndarray, n: int) -> np.ndarray:
     """(B, T) action span -> its first ``n`` latents per row."""
     return span & (np.cumsum(span, axis=1) <= n)
@@ -332,7 +347,7 @@ def build_tensors(model: MotionLM, batch: EpisodeBatch, corruption: str, rate: f
 # LMTrainConfig fields a caller may set through ``TrainOptions.extra`` (tests, notebooks).
 _EXTRA_KNOBS = ("window_latents", "corruption", "corruption_max", "exemplar_phase",
                 "exemplar_fraction", "weights_name", "pattern", "init", "action_weight",
-                "onset_latents", "span_corruption", "plain_exclude")
+                "onset_latents", "span_corruption", "plain_exclude", "audio_dropout")
 
 
 def _train_config(opts: TrainOptions) -> LMTrainConfig:
@@ -505,9 +520,17 @@ def train_generator(opts: TrainOptions) -> TrainResult:
     loop = TrainLoop(STAGE, model, optim, opts, tcfg.steps, data_rng, sched)
     phase2 = int(tcfg.exemplar_phase * tcfg.steps)
 
+    room_tone = [c.audio for c in data.train if c.kind == "idle"]
+    if tcfg.audio_dropout > 0 and not room_tone:
+        from echoagent.errors import ConfigurationError
+
+        raise ConfigurationError("audio_dropout needs idle clips (room tone) in the corpus")
+
     def step_fn(step: int) -> dict[str, float]:
         frac = tcfg.exemplar_fraction if step >= phase2 else 0.0
         batch = sampler.sample(data_rng, tcfg.batch_size, frac)
+        if tcfg.audio_dropout > 0:
+            drop_audio(batch, room_tone, tcfg.audio_dropout, data_rng)
         rate = float(data_rng.uniform(0.1, tcfg.corruption_max))
         t = build_tensors(model, batch, tcfg.corruption, rate, data_rng, device,
                           tcfg.span_corruption)

@@ -62,6 +62,10 @@ class LMTrainConfig:
     # in "exemplar" clips (over room tone) and "action_episode" clips; as plain windows they
     # teach the model to act unasked, e.g. to raise a hand whenever the room is quiet.
     plain_exclude: tuple[str, ...] = ()
+    # Share of plain windows whose audio is replaced by room tone (codes of an idle clip)
+    # while the motion stays: the model also learns what it does without hearing anything,
+    # the branch that guidance on the audio contrasts with (docs/results.md, round two).
+    audio_dropout: float = 0.0
     overrides: dict[str, Any] = field(default_factory=dict)  # LMConfig overrides
 
 
@@ -79,6 +83,9 @@ GENERATOR_RECIPES: dict[str, Recipe[LMTrainConfig]] = {
     "tiny-finetune": Recipe(
         "shipped stage 2: fine-tune of generator.pt in --out (corpus with --include-wave)",
         FINETUNE),
+    "tiny-audio-dropout": Recipe(
+        "experiment: tiny-finetune with 15 % of plain windows hearing room tone",
+        replace(FINETUNE, audio_dropout=0.15)),
     "tiny-nocorrupt": Recipe(
         "Table 2 ablation: no corruption of the motion context",
         replace(CONTROL, corruption="none", weights_name="generator_nocorrupt")),

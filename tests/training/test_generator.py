@@ -221,3 +221,21 @@ def test_recreate_command_keeps_a_changed_mix(tmp_path) -> None:
     (tmp_path / "manifest.json").write_text(json.dumps(
         {"hours": 1.0, "seed": 2, "exclude_actions": ["wave"], "mix": dict(DEFAULT_MIX)}))
     assert "--mix" not in recreate_command(tmp_path, "tiny-finetune", 10, 0)
+
+
+def test_drop_audio_replaces_only_plain_rows_with_room_tone() -> None:
+    from echoagent.training.generator import EpisodeBatch, drop_audio
+
+    rng = np.random.default_rng(0)
+    b, t = 64, 12
+    batch = EpisodeBatch(
+        audio=np.full((b, t, 10, 2), 7, np.int64), motion=np.zeros((b, t, 6, 3), np.int64),
+        valid=np.ones((b, t), bool), prefix=np.zeros((b, 4, 3), np.int64),
+        prefix_len=np.where(np.arange(b) % 2 == 0, 0, 4), visible=np.zeros((b, t), bool),
+        span=np.zeros((b, t), bool))
+    tone = [np.full((5, 10, 2), 3, np.int64)]  # shorter than a window: tiled
+    rows = drop_audio(batch, tone, 0.5, rng)
+    assert 0 < len(rows) < b // 2 + 1 and all(batch.prefix_len[r] == 0 for r in rows)
+    assert (batch.audio[rows] == 3).all()
+    kept = np.setdiff1d(np.arange(b), rows)
+    assert (batch.audio[kept] == 7).all() and (batch.motion == 0).all()

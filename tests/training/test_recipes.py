@@ -46,7 +46,8 @@ def test_tokenizer_recipes_build_their_configs() -> None:
 
 
 def test_unshipped_experiments_are_gone() -> None:
-    assert set(GENERATOR_RECIPES) == {"tiny", "tiny-finetune", "tiny-nocorrupt", "paper"}
+    assert set(GENERATOR_RECIPES) == {"tiny", "tiny-finetune", "tiny-nocorrupt", "paper",
+                                      "tiny-audio-dropout"}
     names = {f.name for f in fields(LMTrainConfig)}
     assert not names & {"self_exemplar", "seed_exemplar_embed", "exemplar_only"}
 
@@ -63,6 +64,8 @@ def test_the_shipped_generator_was_trained_with_todays_recipe() -> None:
     # Knobs of removed experiments, recorded at their no-op values.
     assert recorded.pop("seed_exemplar_embed") is False and recorded.pop("exemplar_only") is False
     settings = asdict(GENERATOR_RECIPES[meta["variant"]].settings)
+    # Knobs added after these weights were trained, at their no-op values.
+    assert settings.pop("audio_dropout") == 0.0
     settings["steps"] = meta["steps"]
     settings["plain_exclude"] = list(settings["plain_exclude"])
     assert settings == recorded
