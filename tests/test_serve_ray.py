@@ -59,10 +59,19 @@ def anyio_backend() -> str:
     return "asyncio"
 
 
+# Ports a local Ray instance binds itself by default (GCS, dashboard and its agent,
+# client server, metrics export, Serve's own HTTP): a free port picked before Ray starts
+# must not be one of them, or Ray takes it first (seen: the dashboard agent on 52365).
+_RAY_DEFAULT_PORTS = {6379, 8000, 8076, 8265, 10001, 44217, 44227, 52365}
+
+
 def _free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return int(s.getsockname()[1])
+    while True:
+        with socket.socket() as s:
+            s.bind(("127.0.0.1", 0))
+            port = int(s.getsockname()[1])
+        if port not in _RAY_DEFAULT_PORTS:
+            return port
 
 
 @pytest.fixture(scope="module")
