@@ -111,22 +111,18 @@ def stretch_stats(recording: Path | str) -> dict[str, StretchStats]:
 
 def _clip_stats(clip: MotionClip, mask: npt.NDArray[np.bool_] | None = None) -> StretchStats:
     """`StretchStats` of the frames of ``clip`` (30 fps) where ``mask`` is true (all)."""
-    from echoagent.eval.geometry import to_heading_frame
+    from echoagent.eval.geometry import gesture_space
     from echoagent.eval.metrics import idleness
     from echoagent.motion.fk import forward_kinematics
-    from echoagent.motion.skeleton import JOINT_INDEX as J
 
     m = np.ones(clip.num_frames, bool) if mask is None else mask
     pos = forward_kinematics(clip.root_pos, clip.rotations)
-    local = to_heading_frame(pos)  # (T, J, 3): x left, y up, z forward, hips over 0
-    wrists = local[m][:, [J["leftHand"], J["rightHand"]]]
-    hips_y = local[m][:, J["hips"], 1][:, None]
-    chest_z = local[m][:, J["chest"], 2][:, None]
+    height, forward = gesture_space(pos, m)
     return StretchStats(
         seconds=float(m.sum()) / FPS,
         speed_cm_s=100.0 * idleness(pos, mask=m),
-        wrist_height_cm=100.0 * float((wrists[..., 1] - hips_y).mean()),
-        wrist_forward_cm=100.0 * float((wrists[..., 2] - chest_z).mean()),
+        wrist_height_cm=height,
+        wrist_forward_cm=forward,
     )
 
 

@@ -43,15 +43,12 @@ def _body(pos: F64) -> F64:
 
 
 def _space(pos: F64) -> tuple[float, float, float]:
-    from echoagent.eval.geometry import to_heading_frame
+    """Gesture space (cm) and hip bounce: the std of the hips' height (cm)."""
+    from echoagent.eval.geometry import gesture_space
     from echoagent.motion.skeleton import JOINT_INDEX as J
 
-    local = to_heading_frame(pos)
-    wrists = local[:, [J["leftHand"], J["rightHand"]]]
-    height = wrists[..., 1] - local[:, J["hips"], 1][:, None]
-    forward = wrists[..., 2] - local[:, J["chest"], 2][:, None]
-    return (100.0 * float(height.mean()), 100.0 * float(forward.mean()),
-            100.0 * float(pos[:, J["hips"], 1].std()))
+    height, forward = gesture_space(pos)
+    return height, forward, 100.0 * float(pos[:, J["hips"], 1].std())
 
 
 def domain_rows(gen: Sequence[F64], gt: Sequence[F64], kinds: Sequence[str]

@@ -82,3 +82,15 @@ __all__ = [
     "joint_speeds",
     "to_heading_frame",
 ]
+
+def gesture_space(positions: npt.ArrayLike, mask: npt.ArrayLike | None = None) -> tuple[float, float]:
+    """Where the hands are, in cm, over the frames where ``mask`` is true (all by default):
+    the wrists' mean height above the hips and mean distance in front of the chest, in the
+    body's own heading frame."""
+    local = to_heading_frame(positions)
+    if mask is not None:
+        local = local[np.asarray(mask, dtype=bool)]
+    wrists = local[:, [J["leftHand"], J["rightHand"]]]
+    height = wrists[..., 1] - local[:, J["hips"], 1][:, None]
+    forward = wrists[..., 2] - local[:, J["chest"], 2][:, None]
+    return 100.0 * float(height.mean()), 100.0 * float(forward.mean())

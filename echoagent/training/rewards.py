@@ -357,23 +357,21 @@ def _finish(stage: str, name: str, model: Any, opts: TrainOptions, loop: TrainLo
     return result
 
 
-def train_quality_reward(opts: TrainOptions) -> TrainResult:
+def _train_reward(opts: TrainOptions, stage: str, name: str, build: Callable[[int], Any],
+                  loss_of: Callable[[Any, RewardData, np.random.Generator, int], Any],
+                  evaluate: Callable[[Any, RewardData], dict[str, float]]) -> TrainResult:
+    """The loop both reward stages share: ``loss_of(model, train, rng, batch)`` per step,
+    ``evaluate(model, held_out)`` at the end, the weights written as ``name``."""
     import torch
 
-    stage = "reward-quality"
     opts, train, val, cfg = _prepare(opts, stage)
     rng = seed_everything(opts.seed)
-    model = build_quality_model(cfg.width)
+    model = build(cfg.width)
     optim = torch.optim.AdamW(model.parameters(), lr=cfg.lr, weight_decay=0.01)
     loop = TrainLoop(stage, model, optim, opts, cfg.steps, rng)
 
     def step_fn(step: int) -> dict[str, float]:
-        clean, _ = sample_windows(train, rng, cfg.batch_size)
-        levels = np.where(rng.random(cfg.batch_size) < 0.3, 0.0, rng.uniform(0.03, 1.0, cfg.batch_size))
-        kinds = rng.choice(DEGRADATIONS, cfg.batch_size)
-        x = np.stack([degrade(w, str(k), float(lv), rng) for w, k, lv in zip(clean, kinds, levels, strict=True)])
-        pred = model(torch.from_numpy(x))
-        loss = torch.nn.functional.mse_loss(pred, torch.from_numpy(1.0 - levels).float())
+        loss = loss_of(model, train, rng, cfg.batch_size)
         optim.zero_grad()
         loss.backward()
         optim.step()
@@ -381,37 +379,41 @@ def train_quality_reward(opts: TrainOptions) -> TrainResult:
 
     running = loop.run(step_fn)
     model.eval()
-    ev: dict[str, Any] = evaluate_quality(model, val)
-    return _finish(stage, "reward_quality", model, opts, loop, running, ev, {"width": cfg.width})
+    ev: dict[str, Any] = evaluate(model, val)
+    return _finish(stage, name, model, opts, loop, running, ev, {"width": cfg.width})
+
+
+def _quality_loss(model: Any, train: RewardData, rng: np.random.Generator, batch: int) -> Any:
+    """Regress 1 - level over real windows (30 %) and degraded ones."""
+    import torch
+
+    clean, _ = sample_windows(train, rng, batch)
+    levels = np.where(rng.random(batch) < 0.3, 0.0, rng.uniform(0.03, 1.0, batch))
+    kinds = rng.choice(DEGRADATIONS, batch)
+    x = np.stack([degrade(w, str(k), float(lv), rng) for w, k, lv in zip(clean, kinds, levels, strict=True)])
+    return torch.nn.functional.mse_loss(model(torch.from_numpy(x)), torch.from_numpy(1.0 - levels).float())
+
+
+def _alignment_loss(model: Any, train: RewardData, rng: np.random.Generator, batch: int) -> Any:
+    """Symmetric InfoNCE: each window's own audio against the other windows' in the batch."""
+    import torch
+
+    mot, aud = sample_windows(train, rng, batch)
+    logits = model.log_scale.exp() * (model.embed_audio(torch.from_numpy(aud))
+                                      @ model.embed_motion(torch.from_numpy(mot)).T)
+    target = torch.arange(len(mot))
+    return 0.5 * (torch.nn.functional.cross_entropy(logits, target)
+                  + torch.nn.functional.cross_entropy(logits.T, target))
+
+
+def train_quality_reward(opts: TrainOptions) -> TrainResult:
+    return _train_reward(opts, "reward-quality", "reward_quality", build_quality_model,
+                         _quality_loss, evaluate_quality)
 
 
 def train_alignment_reward(opts: TrainOptions) -> TrainResult:
-    import torch
-
-    stage = "reward-align"
-    opts, train, val, cfg = _prepare(opts, stage)
-    rng = seed_everything(opts.seed)
-    model = build_alignment_model(cfg.width)
-    optim = torch.optim.AdamW(model.parameters(), lr=cfg.lr, weight_decay=0.01)
-    loop = TrainLoop(stage, model, optim, opts, cfg.steps, rng)
-
-    def step_fn(step: int) -> dict[str, float]:
-        mot, aud = sample_windows(train, rng, cfg.batch_size)
-        m = model.embed_motion(torch.from_numpy(mot))
-        a = model.embed_audio(torch.from_numpy(aud))
-        logits = model.log_scale.exp() * (a @ m.T)
-        target = torch.arange(len(mot))
-        loss = 0.5 * (torch.nn.functional.cross_entropy(logits, target)
-                      + torch.nn.functional.cross_entropy(logits.T, target))
-        optim.zero_grad()
-        loss.backward()
-        optim.step()
-        return {"loss": float(loss.detach())}
-
-    running = loop.run(step_fn)
-    model.eval()
-    ev: dict[str, Any] = evaluate_alignment(model, val)
-    return _finish(stage, "reward_align", model, opts, loop, running, ev, {"width": cfg.width})
+    return _train_reward(opts, "reward-align", "reward_align", build_alignment_model,
+                         _alignment_loss, evaluate_alignment)
 
 
 def load_reward_model(name: str, directory: Path | str) -> torch.nn.Module:
