@@ -486,6 +486,19 @@ def train(
     ] = None,
     ckpt_every: Annotated[int, typer.Option("--ckpt-every")] = 250,
     threads: Annotated[int | None, typer.Option("--threads", help="torch CPU threads.")] = None,
+    method: Annotated[
+        str, typer.Option("--method", help="align: grpo (group rollouts) or dpo (pairs).")
+    ] = "grpo",
+    rewards: Annotated[
+        str | None, typer.Option("--rewards", help="align: the directory `train reward-*` wrote.")
+    ] = None,
+    init: Annotated[
+        str | None, typer.Option("--init", help="align: the weights to start from (default: shipped).")
+    ] = None,
+    pairs: Annotated[
+        str | None, typer.Option("--pairs", help="align --method dpo: labelled pairs "
+                                                 "(echoagent.pairs/1 .npz) instead of rewards.")
+    ] = None,
 ) -> None:
     """Train a model of the reference generator; writes fp16 weights + manifest to OUT
     (checkpoints to OUT/ckpt/STAGE unless --ckpt-dir)."""
@@ -495,8 +508,11 @@ def train(
 
     if stage not in _TRAIN_STAGES:
         raise _fail(f"unknown stage {stage!r}; one of {', '.join(_TRAIN_STAGES)}")
-    if corpus is None and data is None:
+    if corpus is None and data is None and not (stage == "align" and pairs):
         raise _fail("give --corpus DIR (from `echoagent corpus build`) or --data DIR")
+    align_only = {"--rewards": rewards, "--init": init, "--pairs": pairs}
+    if stage != "align" and (method != "grpo" or any(align_only.values())):
+        raise _fail("--method, --rewards, --init and --pairs belong to `train align`")
     from echoagent.training.loop import TrainOptions, run_stage
 
     options = TrainOptions(
@@ -513,6 +529,8 @@ def train(
         ckpt_dir=Path(ckpt_dir) if ckpt_dir else None,
         ckpt_every=ckpt_every,
         threads=threads,
+        extra={"method": method, **{k[2:]: v for k, v in align_only.items() if v}}
+        if stage == "align" else {},
     )
     try:
         result = run_stage(stage, options)

@@ -124,10 +124,6 @@ def load_user_clips(
     data_dir: Path | str, joint_map: Mapping[str, str] | Path | str | None = None
 ) -> list[PairedClip]:
     """Paired ``*.bvh`` + ``*.wav`` files of a directory (same stem), as training clips."""
-    from echoagent.audio.resample import resample
-    from echoagent.audio.wav import read_wav
-    from echoagent.motion.bvh import read_bvh
-
     d = Path(data_dir)
     if not d.is_dir():
         raise ConfigurationError(f"training data directory {d} does not exist")
@@ -138,15 +134,24 @@ def load_user_clips(
         wav_path = bvh_path.with_suffix(".wav")
         if not wav_path.exists():
             raise ConfigurationError(f"{bvh_path} has no matching {wav_path.name}")
-        motion = _resample_motion(read_bvh(bvh_path, mapping), FPS)
-        audio, rate = read_wav(wav_path)
-        if rate != SAMPLE_RATE:
-            audio = resample(audio, rate, SAMPLE_RATE)
-        clips.append(clip_from_motion(bvh_path.stem, "user", audio, motion,
-                                      {"bvh": str(bvh_path), "wav": str(wav_path)}))
+        clips.append(load_paired_files(bvh_path, wav_path, bvh_path.stem, mapping))
     if not clips:
         raise ConfigurationError(f"no .bvh + .wav pairs in {d}")
     return clips
+
+
+def load_paired_files(bvh_path: Path, wav_path: Path, name: str,
+                      mapping: dict[str, str] | None = None, kind: str = "user") -> PairedClip:
+    """One BVH + WAV pair (e.g. a recording's motion.bvh and audio.wav) at 30 fps, 24 kHz."""
+    from echoagent.audio.resample import resample
+    from echoagent.audio.wav import read_wav
+    from echoagent.motion.bvh import read_bvh
+
+    motion = _resample_motion(read_bvh(bvh_path, mapping), FPS)
+    audio, rate = read_wav(wav_path)
+    if rate != SAMPLE_RATE:
+        audio = resample(audio, rate, SAMPLE_RATE)
+    return clip_from_motion(name, kind, audio, motion, {"bvh": str(bvh_path), "wav": str(wav_path)})
 
 
 def split_clips(

@@ -142,6 +142,11 @@ register_stage(
     "echoagent.training.rewards:train_alignment_reward",
     "audio-motion alignment reward: contrastive audio and motion embeddings",
 )
+register_stage(
+    "align",
+    "echoagent.training.align:train_align",
+    "RL alignment of the generator LM on the rewards: --method grpo or dpo",
+)
 
 
 def run_stage(name: str, options: TrainOptions) -> TrainResult:

@@ -119,6 +119,10 @@ REWARD_RECIPES: dict[str, Recipe[Mapping[str, Any]]] = {
     "default": Recipe("a causal conv net on 2 s windows (see echoagent.training.rewards)", {}),
 }
 
+ALIGN_RECIPES: dict[str, Recipe[Mapping[str, Any]]] = {
+    "default": Recipe("GRPO or DPO (--method) from the shipped LM (see echoagent.training.align)", {}),
+}
+
 # stage name -> (the recipe used without --variant, the stage's recipes)
 STAGE_RECIPES: dict[str, tuple[str, Mapping[str, Recipe[Any]]]] = {
     "audio-tokenizer": ("default", AUDIO_TOKENIZER_RECIPES),
@@ -126,6 +130,7 @@ STAGE_RECIPES: dict[str, tuple[str, Mapping[str, Recipe[Any]]]] = {
     "generator": ("tiny", GENERATOR_RECIPES),
     "reward-quality": ("default", REWARD_RECIPES),
     "reward-align": ("default", REWARD_RECIPES),
+    "align": ("default", ALIGN_RECIPES),
 }
 
 
