@@ -70,9 +70,9 @@ def render_compare_html(a: str | Path, b: str | Path, left: str | None = None) -
     from echoagent.avatar.export import load_recording
     from echoagent.avatar.stream import hello_message, wxyz_to_xyzw
     from echoagent.sinks.replay import (
-        _b64_f32,
-        _with_data,
+        b64_float32,
         default_avatar_bytes,
+        embed_page_data,
         three_d_scripts,
         wav_bytes,
         web_asset,
@@ -107,13 +107,13 @@ def render_compare_html(a: str | Path, b: str | Path, left: str | None = None) -
         "avatar": base64.b64encode(default_avatar_bytes()).decode("ascii"),
         "file_name": f"preference-{ids['a']['motion_sha256'][:8]}-{ids['b']['motion_sha256'][:8]}.json",
         "recordings": {
-            key: {"root": _b64_f32(r.root_pos[:frames]),
-                  "rot": _b64_f32(wxyz_to_xyzw(r.rotations[:frames])),
-                  "face": _b64_f32(r.face[:frames])}
+            key: {"root": b64_float32(r.root_pos[:frames]),
+                  "rot": b64_float32(wxyz_to_xyzw(r.rotations[:frames])),
+                  "face": b64_float32(r.face[:frames])}
             for key, r in recs.items()
         },
     }
-    return _with_data(three_d_scripts(web_asset("compare.html")), data)
+    return embed_page_data(three_d_scripts(web_asset("compare.html")), data)
 
 
 def write_compare_html(out: str | Path, a: str | Path, b: str | Path, left: str | None = None) -> Path:

@@ -78,7 +78,8 @@ def wav_bytes(audio: npt.NDArray[np.float32], sample_rate: int) -> bytes:
     return buf.getvalue()
 
 
-def _b64_f32(a: npt.NDArray[Any]) -> str:
+def b64_float32(a: npt.NDArray[Any]) -> str:
+    """Little-endian float32 bytes as base64: how the pages carry frames (replay, compare)."""
     return base64.b64encode(np.ascontiguousarray(a, dtype="<f4").tobytes()).decode("ascii")
 
 
@@ -98,9 +99,9 @@ def render_replay_html(
     data = {
         "title": title,
         "hello": hello,
-        "root": _b64_f32(clip.root_pos),
-        "rot": _b64_f32(wxyz_to_xyzw(clip.rotations)),
-        "face": _b64_f32(face),
+        "root": b64_float32(clip.root_pos),
+        "rot": b64_float32(wxyz_to_xyzw(clip.rotations)),
+        "face": b64_float32(face),
         "duration": clip.duration,
         "avatar": base64.b64encode(default_avatar_bytes()).decode("ascii"),
         "user_avatar": None,
@@ -116,13 +117,14 @@ def render_replay_html(
     }
     page = three_d_scripts(web_asset("replay.html"))
     page = page.replace("<title>echoagent replay</title>", f"<title>{_html_escape(title)}</title>")
-    return _with_data(page, data)
+    return embed_page_data(page, data)
 
 
 _DATA_OPEN = '<script id="echoagent-data" type="application/json">'
 
 
-def _with_data(page: str, data: dict[str, Any]) -> str:
+def embed_page_data(page: str, data: dict[str, Any]) -> str:
+    """``page`` with ``data`` as the JSON of its data script element (replay, compare)."""
     # `</` inside a <script> element would end it early; JSON allows escaping the slash.
     payload = json.dumps(data, separators=(",", ":")).replace("</", "<\\/")
     head, rest = page.split(_DATA_OPEN, 1)
@@ -142,7 +144,7 @@ def embed_avatar(replay: str | Path, model: str | Path) -> Path:
         raise ValueError(f"{replay}: not an echoagent replay page")
     data = json.loads(page.split(_DATA_OPEN, 1)[1].split("</script>", 1)[0])
     data["user_avatar"] = {"name": model.name, "data": base64.b64encode(blob).decode("ascii")}
-    replay.write_text(_with_data(page, data), encoding="utf-8")
+    replay.write_text(embed_page_data(page, data), encoding="utf-8")
     return replay
 
 

@@ -68,14 +68,14 @@ Method = Literal["grpo", "dpo"]
 @dataclass(frozen=True)
 class AlignConfig:
     method: Method = "grpo"
-    steps: int = 120
-    lr: float = 3e-5
+    steps: int = 240  # DPO: 300 unless given (`_config`)
+    lr: float = 5e-5
     prompts_per_step: int = 2  # GRPO: groups per update
     group: int = 30  # GRPO rollouts per prompt (the paper: 30)
     kl_beta: float = 0.01  # GRPO: weight of KL(policy || reference) (the paper: 0.01)
     dpo_beta: float = 0.1  # DPO's beta (the paper: 0.1)
     dpo_group: int = 8  # DPO: rollouts per prompt a pair is picked from
-    dpo_prompts: int = 480  # DPO: prompts rolled out to build pairs
+    dpo_prompts: int = 2000  # DPO: prompts rolled out to build pairs (480 were too few)
     pairs_per_step: int = 8  # DPO batch
     min_margin: float = 0.05  # DPO: least reward gap between chosen and rejected
     context_latents: int = 4  # ground-truth motion before the rollout (0.5 s)
@@ -83,6 +83,9 @@ class AlignConfig:
     temperature: float = 0.5  # the engine's default (GeneratorConfig.temperature)
     quality_weight: float = 1.0
     align_weight: float = 1.0
+    # GRPO: weight of passing `rule_checks` (1 or 0 per rollout) in the reward. Without it
+    # the policy bought alignment reward with restless silence (docs/results.md).
+    rules_weight: float = 1.0
     grad_clip: float = 1.0
     weights_name: str = "generator"
     # Clip kinds never used as prompts: without their exemplar, action clips would reward
@@ -266,7 +269,8 @@ class RewardModels:
 
 def total_reward(parts: dict[str, F32], cfg: AlignConfig) -> F32:
     out = np.zeros_like(next(iter(parts.values())))
-    for name, weight in (("quality", cfg.quality_weight), ("align", cfg.align_weight)):
+    for name, weight in (("quality", cfg.quality_weight), ("align", cfg.align_weight),
+                         ("rules", cfg.rules_weight)):
         if name in parts:
             out = out + weight * parts[name]
     return out.astype(np.float32)
@@ -320,7 +324,12 @@ def grpo_step(policy: MotionLM, reference: MotionLM, motion_tok: Any, prompts: P
     rows = prompts.repeat(cfg.group)
     codes = rollout(policy, rows, cfg.temperature, seed)
     c_lat = cfg.context_latents
-    parts = reward(rollout_positions(motion_tok, codes, c_lat), rows.mel)
+    pos = rollout_positions(motion_tok, codes, c_lat)
+    parts = dict(reward(pos, rows.mel))
+    if cfg.rules_weight:
+        truth = np.repeat(rollout_positions(motion_tok, np.concatenate(
+            [prompts.context, prompts.truth], 1), c_lat), cfg.group, axis=0)
+        parts["rules"] = rule_checks(pos, truth, rows.kinds).astype(np.float32)
     r = total_reward(parts, cfg)
     adv = torch.from_numpy(group_advantages(r, cfg.group))
     token, logp = sequence_logprobs(policy, rows.audio, codes, c_lat, cfg.temperature)
@@ -529,6 +538,8 @@ def _config(opts: TrainOptions) -> AlignConfig:
     changes: dict[str, Any] = {k: v for k, v in opts.extra.items() if k in AlignConfig.__dataclass_fields__}
     if opts.steps is not None:
         changes["steps"] = opts.steps
+    elif changes.get("method") == "dpo" and "steps" not in changes:
+        changes["steps"] = 300
     if opts.lr is not None:
         changes["lr"] = opts.lr
     if opts.batch_size is not None:
@@ -719,7 +730,8 @@ def heldout_rewards(weights: list[tuple[str, Path | None]], rewards: Path | str,
                     cfg: AlignConfig | None = None) -> dict[str, dict[str, float]]:
     """Each model's rollouts on the same held-out prompts (the corpus' validation split):
     mean quality and alignment reward, share of rollouts passing the rule checks, and the
-    KL to the first model (per token)."""
+    KL to the first model (per token). Each model samples with its own seed, so a model
+    listed twice shows the sampling noise of the table."""
     import tempfile
 
     import torch
@@ -742,16 +754,16 @@ def heldout_rewards(weights: list[tuple[str, Path | None]], rewards: Path | str,
                               cfg.context_latents)
     first = load_lm(base_dir)
     out: dict[str, dict[str, float]] = {}
-    for label, directory in weights:
+    for i, (label, directory) in enumerate(weights):
         lm = load_lm(directory)
-        codes = rollout(lm, rows, cfg.temperature, seed)
+        codes = rollout(lm, rows, cfg.temperature, seed + 1000 * i)
         pos = rollout_positions(mt, codes, cfg.context_latents)
         parts = reward(pos, rows.mel)
         with torch.no_grad():
             _, lp = sequence_logprobs(lm, rows.audio, codes, cfg.context_latents, cfg.temperature)
             _, ref = sequence_logprobs(first, rows.audio, codes, cfg.context_latents,
                                        cfg.temperature)
-        out[label] = {"quality": float(parts["quality"].mean()),
+        out[label if label not in out else f"{label} (again)"] = {"quality": float(parts["quality"].mean()),
                       "align": float(parts["align"].mean()),
                       "rules_pass": float(rule_checks(pos, truth, rows.kinds).mean()),
                       "kl_to_first": float((lp.exp() * (lp - ref)).sum(-1).mean()),

@@ -88,6 +88,14 @@ def test_group_advantages_normalise_within_each_group() -> None:
     assert adv[2] > adv[1] > adv[0] and adv[5] > adv[3] == adv[4]
 
 
+def test_total_reward_weighs_each_part() -> None:
+    parts = {"quality": np.array([1.0, 0.5], np.float32), "align": np.array([0.2, 0.4], np.float32),
+             "rules": np.array([1.0, 0.0], np.float32)}
+    cfg = A.AlignConfig(quality_weight=1.0, align_weight=2.0, rules_weight=0.5)
+    np.testing.assert_allclose(A.total_reward(parts, cfg), [1.9, 1.3], rtol=1e-6)
+    np.testing.assert_allclose(A.total_reward({"quality": parts["quality"]}, cfg), [1.0, 0.5])
+
+
 def _codes_reward(target: int) -> A.RewardFn:
     """A reward read off the positions: higher the closer the left wrist is to ``target``
     cm above the hips (any function the policy can move will do)."""
@@ -104,7 +112,8 @@ def test_one_grpo_step_moves_probability_towards_the_better_rollouts(weights: Pa
 
     policy, reference = load_lm(weights), load_lm(weights)
     mt = load_motion_tokenizer(weights)
-    cfg = A.AlignConfig(group=8, context_latents=2, rollout_latents=16, temperature=1.0)
+    cfg = A.AlignConfig(group=8, context_latents=2, rollout_latents=16, temperature=1.0,
+                        rules_weight=0.0)
     p = _prompts(policy, n=1, c=2, l=16)
     loss, metrics = A.grpo_step(policy, reference, mt, p, _codes_reward(0), cfg, seed=5)
     assert metrics["kl"] == pytest.approx(0.0, abs=1e-6)  # the policy is the reference
@@ -289,3 +298,24 @@ def test_human_preferences_become_pairs(weights: Path, tmp_path: Path) -> None:
     (tmp_path / "recs" / "run-a" / "motion.bvh").write_text("HIERARCHY\n")
     with pytest.raises(ConfigurationError, match="not the motion that was judged"):
         A.pairs_from_preferences([pref(1, "p2.json")], tmp_path / "recs", weights)
+
+
+def test_heldout_report_scores_each_model_on_the_same_prompts(weights: Path, tmp_path: Path) -> None:
+    from echoagent.corpus import build_corpus
+    from echoagent.generator.weights import save_weights
+    from echoagent.training.rewards import build_alignment_model, build_quality_model
+
+    corpus = tmp_path / "corpus"
+    build_corpus(corpus, hours=0.1, seed=5)
+    torch.manual_seed(0)
+    for name, model in (("reward_quality", build_quality_model()),
+                        ("reward_align", build_alignment_model())):
+        save_weights(name, model.state_dict(), {"width": 64}, tmp_path / "rw")
+    table = A.heldout_rewards([("base", weights), ("base", weights)], tmp_path / "rw", corpus,
+                              prompts=4, group=2)
+    assert list(table) == ["base", "base (again)", "ground truth"]
+    assert table["base"]["kl_to_first"] == pytest.approx(0.0, abs=1e-6)
+    assert table["base"]["quality"] != table["base (again)"]["quality"]  # its own samples
+    assert table["ground truth"]["rules_pass"] == 1.0
+    md = A.rewards_markdown(table, 4, 2)
+    assert md.count("\n| ") == 4 and "4 windows" in md  # the header and three rows
