@@ -56,6 +56,7 @@ if TYPE_CHECKING:
     import torch
 
     from echoagent.generator.lm import MotionLM
+    from echoagent.motion.clip import MotionClip
     from echoagent.training.generator import TokenClip
 
 STAGE = "align"
@@ -78,6 +79,9 @@ class AlignConfig:
     dpo_prompts: int = 2000  # DPO: prompts rolled out to build pairs (480 were too few)
     pairs_per_step: int = 8  # DPO batch
     min_margin: float = 0.05  # DPO: least reward gap between chosen and rejected
+    # Share of prompts that send an action: the context ends where a performance of it
+    # starts, the exemplar is another performance, and the rule checks ask its detector.
+    action_share: float = 0.25
     context_latents: int = 4  # ground-truth motion before the rollout (0.5 s)
     rollout_latents: int = 16  # 2.13 s: the rewards' 2 s window plus two frames
     temperature: float = 0.5  # the engine's default (GeneratorConfig.temperature)
@@ -97,21 +101,43 @@ class AlignConfig:
 
 
 @dataclass
+class Exemplars:
+    """Per row: an action's exemplar (first-layer codes, padded) or none (length 0)."""
+
+    codes: I64  # (N, E, P)
+    lengths: I64  # (N,)
+    actions: list[str | None]
+
+    @classmethod
+    def none(cls, n: int, parts: int) -> Exemplars:
+        return cls(np.zeros((n, 1, parts), np.int64), np.zeros(n, np.int64), [None] * n)
+
+    def repeat(self, n: int) -> Exemplars:
+        return Exemplars(np.repeat(self.codes, n, 0), np.repeat(self.lengths, n, 0),
+                         [a for a in self.actions for _ in range(n)])
+
+    def take(self, idx: I64) -> Exemplars:
+        return Exemplars(self.codes[idx], self.lengths[idx], [self.actions[i] for i in idx])
+
+
+@dataclass
 class Prompts:
     """N prompts: audio codes of context + rollout, the context's motion codes, the
-    rollout's reward audio (log-mel at 30 fps) and the clip kinds."""
+    rollout's reward audio (log-mel at 30 fps), the clip kinds and the exemplars sent."""
 
     audio: I64  # (N, C + L, 10, 2)
     context: I64  # (N, C, Q, P)
     mel: F32  # (N, 60, 32): the last 2 s of the rollout's frames
     kinds: list[str]
     truth: I64  # (N, L, Q, P) the ground truth's codes for the rollout span (rule checks)
+    exemplars: Exemplars | None = None  # None: no row sends an action
 
     def repeat(self, n: int) -> Prompts:
         """Every prompt ``n`` times in a row (a group's rows)."""
         return Prompts(np.repeat(self.audio, n, 0), np.repeat(self.context, n, 0),
                        np.repeat(self.mel, n, 0), [k for k in self.kinds for _ in range(n)],
-                       np.repeat(self.truth, n, 0))
+                       np.repeat(self.truth, n, 0),
+                       None if self.exemplars is None else self.exemplars.repeat(n))
 
 
 class PromptSampler:
@@ -133,15 +159,47 @@ class PromptSampler:
         self.mels = mels
         lengths = np.array([len(c.motion) for c in self.clips], dtype=np.float64)
         self.probs = lengths / lengths.sum()
+        # Every performance whose onset leaves room for the context before it and the
+        # rollout after it: (clip, window start, action) over all clips, action clips too.
+        self.performances: dict[str, list[tuple[TokenClip, int, int, int]]] = {}
+        for c in clips:
+            if c.name not in mels or len(mels[c.name]) < len(c.motion) * FRAMES_PER_LATENT:
+                continue
+            for name, a0, a1 in c.actions:
+                self.performances.setdefault(name, []).append((c, a0, a1, a0 - cfg.context_latents))
+        self.action_starts = {name: [p for p in perf if p[3] >= 0 and p[3] + self.span <= len(p[0].motion)]
+                              for name, perf in self.performances.items()}
+        from echoagent.eval.actions import ACTION_DETECTORS
+
+        # Only actions the rule checks can judge (a detector of `echoagent.eval.actions`).
+        self.action_starts = {k: v for k, v in self.action_starts.items()
+                              if v and k in ACTION_DETECTORS}
+
+    def _exemplar(self, rng: np.random.Generator, name: str, clip: TokenClip) -> I64:
+        """First-layer codes of another performance of ``name`` (the same one if alone)."""
+        perf = self.performances[name]
+        others = [p for p in perf if p[0].name != clip.name] or perf
+        c, a0, a1, _ = others[int(rng.integers(0, len(others)))]
+        return np.asarray(c.motion[a0:a1, 0], dtype=np.int64)
 
     def sample(self, rng: np.random.Generator, n: int) -> Prompts:
         from echoagent.training.rewards import WINDOW
 
         c_lat, f = self.cfg.context_latents, self.frames_per_latent
         audio, context, mel, truth, kinds = [], [], [], [], []
-        for ci in rng.choice(len(self.clips), size=n, p=self.probs):
-            clip = self.clips[int(ci)]
-            s = int(rng.integers(0, len(clip.motion) - self.span + 1))
+        n_act = int(round(n * self.cfg.action_share)) if self.action_starts else 0
+        sent: list[tuple[str | None, I64 | None]] = []
+        names = sorted(self.action_starts)
+        for i in range(n):
+            if i < n_act:
+                name = names[int(rng.integers(0, len(names)))]
+                starts = self.action_starts[name]
+                clip, _, _, s = starts[int(rng.integers(0, len(starts)))]
+                sent.append((name, self._exemplar(rng, name, clip)))
+            else:
+                clip = self.clips[int(rng.choice(len(self.clips), p=self.probs))]
+                s = int(rng.integers(0, len(clip.motion) - self.span + 1))
+                sent.append((None, None))
             audio.append(clip.audio[s : s + self.span])
             context.append(clip.motion[s : s + c_lat])
             truth.append(clip.motion[s + c_lat : s + self.span])
@@ -150,7 +208,20 @@ class PromptSampler:
             kinds.append(clip.kind)
         return Prompts(np.stack(audio).astype(np.int64), np.stack(context).astype(np.int64),
                        np.stack(mel).astype(np.float32), kinds,
-                       np.stack(truth).astype(np.int64))
+                       np.stack(truth).astype(np.int64), _stack_exemplars(sent, context[0].shape[-1]))
+
+
+def _stack_exemplars(sent: list[tuple[str | None, I64 | None]], parts: int) -> Exemplars | None:
+    if all(a is None for a, _ in sent):
+        return None
+    width = max(1, max(len(c) for _, c in sent if c is not None))
+    codes = np.zeros((len(sent), width, parts), np.int64)
+    lengths = np.zeros(len(sent), np.int64)
+    for i, (_, c) in enumerate(sent):
+        if c is not None:
+            codes[i, : len(c)] = c
+            lengths[i] = len(c)
+    return Exemplars(codes, lengths, [a for a, _ in sent])
 
 
 # --- rollouts ---------------------------------------------------------------------------
@@ -198,6 +269,10 @@ def rollout(lm: MotionLM, prompts: Prompts, temperature: float, seed: int) -> I6
     gen = torch.Generator().manual_seed(int(seed))
     sampler = _RowSampler(gen, temperature)
     cache = lm.new_cache(n, max_rollback_steps=0)
+    ex = prompts.exemplars
+    for r in range(n) if ex is not None else ():
+        if ex is not None and ex.lengths[r] > 0:  # sent before the window: every latent sees it
+            lm.set_prefix(cache, r, lm.prefix_kv(ex.codes[r, : ex.lengths[r]]))
     out = np.zeros((n, span, lay.motion_layers, lay.motion_parts), np.int64)
     out[:, :c_lat] = prompts.context
     pending = None
@@ -214,32 +289,46 @@ def rollout(lm: MotionLM, prompts: Prompts, temperature: float, seed: int) -> I6
     return out
 
 
-def sequence_logprobs(lm: MotionLM, audio: I64, motion: I64, start: int,
-                      temperature: float) -> tuple[torch.Tensor, torch.Tensor]:
+def sequence_logprobs(lm: MotionLM, audio: I64, motion: I64, start: int, temperature: float,
+                      exemplars: Exemplars | None = None) -> tuple[torch.Tensor, torch.Tensor]:
     """Teacher-forced log-probabilities at ``temperature`` of the codes from latent
     ``start`` on: (token log-probs (N, T - start, Q, P), log-softmax (..., K))."""
     import torch
 
     ids = torch.from_numpy(lm.pattern.build(audio, motion))
     targets = torch.from_numpy(motion)
-    logits = lm(ids, targets)[:, start:] / temperature
+    prefix_ids = prefix_mask = None
+    if exemplars is not None and exemplars.lengths.max() > 0:
+        width = int(exemplars.lengths.max())
+        pp = lm.pattern.prefix_positions_per_latent
+        prefix_ids = torch.from_numpy(lm.pattern.prefix(exemplars.codes[:, :width]))
+        prefix_mask = torch.from_numpy(np.arange(width * pp)[None] < (exemplars.lengths * pp)[:, None])
+    logits = lm(ids, targets, prefix_ids, prefix_mask)[:, start:] / temperature
     logp = torch.log_softmax(logits.float(), dim=-1)
     token = logp.gather(-1, targets[:, start:, ..., None])[..., 0]
     return token, logp
 
 
-def rollout_positions(motion_tok: Any, codes: I64, start: int) -> F32:
-    """Body-joint positions (N, frames, 22, 3) of each row's latents from ``start`` on,
-    decoded through the motion tokenizer with the earlier latents as history."""
+def rollout_clips(motion_tok: Any, codes: I64, start: int) -> list[MotionClip]:
+    """Each row's motion from latent ``start`` on, decoded through the motion tokenizer
+    with the earlier latents as history."""
     import torch
 
+    from echoagent.motion.clip import MotionClip
     from echoagent.motion.features import features_to_clip
-    from echoagent.training.rewards import body_positions
 
     with torch.no_grad():
         feats = motion_tok.decode(torch.from_numpy(codes.transpose(0, 1, 3, 2).copy())).numpy()
     skip = start * motion_tok.config.downsample
-    return np.stack([body_positions(features_to_clip(f))[skip:] for f in feats])
+    clips = [features_to_clip(f) for f in feats]
+    return [MotionClip(c.root_pos[skip:], c.rotations[skip:], c.fps) for c in clips]
+
+
+def rollout_positions(motion_tok: Any, codes: I64, start: int) -> F32:
+    """Body-joint positions (N, frames, 22, 3) of `rollout_clips`."""
+    from echoagent.training.rewards import body_positions
+
+    return np.stack([body_positions(c) for c in rollout_clips(motion_tok, codes, start)])
 
 
 # --- rewards and rule checks ------------------------------------------------------------
@@ -293,16 +382,46 @@ def mean_speed(positions: F32) -> F32:
     return speed
 
 
-def rule_checks(positions: F32, truth: F32, kinds: list[str]) -> npt.NDArray[np.bool_]:
+def adherence(clips: list[MotionClip], exemplars: Exemplars | None) -> npt.NDArray[np.bool_]:
+    """Per row: the sent action's detector fires on the rollout (True where none was sent)."""
+    from echoagent.eval.actions import detect_action
+
+    out = np.ones(len(clips), bool)
+    for i, clip in enumerate(clips):
+        action = None if exemplars is None else exemplars.actions[i]
+        if action is not None:
+            out[i] = detect_action(action, clip)
+    return out
+
+
+def rule_checks(positions: F32, truth: F32, kinds: list[str],
+                adheres: npt.NDArray[np.bool_] | None = None) -> npt.NDArray[np.bool_]:
     """Rows that pass every rule: no pop beyond 1.25x the ground truth's peak acceleration
-    on the same prompt, and, when the prompt is silence (idle), no faster than 1.5x the
-    ground truth's own calm."""
+    on the same prompt; when the prompt is silence (idle), no faster than 1.5x the ground
+    truth's own calm; when it sent an action, the action's detector fires (``adheres``)."""
     smooth = peak_acceleration(positions) <= 1.25 * peak_acceleration(truth) + 1.0
     speed, truth_speed = mean_speed(positions), mean_speed(truth)
     idle = np.array([k == "idle" for k in kinds])
     calm = ~idle | (speed <= 1.5 * truth_speed + 0.01)
     ok: npt.NDArray[np.bool_] = smooth & calm
+    if adheres is not None:
+        ok = ok & adheres
     return ok
+
+
+def score_rollouts(motion_tok: Any, prompts: Prompts, group: int, codes: I64, start: int,
+                   reward: RewardFn) -> tuple[F32, dict[str, F32], npt.NDArray[np.bool_]]:
+    """Rollouts (``group`` per prompt, in order) as positions, their reward parts and
+    whether each passes the rule checks."""
+    from echoagent.training.rewards import body_positions
+
+    rows = prompts.repeat(group)
+    clips = rollout_clips(motion_tok, codes, start)
+    pos = np.stack([body_positions(c) for c in clips])
+    truth = np.repeat(rollout_positions(motion_tok, np.concatenate(
+        [prompts.context, prompts.truth], 1), start), group, axis=0)
+    ok = rule_checks(pos, truth, rows.kinds, adherence(clips, rows.exemplars))
+    return pos, dict(reward(pos, rows.mel)), ok
 
 
 # --- GRPO -------------------------------------------------------------------------------
@@ -324,17 +443,15 @@ def grpo_step(policy: MotionLM, reference: MotionLM, motion_tok: Any, prompts: P
     rows = prompts.repeat(cfg.group)
     codes = rollout(policy, rows, cfg.temperature, seed)
     c_lat = cfg.context_latents
-    pos = rollout_positions(motion_tok, codes, c_lat)
-    parts = dict(reward(pos, rows.mel))
+    _, parts, ok = score_rollouts(motion_tok, prompts, cfg.group, codes, c_lat, reward)
     if cfg.rules_weight:
-        truth = np.repeat(rollout_positions(motion_tok, np.concatenate(
-            [prompts.context, prompts.truth], 1), c_lat), cfg.group, axis=0)
-        parts["rules"] = rule_checks(pos, truth, rows.kinds).astype(np.float32)
+        parts["rules"] = ok.astype(np.float32)
     r = total_reward(parts, cfg)
     adv = torch.from_numpy(group_advantages(r, cfg.group))
-    token, logp = sequence_logprobs(policy, rows.audio, codes, c_lat, cfg.temperature)
+    ex = rows.exemplars
+    token, logp = sequence_logprobs(policy, rows.audio, codes, c_lat, cfg.temperature, ex)
     with torch.no_grad():
-        _, ref_logp = sequence_logprobs(reference, rows.audio, codes, c_lat, cfg.temperature)
+        _, ref_logp = sequence_logprobs(reference, rows.audio, codes, c_lat, cfg.temperature, ex)
     kl = (logp.exp() * (logp - ref_logp)).sum(-1).mean()
     pg = -(adv * token.mean(dim=(1, 2, 3))).mean()
     loss = pg + cfg.kl_beta * kl
@@ -356,6 +473,7 @@ class Pairs:
     context: int  # C: latents before the scored continuation
     source: list[str]  # who preferred: "rewards+rules" or a rater's id
     margin: F32  # (N,) the chosen's score minus the rejected's (0 when unknown)
+    exemplars: Exemplars | None = None  # the action both were sent, per pair (or none)
 
     def __len__(self) -> int:
         return len(self.audio)
@@ -366,11 +484,16 @@ class Pairs:
         path = Path(path)
         path.parent.mkdir(parents=True, exist_ok=True)
         tmp = path.with_name(path.stem + ".tmp.npz")
+        extra: dict[str, Any] = {}
+        if self.exemplars is not None:
+            extra = {"exemplar": self.exemplars.codes.astype(np.int16),
+                     "exemplar_len": self.exemplars.lengths,
+                     "action": np.array(json.dumps(self.exemplars.actions))}
         np.savez_compressed(tmp, format=np.array(PAIRS_FORMAT), audio=self.audio.astype(np.int16),
                             chosen=self.chosen.astype(np.int16),
                             rejected=self.rejected.astype(np.int16),
                             context=np.array(self.context), margin=self.margin,
-                            source=np.array(json.dumps(self.source)))
+                            source=np.array(json.dumps(self.source)), **extra)
         tmp.replace(path)
         return path
 
@@ -382,9 +505,13 @@ class Pairs:
             fmt = str(z["format"]) if "format" in z else "?"
             if fmt != PAIRS_FORMAT:
                 raise ConfigurationError(f"{path}: not a {PAIRS_FORMAT} file (format {fmt!r})")
+            ex = None
+            if "exemplar" in z:
+                ex = Exemplars(z["exemplar"].astype(np.int64), z["exemplar_len"].astype(np.int64),
+                               list(json.loads(str(z["action"]))))
             pairs = cls(z["audio"].astype(np.int64), z["chosen"].astype(np.int64),
                         z["rejected"].astype(np.int64), int(z["context"]),
-                        list(json.loads(str(z["source"]))), z["margin"].astype(np.float32))
+                        list(json.loads(str(z["source"]))), z["margin"].astype(np.float32), ex)
         pairs.validate()
         return pairs
 
@@ -395,6 +522,8 @@ class Pairs:
             raise ConfigurationError(
                 f"pairs disagree in shape: audio {self.audio.shape}, chosen "
                 f"{self.chosen.shape}, rejected {self.rejected.shape}, {len(self.source)} sources")
+        if self.exemplars is not None and len(self.exemplars.lengths) != n:
+            raise ConfigurationError(f"pairs hold {len(self.exemplars.lengths)} exemplars for {n} pairs")
         if not 0 <= self.context < self.chosen.shape[1]:
             raise ConfigurationError(f"pairs' context {self.context} must lie in "
                                      f"[0, {self.chosen.shape[1]})")
@@ -417,17 +546,17 @@ def build_pairs(reference: MotionLM, motion_tok: Any, sampler: PromptSampler, re
     rewards; chosen = the best that passes `rule_checks`, rejected = the worst (a prompt
     with no passing rollout or too small a gap gives no pair)."""
     c_lat = cfg.context_latents
-    keep: dict[str, list[Any]] = {"audio": [], "chosen": [], "rejected": [], "margin": []}
+    keep: dict[str, list[Any]] = {"audio": [], "chosen": [], "rejected": [], "margin": [],
+                                  "exemplar": []}
     stats = {"prompts": 0.0, "rule_failures": 0.0, "no_pair": 0.0}
     per_batch = 8
     for b in range(0, cfg.dpo_prompts, per_batch):
         prompts = sampler.sample(rng, min(per_batch, cfg.dpo_prompts - b))
         rows = prompts.repeat(cfg.dpo_group)
         codes = rollout(reference, rows, cfg.temperature, int(rng.integers(2**31)))
-        pos = rollout_positions(motion_tok, codes, c_lat)
-        truth = rollout_positions(motion_tok, np.concatenate([rows.context, rows.truth], 1), c_lat)
-        score = total_reward(reward(pos, rows.mel), cfg).reshape(-1, cfg.dpo_group)
-        ok = rule_checks(pos, truth, rows.kinds).reshape(-1, cfg.dpo_group)
+        _, parts, passed = score_rollouts(motion_tok, prompts, cfg.dpo_group, codes, c_lat, reward)
+        score = total_reward(parts, cfg).reshape(-1, cfg.dpo_group)
+        ok = passed.reshape(-1, cfg.dpo_group)
         stats["prompts"] += len(prompts.kinds)
         stats["rule_failures"] += float((~ok).sum())
         for i in range(len(prompts.kinds)):
@@ -448,6 +577,9 @@ def build_pairs(reference: MotionLM, motion_tok: Any, sampler: PromptSampler, re
             keep["chosen"].append(codes[g + best])
             keep["rejected"].append(codes[g + worst])
             keep["margin"].append(margin)
+            ex = prompts.exemplars
+            keep["exemplar"].append((None, None) if ex is None or ex.actions[i] is None else
+                                    (ex.actions[i], ex.codes[i, : ex.lengths[i]]))
         if progress is not None:
             progress(f"align: pairs from {int(stats['prompts'])}/{cfg.dpo_prompts} prompts, "
                      f"{len(keep['margin'])} kept")
@@ -456,7 +588,8 @@ def build_pairs(reference: MotionLM, motion_tok: Any, sampler: PromptSampler, re
                                  "rule checks or scored alike")
     pairs = Pairs(np.stack(keep["audio"]), np.stack(keep["chosen"]), np.stack(keep["rejected"]),
                   c_lat, ["rewards+rules"] * len(keep["margin"]),
-                  np.array(keep["margin"], np.float32))
+                  np.array(keep["margin"], np.float32),
+                  _stack_exemplars(keep["exemplar"], keep["chosen"][0].shape[-1]))
     stats["pairs"] = float(len(pairs))
     return pairs, stats
 
@@ -514,7 +647,11 @@ def pair_logprobs(lm: MotionLM, pairs: Pairs, idx: I64, temperature: float) -> t
 
     audio = np.concatenate([pairs.audio[idx]] * 2)
     motion = np.concatenate([pairs.chosen[idx], pairs.rejected[idx]])
-    token, _ = sequence_logprobs(lm, audio, motion, pairs.context, temperature)
+    ex = None
+    if pairs.exemplars is not None:
+        both = np.concatenate([idx, idx])
+        ex = pairs.exemplars.take(both)
+    token, _ = sequence_logprobs(lm, audio, motion, pairs.context, temperature, ex)
     out: torch.Tensor = token.sum(dim=(1, 2, 3)).view(2, len(idx))
     return out
 
@@ -753,24 +890,28 @@ def heldout_rewards(weights: list[tuple[str, Path | None]], rewards: Path | str,
     truth = rollout_positions(mt, np.concatenate([rows.context, rows.truth], 1),
                               cfg.context_latents)
     first = load_lm(base_dir)
+    ex = rows.exemplars
+    sent = np.array([a is not None for a in ex.actions]) if ex is not None else np.zeros(len(rows.kinds), bool)
     out: dict[str, dict[str, float]] = {}
     for i, (label, directory) in enumerate(weights):
         lm = load_lm(directory)
         codes = rollout(lm, rows, cfg.temperature, seed + 1000 * i)
-        pos = rollout_positions(mt, codes, cfg.context_latents)
-        parts = reward(pos, rows.mel)
+        pos, parts, ok = score_rollouts(mt, held, group, codes, cfg.context_latents, reward)
+        clips = rollout_clips(mt, codes, cfg.context_latents)
+        adheres = adherence(clips, ex)
         with torch.no_grad():
-            _, lp = sequence_logprobs(lm, rows.audio, codes, cfg.context_latents, cfg.temperature)
+            _, lp = sequence_logprobs(lm, rows.audio, codes, cfg.context_latents, cfg.temperature, ex)
             _, ref = sequence_logprobs(first, rows.audio, codes, cfg.context_latents,
-                                       cfg.temperature)
-        out[label if label not in out else f"{label} (again)"] = {"quality": float(parts["quality"].mean()),
-                      "align": float(parts["align"].mean()),
-                      "rules_pass": float(rule_checks(pos, truth, rows.kinds).mean()),
-                      "kl_to_first": float((lp.exp() * (lp - ref)).sum(-1).mean()),
-                      "speed": float(mean_speed(pos).mean()),
-                      "peak_acc": float(np.median(peak_acceleration(pos)))}
+                                       cfg.temperature, ex)
+        out[label if label not in out else f"{label} (again)"] = {
+            "quality": float(parts["quality"].mean()), "align": float(parts["align"].mean()),
+            "rules_pass": float(ok.mean()),
+            "adherence": float(adheres[sent].mean()) if sent.any() else float("nan"),
+            "kl_to_first": float((lp.exp() * (lp - ref)).sum(-1).mean()),
+            "speed": float(mean_speed(pos).mean()),
+            "peak_acc": float(np.median(peak_acceleration(pos)))}
     out["ground truth"] = {**{k: float(v.mean()) for k, v in reward(truth, rows.mel).items()},
-                           "rules_pass": 1.0, "kl_to_first": float("nan"),
+                           "rules_pass": 1.0, "adherence": float("nan"), "kl_to_first": float("nan"),
                            "speed": float(mean_speed(truth).mean()),
                            "peak_acc": float(np.median(peak_acceleration(truth)))}
     return out
@@ -779,13 +920,15 @@ def heldout_rewards(weights: list[tuple[str, Path | None]], rewards: Path | str,
 def rewards_markdown(table: dict[str, dict[str, float]], prompts: int, group: int) -> str:
     lines = [f"Held-out prompts ({prompts} windows of the corpus' validation split x {group} "
              "rollouts each, temperature 0.5; rewards on the rollout's 2 s):", "",
-             "| model | quality reward | alignment reward | passes rule checks | KL to stage 2 "
-             "(per token) | joint speed (m/s) | peak acceleration (m/s^2, median) |",
-             "|---|---|---|---|---|---|---|"]
+             "| model | quality reward | alignment reward | passes rule checks | action "
+             "detected (prompts that send one) | KL to stage 2 (per token) | joint speed (m/s) "
+             "| peak acceleration (m/s^2, median) |",
+             "|---|---|---|---|---|---|---|---|"]
     for label, r in table.items():
         kl = "-" if not np.isfinite(r["kl_to_first"]) else f"{r['kl_to_first']:.4f}"
+        act = "-" if not np.isfinite(r["adherence"]) else f"{100 * r['adherence']:.0f}%"
         lines.append(f"| {label} | {r['quality']:.3f} | {r['align']:.3f} | "
-                     f"{100 * r['rules_pass']:.0f}% | {kl} | {r['speed']:.3f} | "
+                     f"{100 * r['rules_pass']:.0f}% | {act} | {kl} | {r['speed']:.3f} | "
                      f"{r['peak_acc']:.1f} |")
     return "\n".join(lines)
 

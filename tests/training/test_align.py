@@ -10,6 +10,7 @@ import torch
 from typer.testing import CliRunner
 
 from echoagent.training import align as A
+from echoagent.training.generator import TokenClip
 from echoagent.training.loop import TrainOptions, run_stage
 
 from .test_generator import SMALL, synthetic_clips
@@ -69,6 +70,50 @@ def test_teacher_forced_logprobs_equal_what_streaming_sampled(weights: Path, mon
     token, logp = A.sequence_logprobs(lm, p.audio, codes, 2, 0.7)
     torch.testing.assert_close(token, streamed, atol=1e-4, rtol=0)
     assert logp.shape[-1] == lay.motion_codebook
+
+
+def test_logprobs_with_an_exemplar_equal_what_streaming_sampled(weights: Path, monkeypatch) -> None:
+    from echoagent.generator.local import load_lm
+
+    lm = load_lm(weights)
+    p = _prompts(lm, n=3)
+    rng = np.random.default_rng(9)
+    codes = rng.integers(0, lm.cfg.layout.motion_codebook, (3, 4, lm.cfg.layout.motion_parts))
+    p.exemplars = A.Exemplars(codes, np.array([4, 0, 2]), ["wave", None, "sad"])
+    seen: list[torch.Tensor] = []
+    sample = A._RowSampler.__call__
+
+    def record(self: A._RowSampler, logits: torch.Tensor) -> torch.Tensor:
+        out = sample(self, logits)
+        seen.append(torch.log_softmax(logits / self.temperature, -1).gather(-1, out[..., None])[..., 0])
+        return out
+
+    monkeypatch.setattr(A._RowSampler, "__call__", record)
+    out = A.rollout(lm, p, 0.7, seed=2)
+    lay = lm.cfg.layout
+    streamed = torch.stack(seen).view(4, lay.motion_layers, 3, lay.motion_parts).permute(2, 0, 1, 3)
+    token, _ = A.sequence_logprobs(lm, p.audio, out, 2, 0.7, p.exemplars)
+    torch.testing.assert_close(token, streamed, atol=1e-4, rtol=0)
+    plain, _ = A.sequence_logprobs(lm, p.audio, out, 2, 0.7)
+    assert not torch.allclose(token[0], plain[0], atol=1e-3)  # the exemplar changes row 0
+    torch.testing.assert_close(token[1], plain[1], atol=1e-5, rtol=0)  # and not row 1
+
+
+def test_action_prompts_end_their_context_where_the_performance_starts() -> None:
+    clips = [TokenClip(f"c{i}", "action_episode", np.zeros((30, 10, 2), np.int64),
+                         np.full((30, 6, 3), i, np.int64), [("wave", 8, 16)]) for i in range(2)]
+    clips.append(TokenClip("s", "speech", np.zeros((30, 10, 2), np.int64),
+                             np.zeros((30, 6, 3), np.int64), [("salute", 8, 12)]))
+    mels = {c.name: np.zeros((120, 32), np.float32) for c in clips}
+    cfg = A.AlignConfig(context_latents=4, rollout_latents=16, action_share=0.5)
+    p = A.PromptSampler(clips, mels, cfg).sample(np.random.default_rng(0), 4)
+    assert p.exemplars is not None and p.exemplars.actions == ["wave", "wave", None, None]
+    for i in range(2):  # window starts 4 latents before the onset; the exemplar is the other clip's
+        own = int(p.context[i, 0, 0, 0])
+        assert p.kinds[i] == "action_episode"
+        assert (p.exemplars.codes[i, :8] == 1 - own).all() and p.exemplars.lengths[i] == 8
+    assert p.kinds[2:] == ["speech", "speech"]  # plain prompts never come from action clips
+    assert "salute" not in A.PromptSampler(clips, mels, cfg).action_starts  # no detector
 
 
 def test_rollouts_are_seeded(weights: Path) -> None:
@@ -166,7 +211,13 @@ def test_pairs_round_trip_and_reject_what_does_not_fit(weights: Path, tmp_path: 
                     np.array([0.5, 0.1], np.float32))
     back = A.Pairs.load(pairs.save(tmp_path / "p.npz"))
     assert np.array_equal(back.chosen, codes) and back.source == ["rater-1", "rater-2"]
+    assert back.exemplars is None
     back.validate(lm.cfg.layout)
+    pairs.exemplars = A.Exemplars(np.ones((2, 3, lm.cfg.layout.motion_parts), np.int64),
+                                  np.array([3, 0]), ["wave", None])
+    back = A.Pairs.load(pairs.save(tmp_path / "px.npz"))
+    assert back.exemplars is not None and back.exemplars.actions == ["wave", None]
+    assert back.exemplars.lengths.tolist() == [3, 0] and (back.exemplars.codes == 1).all()
     bad = A.Pairs(p.audio, codes + lm.cfg.layout.motion_codebook, codes, 2, ["x", "y"],
                   np.zeros(2, np.float32))
     with pytest.raises(ConfigurationError, match="motion codes must lie"):
@@ -191,6 +242,17 @@ def test_rule_checks_veto_pops_and_restless_silence() -> None:
     ok = A.rule_checks(rows, truth, ["speech", "speech", "idle"])
     assert ok.tolist() == [True, False, False]
     assert A.rule_checks(rows[2:], truth[2:], ["speech"]).tolist() == [True]  # talking may move
+
+
+def test_adherence_asks_the_sent_actions_detector() -> None:
+    from echoagent.motion.clip import MotionClip
+    from echoagent.motion.skeleton import NUM_JOINTS
+
+    still = MotionClip(np.zeros((60, 3), np.float32) + [0, 0.95, 0],
+                       np.tile(np.array([1, 0, 0, 0], np.float32), (60, NUM_JOINTS, 1)), 30)
+    ex = A.Exemplars(np.zeros((2, 1, 3), np.int64), np.array([1, 0]), ["raise_up_both_hands", None])
+    assert A.adherence([still, still], ex).tolist() == [False, True]  # a rest pose raises nothing
+    assert A.adherence([still], None).tolist() == [True]
 
 
 def test_the_stage_trains_resumes_and_writes_a_complete_weights_dir(weights: Path,
