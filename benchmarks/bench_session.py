@@ -29,6 +29,7 @@ import anyio
 import numpy as np
 
 from echoagent.client import MotionClient
+from echoagent.client.driver import ClientStats
 from echoagent.constants import SAMPLE_RATE, SAMPLES_PER_STEP, STEP_SECONDS, step_pts
 from echoagent.events import AgentAudio, Interruption, ToolCall
 from echoagent.generator.base import MotionGenerator
@@ -88,8 +89,7 @@ def rounded(values: list[float]) -> list[int | None]:
     return [round(x) if math.isfinite(x) else None for x in values]
 
 
-def pct(values: list[float], q: float) -> float:
-    return float(np.percentile(values, q)) if values else math.nan
+pct = ClientStats.percentile
 
 
 async def feed_realtime(agent: FakeVoiceAgent, audio: np.ndarray, response_id: str,

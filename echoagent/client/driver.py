@@ -41,7 +41,7 @@ import math
 import time
 import warnings
 from collections import deque
-from collections.abc import AsyncIterator, Callable
+from collections.abc import AsyncIterator, Callable, Sequence
 from contextlib import AsyncExitStack
 from dataclasses import dataclass, field, replace
 from typing import TYPE_CHECKING, Any
@@ -112,8 +112,9 @@ class ClientStats:
     audio_latency_ms: deque[float] = field(default_factory=lambda: deque(maxlen=8192))
 
     @staticmethod
-    def percentile(values: deque[float] | list[float], q: float) -> float:
-        return float(np.percentile(np.asarray(values), q)) if len(values) else math.nan
+    def percentile(values: Sequence[float] | deque[float], q: float) -> float:
+        """The ``q``-th percentile (NaN for no values): the one helper stats and reports use."""
+        return float(np.percentile(np.asarray(values, dtype=np.float64), q)) if len(values) else math.nan
 
 
 @dataclass

@@ -775,7 +775,10 @@ async def _first_of(wait: Awaitable[Any], stop: anyio.Event | None, scope: anyio
 
 
 def _pct(values: Sequence[float], q: float) -> float:
-    return float(np.percentile(np.asarray(values, dtype=np.float64), q) * 1000.0) if values else math.nan
+    """Milliseconds from seconds."""
+    from echoagent.client.driver import ClientStats
+
+    return ClientStats.percentile(values, q) * 1000.0
 
 
 class _maybe_sim:  # noqa: N801 - reads as a context manager
