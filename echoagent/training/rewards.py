@@ -5,9 +5,10 @@ the body's own heading frame, trained here on the corpus:
 
 * **motion quality** (`echoagent train reward-quality`): one score per window, trained to
   read how degraded a window is. Real corpus motion is level 0; graded degradations
-  (`DEGRADATIONS`: noise, jitter, foot sliding, frozen joints, a pop) at level d in (0, 1]
-  are the rest; the model regresses 1 - d. Its score is a naturalness reward. (The
-  paper's tokenizer-artefact degradation is not among them.)
+  (`DEGRADATIONS`: noise, jitter, foot sliding, frozen joints, the whole body frozen, one
+  movement looped, a pop, a stop that snaps, and tokenizer artefacts: the motion blended
+  towards its decode from the motion tokenizer's first RVQ layer) at level d in (0, 1]
+  are the rest; the model regresses 1 - d. Its score is a naturalness reward.
 * **audio-motion alignment** (`echoagent train reward-align`): an audio encoder (log-mel
   at 30 fps) and a motion encoder into one 64-d space, trained contrastively (InfoNCE)
   so that a window's own audio is nearest its motion. The cosine between the two is an
@@ -21,7 +22,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -45,7 +46,8 @@ F32 = npt.NDArray[np.float32]
 WINDOW = 2 * FPS  # frames per window
 N_JOINTS = 22  # the body joints (no fingers)
 N_MELS = 32
-DEGRADATIONS = ("noise", "jitter", "foot_sliding", "frozen_joints", "freeze", "loop", "pop")
+DEGRADATIONS = ("noise", "jitter", "foot_sliding", "frozen_joints", "freeze", "loop", "pop",
+                "stop_pop", "tokenizer")
 
 
 # --- data -------------------------------------------------------------------------------
@@ -75,13 +77,39 @@ class RewardData:
     motion: list[F32]  # per clip (T, 22, 3)
     audio: list[F32]  # per clip (T, 32)
     kinds: list[str]
+    # Per clip, the same motion through the motion tokenizer with only its first RVQ layer
+    # (the "tokenizer" degradation blends towards it); empty when not computed.
+    coarse: list[F32] = field(default_factory=list)
 
 
-def load_reward_data(corpus: Path | str, holdout_every: int = 10) -> tuple[RewardData, RewardData]:
+def tokenizer_coarse(clip: Any, motion_tok: Any, layers: int = 1) -> F32:
+    """``clip`` encoded by the motion tokenizer and decoded from its first ``layers`` RVQ
+    layers: the artefacts a generator's codes carry, as body-joint positions (T', 22, 3)."""
+    import torch
+
+    from echoagent.motion.features import clip_to_features, features_to_clip
+
+    feats = np.asarray(clip_to_features(clip), dtype=np.float32)
+    t = feats.shape[0] - feats.shape[0] % motion_tok.config.downsample
+    with torch.no_grad():
+        codes = motion_tok.encode(torch.from_numpy(feats[:t])[None])  # (1, T/4, P, Q)
+        out = motion_tok.decode(codes[..., :layers])[0].numpy()
+    return body_positions(features_to_clip(out))
+
+
+def load_reward_data(corpus: Path | str, holdout_every: int = 10,
+                     tokenizer: Path | str | None | bool = None) -> tuple[RewardData, RewardData]:
     """Train and held-out clips of a built corpus (every ``holdout_every``-th clip of each
-    kind is held out; exemplar clips, which are too short, are left out)."""
+    kind is held out; exemplar clips, which are too short, are left out). ``tokenizer``:
+    the weights directory of the motion tokenizer for the "tokenizer" degradation (None:
+    the shipped one; False: leave that degradation out)."""
     from echoagent.corpus import load_corpus
 
+    motion_tok = None
+    if tokenizer is not False:
+        from echoagent.generator.weights import load_motion_tokenizer
+
+        motion_tok = load_motion_tokenizer(None if tokenizer is True else tokenizer)
     train, val = RewardData([], [], []), RewardData([], [], [])
     seen: dict[str, int] = {}
     for c in load_corpus(Path(corpus)):
@@ -91,30 +119,57 @@ def load_reward_data(corpus: Path | str, holdout_every: int = 10) -> tuple[Rewar
         dest = val if k % holdout_every == 0 else train
         pos = body_positions(c.motion)
         mel = audio_frames(c.audio)
-        n = min(len(pos), len(mel))
+        coarse = tokenizer_coarse(c.motion, motion_tok) if motion_tok is not None else None
+        n = min(len(pos), len(mel), len(coarse) if coarse is not None else len(pos))
         dest.motion.append(pos[:n])
         dest.audio.append(mel[:n])
         dest.kinds.append(c.kind)
+        if coarse is not None:
+            dest.coarse.append(coarse[:n].astype(np.float32))
     return train, val
 
 
-def sample_windows(data: RewardData, rng: np.random.Generator, n: int) -> tuple[F32, F32]:
-    """``n`` random aligned windows: motion (n, 60, 22, 3), audio (n, 60, 32)."""
+def degradations(data: RewardData) -> tuple[str, ...]:
+    """The degradation kinds ``data`` supports (the tokenizer one needs its coarse motion)."""
+    return DEGRADATIONS if data.coarse else tuple(k for k in DEGRADATIONS if k != "tokenizer")
+
+
+def sample_windows_with_coarse(data: RewardData, rng: np.random.Generator, n: int
+                               ) -> tuple[F32, F32, F32 | None]:
+    """`sample_windows` plus the same windows of the coarse motion (None without it)."""
     idx = rng.integers(0, len(data.motion), n)
     mot = np.empty((n, WINDOW, N_JOINTS, 3), np.float32)
     aud = np.empty((n, WINDOW, N_MELS), np.float32)
+    coarse = np.empty_like(mot) if data.coarse else None
     for i, c in enumerate(idx):
         s = int(rng.integers(0, len(data.motion[c]) - WINDOW + 1))
         mot[i] = data.motion[c][s : s + WINDOW]
         aud[i] = data.audio[c][s : s + WINDOW]
+        if coarse is not None:
+            coarse[i] = data.coarse[c][s : s + WINDOW]
+    return mot, aud, coarse
+
+
+def sample_windows(data: RewardData, rng: np.random.Generator, n: int) -> tuple[F32, F32]:
+    """``n`` random aligned windows: motion (n, 60, 22, 3), audio (n, 60, 32)."""
+    mot, aud, _ = sample_windows_with_coarse(data, rng, n)
     return mot, aud
+
+
+def degrade_many(windows: F32, kinds: Any, levels: Any, rng: np.random.Generator,
+                 coarse: F32 | None = None) -> F32:
+    """`degrade` over a batch of windows, each with its kind and level."""
+    return np.stack([degrade(w, str(k), float(lv), rng, None if coarse is None else coarse[i])
+                     for i, (w, k, lv) in enumerate(zip(windows, kinds, levels, strict=True))])
 
 
 # --- degradations -----------------------------------------------------------------------
 
 
-def degrade(window: F32, kind: str, level: float, rng: np.random.Generator) -> F32:
-    """A window (60, 22, 3) made worse by ``kind`` at ``level`` in [0, 1]."""
+def degrade(window: F32, kind: str, level: float, rng: np.random.Generator,
+            coarse: F32 | None = None) -> F32:
+    """A window (60, 22, 3) made worse by ``kind`` at ``level`` in [0, 1] (``coarse``: the
+    same window through the tokenizer's first RVQ layer, for the "tokenizer" kind)."""
     w = window.copy()
     t = w.shape[0]
     if level <= 0:
@@ -148,6 +203,13 @@ def degrade(window: F32, kind: str, level: float, rng: np.random.Generator) -> F
         offset = rng.normal(0.0, 1.0, 3).astype(np.float32)
         offset *= 0.25 * level / (np.linalg.norm(offset) + 1e-9)
         w[at:, joints] += offset
+    elif kind == "stop_pop":  # stops dead and snaps part way to its average pose; worse:
+        at = t - max(2, int(round(level * t / 2)))  # earlier, and a bigger snap
+        w[at:] = window[at] + level * (window.mean(axis=0) - window[at])
+    elif kind == "tokenizer":  # the artefacts of too few codes: towards the coarse decode
+        if coarse is None:
+            raise ValueError("the tokenizer degradation needs the window's coarse decode")
+        w = window + level * (coarse - window)
     else:
         raise ValueError(f"unknown degradation {kind!r}; one of {DEGRADATIONS}")
     return w
@@ -249,13 +311,13 @@ def evaluate_quality(model: Any, val: RewardData, n: int = 400, seed: int = 1) -
     """Pearson correlation of the score with 1 - level over held-out windows degraded at
     levels 0, 0.1, ... 1 (every kind), and the mean score per level band."""
     rng = np.random.default_rng(seed)
-    clean, _ = sample_windows(val, rng, n)
+    clean, _, coarse = sample_windows_with_coarse(val, rng, n)
     levels = rng.choice(np.linspace(0.0, 1.0, 11), n)
-    kinds = rng.choice(DEGRADATIONS, n)
-    bad = np.stack([degrade(w, str(k), float(lv), rng) for w, k, lv in zip(clean, kinds, levels, strict=True)])
+    kinds = rng.choice(degradations(val), n)
+    bad = degrade_many(clean, kinds, levels, rng, coarse)
     s = _scores(model, bad)
     out = {"pearson": float(np.corrcoef(s, 1.0 - levels)[0, 1])}
-    for kind in DEGRADATIONS:
+    for kind in degradations(val):
         m = kinds == kind
         out[f"pearson_{kind}"] = float(np.corrcoef(s[m], 1.0 - levels[m])[0, 1])
     out["score_clean"] = float(_scores(model, clean).mean())
@@ -387,10 +449,10 @@ def _quality_loss(model: Any, train: RewardData, rng: np.random.Generator, batch
     """Regress 1 - level over real windows (30 %) and degraded ones."""
     import torch
 
-    clean, _ = sample_windows(train, rng, batch)
+    clean, _, coarse = sample_windows_with_coarse(train, rng, batch)
     levels = np.where(rng.random(batch) < 0.3, 0.0, rng.uniform(0.03, 1.0, batch))
-    kinds = rng.choice(DEGRADATIONS, batch)
-    x = np.stack([degrade(w, str(k), float(lv), rng) for w, k, lv in zip(clean, kinds, levels, strict=True)])
+    kinds = rng.choice(degradations(train), batch)
+    x = degrade_many(clean, kinds, levels, rng, coarse)
     return torch.nn.functional.mse_loss(model(torch.from_numpy(x)), torch.from_numpy(1.0 - levels).float())
 
 
@@ -464,7 +526,8 @@ def reward_report(reward_dir: Path | str, corpus: Path | str, weights: str | Non
     a = evaluate_alignment(align, val)
     gt, made, mel = generator_windows(weights)
     rng = np.random.default_rng(3)
-    bad = np.stack([degrade(w, str(rng.choice(DEGRADATIONS)), float(rng.uniform(0.5, 1.0)), rng)
+    kinds = degradations(RewardData([], [], []))  # no coarse decode of these windows
+    bad = np.stack([degrade(w, str(rng.choice(kinds)), float(rng.uniform(0.5, 1.0)), rng)
                     for w in gt])
     with torch.no_grad():
         def al(w: F32) -> float:
@@ -476,7 +539,8 @@ def reward_report(reward_dir: Path | str, corpus: Path | str, weights: str | Non
     lines = [
         f"Motion quality: Pearson {q['pearson']:.3f} between the score and 1 - degradation level "
         f"over 400 held-out windows at levels 0, 0.1, ... 1 (per kind: "
-        + ", ".join(f"{k.replace('_', ' ')} {q['pearson_' + k]:.3f}" for k in DEGRADATIONS) + ").",
+        + ", ".join(f"{k.replace('_', ' ')} {q['pearson_' + k]:.3f}" for k in DEGRADATIONS
+                    if "pearson_" + k in q) + ").",
         f"Alignment: recall@1 {a['recall@1']:.2f} ({a['recall@1_over_chance']:.0f}x chance), "
         f"recall@5 {a['recall@5']:.2f} ({a['recall@5_over_chance']:.1f}x), recall@10 "
         f"{a['recall@10']:.2f} ({a['recall@10_over_chance']:.1f}x) among {a['pairs']:.0f} held-out pairs.",

@@ -12,12 +12,14 @@ from echoagent.training.loop import TrainOptions, run_stage
 from echoagent.training.rewards import (
     DEGRADATIONS,
     WINDOW,
+    degradations,
     degrade,
     evaluate_alignment,
     hacking_checks,
     load_reward_data,
     load_reward_model,
     sample_windows,
+    sample_windows_with_coarse,
 )
 
 
@@ -31,14 +33,22 @@ def corpus(tmp_path_factory: pytest.TempPathFactory) -> Path:
 def test_degradations_grow_with_their_level(corpus: Path) -> None:
     _, val = load_reward_data(corpus)
     rng = np.random.default_rng(0)
-    windows, _ = sample_windows(val, rng, 8)
+    windows, _, coarse = sample_windows_with_coarse(val, rng, 8)
+    assert coarse is not None and "tokenizer" in degradations(val)
     for kind in DEGRADATIONS:
-        assert np.array_equal(degrade(windows[0], kind, 0.0, rng), windows[0])
-        change = [np.mean([np.abs(degrade(w, kind, lv, np.random.default_rng(1)) - w).mean()
-                           for w in windows]) for lv in (0.2, 1.0)]
+        assert np.array_equal(degrade(windows[0], kind, 0.0, rng, coarse[0]), windows[0])
+        change = [np.mean([np.abs(degrade(w, kind, lv, np.random.default_rng(1), c) - w).mean()
+                           for w, c in zip(windows, coarse, strict=True)]) for lv in (0.2, 1.0)]
         assert change[1] > change[0] > 0.0, kind
     with pytest.raises(ValueError, match="unknown degradation"):
         degrade(windows[0], "blur", 0.5, rng)
+    with pytest.raises(ValueError, match="needs the window's coarse decode"):
+        degrade(windows[0], "tokenizer", 0.5, rng)
+    # the coarse decode is real motion through one RVQ layer: close, but not the same
+    gap = np.abs(coarse - windows).mean()
+    assert 0.001 < gap < 0.2, gap
+    _, plain = load_reward_data(corpus, tokenizer=False)
+    assert not plain.coarse and "tokenizer" not in degradations(plain)
 
 
 def test_quality_reward_learns_to_read_degradation_and_resumes(corpus: Path, tmp_path: Path) -> None:
