@@ -819,14 +819,9 @@ def train_align(opts: TrainOptions) -> TrainResult:
     weights: list[Path] = []
     if opts.export:
         _copy_tokenizers(tok_dir, Path(opts.out))
-        source = opts.corpus or pairs_file
-        command = (f"echoagent train align --method {cfg.method} --corpus {source} "
-                   f"--steps {cfg.steps} --seed {opts.seed} --out OUT")
-        if opts.extra.get("rewards"):
-            command += f" --rewards {opts.extra['rewards']}"
         weights.append(save_weights(
             cfg.weights_name, dict(policy.state_dict()), policy.cfg.to_dict(), opts.out,
-            command=command,
+            command=_recreate_command(opts, cfg),
             meta={"stage": f"{STAGE}-{cfg.method}", "init": str(init_dir or "shipped"),
                   "align": {k: v for k, v in asdict(cfg).items()}, "steps": loop.step,
                   "seed": opts.seed, "pairs": build_stats, "running": running}))
@@ -834,6 +829,18 @@ def train_align(opts: TrainOptions) -> TrainResult:
                          weights)
     write_eval(ckpt_dir, f"{STAGE}-{cfg.method}", result)
     return result
+
+
+def _recreate_command(opts: TrainOptions, cfg: AlignConfig) -> str:
+    """The `echoagent train align` line that made these weights (for the manifest)."""
+    parts = [f"echoagent train align --method {cfg.method}"]
+    for flag, value in (("--corpus", opts.corpus), ("--data", opts.data),
+                        ("--rewards", opts.extra.get("rewards")), ("--pairs", opts.extra.get("pairs")),
+                        ("--init", opts.extra.get("init"))):
+        if value:
+            parts.append(f"{flag} {value}")
+    parts.append(f"--steps {cfg.steps} --lr {cfg.lr:g} --seed {opts.seed} --out OUT")
+    return " ".join(parts)
 
 
 def _dpo_pairs(opts: TrainOptions, cfg: AlignConfig, reference: MotionLM, motion_tok: Any,

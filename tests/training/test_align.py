@@ -288,6 +288,10 @@ def test_dpo_stage_builds_pairs_once_and_trains_on_them(weights: Path, tmp_path:
                                            extra={"method": "dpo", "init": str(weights),
                                                   "pairs": str(pairs_file)}))
     assert user.steps == 1 and "held_out_accuracy" not in user.eval  # too few to hold out
+    from echoagent.generator.weights import read_manifest
+
+    made_by = read_manifest(tmp_path / "user")["files"]["generator.pt"]["command"]
+    assert f"--pairs {pairs_file}" in made_by and "--corpus" not in made_by
     many = A.Pairs(*(np.concatenate([x] * 20)[:20] for x in (pairs.audio, pairs.chosen,
                                                               pairs.rejected)),
                    pairs.context, (pairs.source * 20)[:20], np.zeros(20, np.float32))

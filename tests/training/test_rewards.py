@@ -18,7 +18,6 @@ from echoagent.training.rewards import (
     hacking_checks,
     load_reward_data,
     load_reward_model,
-    sample_windows,
     sample_windows_with_coarse,
 )
 
