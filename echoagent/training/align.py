@@ -910,7 +910,11 @@ def heldout_rewards(weights: list[tuple[str, Path | None]], rewards: Path | str,
             _, lp = sequence_logprobs(lm, rows.audio, codes, cfg.context_latents, cfg.temperature, ex)
             _, ref = sequence_logprobs(first, rows.audio, codes, cfg.context_latents,
                                        cfg.temperature, ex)
-        out[label if label not in out else f"{label} (again)"] = {
+        key, again = label, 1
+        while key in out:  # the same model listed again: its own row
+            again += 1
+            key = f"{label} ({again})"
+        out[key] = {
             "quality": float(parts["quality"].mean()), "align": float(parts["align"].mean()),
             "rules_pass": float(ok.mean()),
             "adherence": float(adheres[sent].mean()) if sent.any() else float("nan"),

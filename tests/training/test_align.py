@@ -379,9 +379,9 @@ def test_heldout_report_scores_each_model_on_the_same_prompts(weights: Path, tmp
         save_weights(name, model.state_dict(), {"width": 64}, tmp_path / "rw")
     table = A.heldout_rewards([("base", weights), ("base", weights)], tmp_path / "rw", corpus,
                               prompts=4, group=2)
-    assert list(table) == ["base", "base (again)", "ground truth"]
+    assert list(table) == ["base", "base (2)", "ground truth"]
     assert table["base"]["kl_to_first"] == pytest.approx(0.0, abs=1e-6)
-    assert table["base"]["quality"] != table["base (again)"]["quality"]  # its own samples
+    assert table["base"]["quality"] != table["base (2)"]["quality"]  # its own samples
     assert table["ground truth"]["rules_pass"] == 1.0
     md = A.rewards_markdown(table, 4, 2)
     assert md.count("\n| ") == 4 and "4 windows" in md  # the header and three rows
