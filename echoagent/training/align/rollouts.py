@@ -65,6 +65,7 @@ class PromptSampler:
 
     def __init__(self, clips: list[TokenClip], mels: dict[str, F32], cfg: AlignConfig) -> None:
         from echoagent.constants import FRAMES_PER_LATENT
+        from echoagent.eval.actions import ACTION_DETECTORS
 
         self.cfg = cfg
         self.span = cfg.context_latents + cfg.rollout_latents
@@ -79,21 +80,19 @@ class PromptSampler:
         self.mels = mels
         lengths = np.array([len(c.motion) for c in self.clips], dtype=np.float64)
         self.probs = lengths / lengths.sum()
-        # Every performance whose onset leaves room for the context before it and the
-        # rollout after it: (clip, window start, action) over all clips, action clips too.
+        # Every performance of every action, over all clips (action clips too): (clip,
+        # onset, end, the window start that puts the onset right after the context).
         self.performances: dict[str, list[tuple[TokenClip, int, int, int]]] = {}
         for c in clips:
             if c.name not in mels or len(mels[c.name]) < len(c.motion) * FRAMES_PER_LATENT:
                 continue
             for name, a0, a1 in c.actions:
                 self.performances.setdefault(name, []).append((c, a0, a1, a0 - cfg.context_latents))
-        self.action_starts = {name: [p for p in perf if p[3] >= 0 and p[3] + self.span <= len(p[0].motion)]
-                              for name, perf in self.performances.items()}
-        from echoagent.eval.actions import ACTION_DETECTORS
-
-        # Only actions the rule checks can judge (a detector of `echoagent.eval.actions`).
-        self.action_starts = {k: v for k, v in self.action_starts.items()
-                              if v and k in ACTION_DETECTORS}
+        # Those whose window fits in its clip, of actions the rule checks can judge (a
+        # detector of `echoagent.eval.actions`).
+        fits = {name: [p for p in perf if p[3] >= 0 and p[3] + self.span <= len(p[0].motion)]
+                for name, perf in self.performances.items() if name in ACTION_DETECTORS}
+        self.action_starts = {name: perf for name, perf in fits.items() if perf}
 
     def _exemplar(self, rng: np.random.Generator, name: str, clip: TokenClip) -> I64:
         """First-layer codes of another performance of ``name`` (the same one if alone)."""
