@@ -4,7 +4,6 @@ report``) and preference files as pairs (``... pairs``)."""
 from __future__ import annotations
 
 from pathlib import Path
-from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -25,13 +24,7 @@ from echoagent.training.align.scoring import (
     score_rollouts,
 )
 from echoagent.training.align.stage import prompt_mels
-from echoagent.training.loop import (
-    TrainOptions,
-)
-
-if TYPE_CHECKING:
-
-    pass
+from echoagent.training.loop import TrainOptions
 
 
 def heldout_rewards(weights: list[tuple[str, Path | None]], rewards: Path | str,
