@@ -14,7 +14,8 @@ fast path must not change outputs beyond float rounding).
 and adds the tick (the batch's wall time) and its p99.
 
 Variants: ``baseline`` (the --baseline checkout, as it is), ``reference`` (this tree,
-``reference=True``: the old motion-decoder path) and ``fast`` (this tree's default).
+``reference=True``: the old motion-decoder path, LM ops and sampler) and ``fast`` (this
+tree's default), all one torch thread; ``--threads N`` adds the fast path on N threads.
 """
 
 from __future__ import annotations
@@ -32,13 +33,13 @@ HERE = Path(__file__).resolve().parents[1]
 WORKER = r"""
 import json, sys
 import numpy as np, torch
-torch.set_num_threads(1)
 from echoagent.constants import SAMPLES_PER_STEP
 from echoagent.eval.latency import bench_audio
 from echoagent.generator.base import GeneratorConfig
 from echoagent.generator.local import build_engine
 import time
 kwargs = json.loads(sys.argv[1])
+torch.set_num_threads(int(kwargs.pop("threads", 1)))
 engine = build_engine(**kwargs)
 audio = bench_audio(int(sys.argv[2])).reshape(-1, SAMPLES_PER_STEP)
 n = int(sys.argv[3])
@@ -65,7 +66,8 @@ class Worker:
         self.proc = subprocess.Popen(
             [sys.executable, "-c", WORKER, json.dumps(kwargs), str(n_steps), str(sessions)],
             stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True,
-            env={"PYTHONPATH": env_path, "PATH": "/usr/bin:/bin", "OMP_NUM_THREADS": "1"},
+            env={"PYTHONPATH": env_path, "PATH": "/usr/bin:/bin",
+                 "OMP_NUM_THREADS": str(kwargs.get("threads", 1))},
             cwd=str(tree),
         )
         assert self.proc.stdout is not None
@@ -92,6 +94,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--warmup", type=int, default=5)
     ap.add_argument("--sessions", type=int, default=1,
                     help="sessions stepped as one batch per worker (tick = the batch)")
+    ap.add_argument("--threads", type=int, default=0,
+                    help="also run this tree's fast path with this many torch threads")
     ap.add_argument("--json", default=None)
     args = ap.parse_args(argv)
     n = args.steps + args.warmup
@@ -99,6 +103,8 @@ def main(argv: list[str] | None = None) -> int:
     if args.baseline:
         specs.append(("baseline", Path(args.baseline).resolve(), {}))
     specs += [("reference", HERE, {"reference": True}), ("fast", HERE, {})]
+    if args.threads > 1:
+        specs.append((f"fast, {args.threads} threads", HERE, {"threads": args.threads}))
     workers = [Worker(name, tree, kw, n, args.sessions) for name, tree, kw in specs]
     rows: dict[str, list[dict[str, object]]] = {w.name: [] for w in workers}
     try:

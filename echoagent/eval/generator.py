@@ -473,6 +473,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--json", default=None)
     ap.add_argument("--quick", action="store_true", help="fewer clips and seeds")
     ap.add_argument("--threads", type=int, default=1)
+    ap.add_argument("--reference", action="store_true",
+                    help="the engine's reference path (the old kernels and sampler): A/B of "
+                         "the fast path's quality on the same seeds")
     ap.add_argument("--temperature", type=float, default=EvalSpec.temperature)
     ap.add_argument("--exemplar-strength", type=float, default=EvalSpec.exemplar_strength)
     ap.add_argument("--exemplar-guidance", type=float, default=EvalSpec.exemplar_guidance)
@@ -486,10 +489,12 @@ def main(argv: list[str] | None = None) -> int:
                    exemplar_guidance=args.exemplar_guidance)
     command = "python -m echoagent.eval.generator " + " ".join(argv or sys.argv[1:])
     models = {"ours (tiny, parallel pattern, hierarchical corruption)":
-              build_engine(args.weights, lm_dir=args.lm_dir, lm_name=args.lm_name)}
+              build_engine(args.weights, lm_dir=args.lm_dir, lm_name=args.lm_name,
+                           reference=args.reference)}
     for file, label in (("generator_nocorrupt", "ours, no corruption"),):
         try:
-            models[label] = build_engine(args.weights, lm_dir=args.variants, lm_name=file)
+            models[label] = build_engine(args.weights, lm_dir=args.variants, lm_name=file,
+                                         reference=args.reference)
         except WeightsError:
             continue
     report = run_quality(models, spec, command.strip(), action_models=(next(iter(models)),),

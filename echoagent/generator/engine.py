@@ -72,9 +72,9 @@ _DITHER = (pink_noise(SAMPLES_PER_STEP, np.random.default_rng(0))
 class _MixedSampler:
     """Rows of one batch with different temperature / top-k settings."""
 
-    def __init__(self, states: list[SessionState]) -> None:
-        self.samplers = [Sampler([s.generator], s.config.temperature, s.config.top_k)
-                         for s in states]
+    def __init__(self, states: list[SessionState], inverse_cdf: bool) -> None:
+        self.samplers = [Sampler([s.generator], s.config.temperature, s.config.top_k,
+                                 inverse_cdf) for s in states]
 
     def __call__(self, logits: torch.Tensor) -> torch.Tensor:
         return torch.cat([f(logits[i : i + 1]) for i, f in enumerate(self.samplers)])
@@ -151,7 +151,8 @@ class StreamingEngine:
         self.motion_tokenizer = motion_tokenizer.to(self.device).eval()
         self.pattern = lm.pattern
         # Reference path (A/B benchmarks, the code as it was): the motion decoder decodes
-        # its whole history and the LM runs its reference ops (no fused attention).
+        # its whole history, the LM runs its reference ops (no fused attention) and codes
+        # are drawn with torch.multinomial (the fast path: one uniform per code).
         self.reference = reference
         # Called with a stage name as `step` enters it ("" when done): per-stage counters
         # (`echoagent.eval.latency.measure_limits`); None costs one check per stage. Set
@@ -447,9 +448,9 @@ class StreamingEngine:
             sampler: Callable[[torch.Tensor], torch.Tensor]
             if len(temps) == 1:
                 t, k = next(iter(temps))
-                sampler = Sampler([s.generator for s in states], t, k)
+                sampler = Sampler([s.generator for s in states], t, k, not self.reference)
             else:
-                sampler = _MixedSampler(states)
+                sampler = _MixedSampler(states, not self.reference)
             codes, pending = self.lm.decode_latent(batch, pending, ids, sampler,
                                                    fused=not self.reference)
             out[:, li] = codes.cpu().numpy()
@@ -488,7 +489,8 @@ class StreamingEngine:
     def generate_codes(self, s: SessionState, audio_codes: np.ndarray) -> np.ndarray:
         """LM only: audio codes (20, 2) of one step -> motion codes (2, Q, P)."""
         lay = self.lm.cfg.layout
-        sampler = Sampler([s.generator], s.config.temperature, s.config.top_k)
+        sampler = Sampler([s.generator], s.config.temperature, s.config.top_k,
+                          inverse_cdf=not self.reference)
         out = []
         for i in range(lay.latents_per_step):
             block = audio_codes[i * lay.audio_frames : (i + 1) * lay.audio_frames]

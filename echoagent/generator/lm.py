@@ -103,6 +103,43 @@ class RMSNorm(nn.Module):
     def forward(self, x: torch.Tensor) -> torch.Tensor:
         return x * torch.rsqrt(x.pow(2).mean(-1, keepdim=True) + self.eps) * self.weight
 
+    def fast(self, x: torch.Tensor) -> torch.Tensor:
+        """`forward` as one call into ATen (the same ops inside, bit for bit; tested)."""
+        return F.rms_norm(x, self.weight.shape, self.weight, self.eps)
+
+
+class Transposed:
+    """A contiguous transposed copy of a weight, rebuilt whenever the weight changes.
+
+    One session multiplies one or two rows by each weight, so a step is bound by reading
+    the weights from memory; MKL streams an (in, out) matrix faster there than it reads
+    the (out, in) one `nn.Linear` keeps (docs/benchmarks.md, issue 19 item 2). The copy
+    is inference-only state: not a parameter, not in the state dict."""
+
+    def __init__(self) -> None:
+        self._key: tuple[int, int, torch.device, torch.dtype] | None = None
+        self._copy: torch.Tensor | None = None
+
+    def of(self, w: torch.Tensor, shape: tuple[int, ...] | None = None) -> torch.Tensor:
+        """``w`` viewed as ``shape`` (default: as it is), its last two axes swapped."""
+        key = (w.data_ptr(), w._version, w.device, w.dtype)  # in-place updates bump _version
+        if self._copy is None or key != self._key:
+            view = w.detach() if shape is None else w.detach().view(shape)
+            self._copy = view.transpose(-1, -2).contiguous()
+            self._key = key
+        return self._copy
+
+
+class Linear(nn.Linear):
+    """`nn.Linear` (no bias here) with `fast`: the same product from a transposed copy."""
+
+    def __init__(self, in_features: int, out_features: int) -> None:
+        super().__init__(in_features, out_features, bias=False)
+        self._t = Transposed()
+
+    def fast(self, x: torch.Tensor) -> torch.Tensor:
+        return x @ self._t.of(self.weight)
+
 
 class Rope:
     """Rotary embeddings; angles computed in float64 so huge stream positions stay exact."""
@@ -142,13 +179,17 @@ class Rope:
 class SwiGLU(nn.Module):
     def __init__(self, dim: int, hidden: int) -> None:
         super().__init__()
-        self.gate_up = nn.Linear(dim, 2 * hidden, bias=False)
-        self.down = nn.Linear(hidden, dim, bias=False)
+        self.gate_up = Linear(dim, 2 * hidden)
+        self.down = Linear(hidden, dim)
 
     def forward(self, x: torch.Tensor) -> torch.Tensor:
         gate, up = self.gate_up(x).chunk(2, dim=-1)
         result: torch.Tensor = self.down(F.silu(gate) * up)
         return result
+
+    def fast(self, x: torch.Tensor) -> torch.Tensor:
+        gate, up = self.gate_up.fast(x).chunk(2, dim=-1)
+        return self.down.fast(F.silu(gate) * up)
 
 
 @dataclass
@@ -173,12 +214,15 @@ class Attention(nn.Module):
         super().__init__()
         self.h, self.hkv, self.d = cfg.n_heads, cfg.n_kv_heads, cfg.head_dim
         assert self.h % self.hkv == 0
-        self.qkv = nn.Linear(cfg.dim, (self.h + 2 * self.hkv) * self.d, bias=False)
-        self.o = nn.Linear(self.h * self.d, cfg.dim, bias=False)
+        self.qkv = Linear(cfg.dim, (self.h + 2 * self.hkv) * self.d)
+        self.o = Linear(self.h * self.d, cfg.dim)
 
-    def project(self, x: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+    def project(
+        self, x: torch.Tensor, fast: bool = False
+    ) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
         b, c, _ = x.shape
-        q, k, v = self.qkv(x).split([self.h * self.d, self.hkv * self.d, self.hkv * self.d], -1)
+        qkv = self.qkv.fast(x) if fast else self.qkv(x)
+        q, k, v = qkv.split([self.h * self.d, self.hkv * self.d, self.hkv * self.d], -1)
         return (
             q.view(b, c, self.h, self.d),
             k.view(b, c, self.hkv, self.d),
@@ -201,7 +245,7 @@ class Attention(nn.Module):
             y = F.scaled_dot_product_attention(
                 qr.transpose(1, 2), k.transpose(1, 2), v.transpose(1, 2),
                 attn_mask=mask[:, None], enable_gqa=self.h != self.hkv)  # (B, H, C, D)
-            out_fused: torch.Tensor = self.o(y.transpose(1, 2).reshape(b, c, self.h * self.d))
+            out_fused = self.o.fast(y.transpose(1, 2).reshape(b, c, self.h * self.d))
             return out_fused
         g = self.h // self.hkv
         scale = 1.0 / math.sqrt(self.d)
@@ -216,7 +260,8 @@ class Attention(nn.Module):
         out = q.new_zeros(b, self.hkv, g, c, self.d)
         for pi, v in zip(torch.split(p, sizes, dim=-1), values, strict=True):
             out = out + torch.einsum("bkgcr,brkd->bkgcd", pi, v)
-        result: torch.Tensor = self.o(out.permute(0, 3, 1, 2, 4).reshape(b, c, self.h * self.d))
+        heads = out.permute(0, 3, 1, 2, 4).reshape(b, c, self.h * self.d)
+        result: torch.Tensor = self.o.fast(heads) if fused else self.o(heads)
         return result
 
 
@@ -231,19 +276,40 @@ class Block(nn.Module):
 
     def forward(self, x: torch.Tensor, layer: int, ctx: AttnContext) -> torch.Tensor:
         """Context positions x (B, C, dim): attend to the prefix and the sliding window."""
+        if ctx.fused:
+            return self._forward_fast(x, layer, ctx)
         q, k, v = self.attn.project(self.attn_norm(x))
-        wide = ctx.rope_q_wide
-        k = Rope.apply(k, ctx.rope_q) if wide is None else Rope.apply_wide(k, wide)
-        k_all, v_all = ctx.update(layer, k, v)
-        qr = Rope.apply(q, ctx.rope_q) if wide is None else Rope.apply_wide(q, wide)
-        keys = [(qr, k_all, v_all, ctx.ctx_mask)]
-        pkv = ctx.prefix_kv(layer)
-        if pkv is not None and ctx.pre_mask is not None:
-            pm = ctx.pre_mask if ctx.pre_mask.ndim == 3 else ctx.pre_mask[:, None, :]
-            keys.append((Rope.apply(q, ctx.rope_pre), pkv[0], pkv[1], pm))
-        x = x + self.drop(self.attn.attend(q, keys, fused=ctx.fused))
+        k_all, v_all = ctx.update(layer, Rope.apply(k, ctx.rope_q), v)
+        keys = [(Rope.apply(q, ctx.rope_q), k_all, v_all, ctx.ctx_mask)]
+        keys += self._prefix_keys(q, layer, ctx)
+        x = x + self.drop(self.attn.attend(q, keys))
         result: torch.Tensor = x + self.drop(self.mlp(self.mlp_norm(x)))
         return result
+
+    def _forward_fast(self, x: torch.Tensor, layer: int, ctx: AttnContext) -> torch.Tensor:
+        """`forward` for inference, in fewer kernels: no dropout, queries and keys rotated
+        in one pass (`Rope.apply_wide`, bit for bit `Rope.apply`), the `fast` products."""
+        a = self.attn
+        assert ctx.rope_q_wide is not None
+        b, c, _ = x.shape
+        qkv = a.qkv.fast(self.attn_norm.fast(x)).view(b, c, a.h + 2 * a.hkv, a.d)
+        qk = Rope.apply_wide(qkv[:, :, : a.h + a.hkv], ctx.rope_q_wide)
+        k_all, v_all = ctx.update(layer, qk[:, :, a.h :], qkv[:, :, a.h + a.hkv :])
+        keys = [(qk[:, :, : a.h], k_all, v_all, ctx.ctx_mask)]
+        keys += self._prefix_keys(qkv[:, :, : a.h], layer, ctx)
+        x = x + a.attend(qkv[:, :, : a.h], keys, fused=True)
+        return x + self.mlp.fast(self.mlp_norm.fast(x))
+
+    @staticmethod
+    def _prefix_keys(
+        q: torch.Tensor, layer: int, ctx: AttnContext
+    ) -> list[tuple[torch.Tensor, torch.Tensor, torch.Tensor, torch.Tensor]]:
+        """The exemplar's key set for the unrotated queries ``q``, when there is one."""
+        pkv = ctx.prefix_kv(layer)
+        if pkv is None or ctx.pre_mask is None:
+            return []
+        pm = ctx.pre_mask if ctx.pre_mask.ndim == 3 else ctx.pre_mask[:, None, :]
+        return [(Rope.apply(q, ctx.rope_pre), pkv[0], pkv[1], pm)]
 
     def forward_prefix(
         self,
@@ -296,6 +362,11 @@ class DepthHead(nn.Module):
         """One depth step: h, before (B, dim) -> features (B, dim) for layer q."""
         return self._out(h + self.layer_emb[q] + before)
 
+    def layer_fast(self, h: torch.Tensor, before: torch.Tensor, q: int) -> torch.Tensor:
+        """`layer` for inference (no dropout, the `fast` kernels)."""
+        z = h + self.layer_emb[q] + before
+        return self.norm_out.fast(z + self.mlp.fast(self.norm_in.fast(z)))
+
     def embed_layer(self, codes: torch.Tensor, q: int) -> torch.Tensor:
         """codes (B, P) of layer q -> summed embedding (B, dim)."""
         result: torch.Tensor = self.code_emb(codes + self.offsets[q]).sum(-2)
@@ -345,12 +416,19 @@ class KVCache:
 
 
 class Sampler:
-    """Seeded temperature / top-k sampling, one `torch.Generator` per row."""
+    """Seeded temperature / top-k sampling, one `torch.Generator` per row.
 
-    def __init__(self, generators: list[torch.Generator], temperature: float, top_k: int) -> None:
+    ``inverse_cdf`` (the engine's fast path) draws each code from one uniform number per
+    row and part (the first code whose cumulative probability passes it); the reference
+    ``torch.multinomial`` draws one exponential number per code, 512 per part, which costs
+    more than the rest of the head. Same distribution, different draws for a seed."""
+
+    def __init__(self, generators: list[torch.Generator], temperature: float, top_k: int,
+                 inverse_cdf: bool = False) -> None:
         self.generators = generators
         self.temperature = temperature
         self.top_k = top_k
+        self.inverse_cdf = inverse_cdf
 
     def __call__(self, logits: torch.Tensor) -> torch.Tensor:
         """logits (B, N, K) -> codes (B, N) int64."""
@@ -362,11 +440,24 @@ class Sampler:
             x = x.masked_fill(x < kth, float("-inf"))
         # Generators live on the CPU (seeded streams that do not depend on the device).
         probs = torch.softmax(x, dim=-1).cpu()
+        if self.inverse_cdf:
+            return self._inverse_cdf(probs).to(logits.device)
         rows = [
             torch.multinomial(probs[b], 1, generator=g)[:, 0]
             for b, g in enumerate(self.generators)
         ]
         return torch.stack(rows).to(logits.device)
+
+    def _inverse_cdf(self, probs: torch.Tensor) -> torch.Tensor:
+        n = probs.shape[1]
+        u = torch.stack([torch.rand(n, generator=g) for g in self.generators])  # (B, N)
+        cdf = probs.cumsum(-1)
+        # u scaled by the row's total: a sum of rounded floats may end just under 1.
+        # right=True: a zero-probability code (cdf equal to the one before) is never taken.
+        total = cdf[..., -1:]
+        codes = torch.searchsorted(cdf, (u[..., None] * total), right=True)[..., 0]
+        # u * total can round up to total itself: then the last code with any probability.
+        return torch.minimum(codes, (cdf < total).sum(-1))
 
 
 # --- the model ------------------------------------------------------------------------
@@ -385,12 +476,13 @@ class MotionLM(nn.Module):
         self.emb_drop = nn.Dropout(cfg.dropout)
         # Exemplar summary: a pooled prefix vector added to every position that sees the
         # prefix, a direct path beside attention (learnt much faster on small budgets).
-        self.cond_proj = nn.Linear(cfg.dim, cfg.dim, bias=False)
+        self.cond_proj = Linear(cfg.dim, cfg.dim)
         # Untied output heads, one per motion stream (q, p).
         self.heads = nn.Parameter(
             torch.empty(lay.motion_layers, lay.motion_parts, lay.motion_codebook, cfg.dim)
         )
         self.depth = DepthHead(cfg) if cfg.pattern == "parallel" else None
+        self._heads_t = Transposed()  # the heads as (Q, dim, P K) for `decode_latent(fused)`
         self.rope = Rope(cfg.head_dim, cfg.rope_theta)
         w = torch.tensor([cfg.loss_decay**q for q in range(lay.motion_layers)])
         self.register_buffer("layer_weights", w / w.sum() * lay.motion_layers, persistent=False)
@@ -635,8 +727,7 @@ class MotionLM(nn.Module):
         for i, blk in enumerate(self._blocks()):
             x = blk(x, i, ctx)
         cache.length += c
-        result: torch.Tensor = self.norm(x)
-        return result
+        return self.norm.fast(x) if fused else self.norm(x)
 
     @staticmethod
     def _write(
@@ -682,18 +773,25 @@ class MotionLM(nn.Module):
         if self.depth is not None:
             before = torch.zeros_like(h)
             layers = []
-            flat = self.heads.view(lay.motion_layers, -1, self.cfg.dim)  # (Q, P K, dim)
+            depth = self.depth
+            heads_t = self._heads_t.of(self.heads, (lay.motion_layers, -1, self.cfg.dim)
+                                       ) if fused else None  # (Q, dim, P K)
 
             def head(feat: torch.Tensor, q: int) -> torch.Tensor:  # (B, dim) -> (B, P, K)
-                if fused:
-                    return (feat @ flat[q].T).view(b, lay.motion_parts, lay.motion_codebook)
+                if heads_t is not None:
+                    return (feat @ heads_t[q]).view(-1, lay.motion_parts, lay.motion_codebook)
                 return torch.einsum("bd,pkd->bpk", feat, self.heads[q])
 
             for q in range(lay.motion_layers):
-                feat = self.depth.layer(h, before, q)  # (B, dim)
-                logits = head(feat, q)  # (B, P, K)
-                if hu is not None:
-                    logits = mix(logits, head(self.depth.layer(hu, before, q), q))
+                if not fused:
+                    logits = head(depth.layer(h, before, q), q)  # (B, P, K)
+                    if hu is not None:
+                        logits = mix(logits, head(depth.layer(hu, before, q), q))
+                elif hu is None:
+                    logits = head(depth.layer_fast(h, before, q), q)
+                else:  # conditioned and unconditioned rows read the weights once
+                    both = head(depth.layer_fast(torch.cat([h, hu]), before.repeat(2, 1), q), q)
+                    logits = mix(both[:b], both[b:])
                 codes_q = sample(logits)  # (B, P)
                 layers.append(codes_q)
                 if q + 1 < lay.motion_layers:

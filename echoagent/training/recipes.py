@@ -86,6 +86,9 @@ GENERATOR_RECIPES: dict[str, Recipe[LMTrainConfig]] = {
     "tiny-audio-dropout": Recipe(
         "experiment: tiny-finetune with 15 % of plain windows hearing room tone",
         replace(FINETUNE, audio_dropout=0.15)),
+    "tiny-audio-dropout-stage1": Recipe(
+        "experiment: the shipped stage 1 with 15 % of plain windows hearing room tone",
+        replace(CONTROL, audio_dropout=0.15)),
     "tiny-nocorrupt": Recipe(
         "Table 2 ablation: no corruption of the motion context",
         replace(CONTROL, corruption="none", weights_name="generator_nocorrupt")),
