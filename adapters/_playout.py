@@ -15,7 +15,7 @@ from typing import Any
 
 import anyio
 
-from echoagent.constants import SAMPLE_RATE, SAMPLES_PER_STEP
+from echoagent.constants import SAMPLE_RATE
 from echoagent.embed import Avatar, BargeIn
 from echoagent.generator.base import MotionGenerator
 from echoagent.packets import Packet
@@ -89,7 +89,8 @@ class Playout:
         newest step started when nothing is queued)."""
         client = self.avatar.client
         queued = round(client.queued_seconds * SAMPLE_RATE)
-        return client.next_seq - 1 + (math.ceil(queued / SAMPLES_PER_STEP) if queued > 0 else 0)
+        per_step = client.step.samples
+        return client.next_seq - 1 + (math.ceil(queued / per_step) if queued > 0 else 0)
 
 
 __all__ = ["avatar_or_build", "DEFAULT_LEAD", "Playout"]

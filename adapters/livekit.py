@@ -54,7 +54,7 @@ except ImportError as err:  # pragma: no cover - the message is the point
 
 from adapters._playout import DEFAULT_LEAD, Playout, avatar_or_build
 from echoagent.avatar.stream import flush_message, hello_message, packet_message, pcm16
-from echoagent.constants import SAMPLE_RATE, SAMPLES_PER_STEP
+from echoagent.constants import SAMPLE_RATE
 from echoagent.embed import Avatar
 from echoagent.generator.base import MotionGenerator
 from echoagent.packets import Packet
@@ -417,7 +417,7 @@ class AvatarWorker:
             client = self.avatar.client
             queued = round(client.queued_seconds * SAMPLE_RATE)
             self._count += 1
-            first = client.next_seq + queued // SAMPLES_PER_STEP
+            first = client.next_seq + queued // client.step.samples
             seg = self._current = _Segment(f"lk-segment-{self._count}", first, first)
             self._segments.append(seg)
         self.avatar.push_audio(pcm, int(frame.sample_rate), response_id=seg.id, item_id=seg.id)

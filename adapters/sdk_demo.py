@@ -26,7 +26,6 @@ from adapters.testing import (
     Turn,
     synth_speech,
 )
-from echoagent.constants import STEP_SECONDS
 from echoagent.errors import ConfigurationError
 from echoagent.packets import ToolAnswered
 from echoagent.sinks.recorder import Recorder
@@ -102,7 +101,7 @@ async def run_sdk_demo(agent: str, generator: MotionGenerator, out_dir: str | Pa
     barge = avatar.barge_ins[0].result if avatar.barge_ins else None
     return SdkDemoResult(
         agent=agent, out_dir=out, files={k: out / f for k, f in FILES if (out / f).exists()},
-        duration_s=len(packets) * STEP_SECONDS, wall_s=wall, steps=avatar.stats.steps,
+        duration_s=len(packets) * avatar.client.step.seconds, wall_s=wall, steps=avatar.stats.steps,
         late_steps=avatar.stats.late_steps, tool_calls=calls,
         interruptions=len(avatar.barge_ins),
         played_ms_at_barge_in=barge.audio_end_ms if barge else None, truncated_at_ms=truncated,

@@ -3,6 +3,7 @@
     .venv/bin/python benchmarks/bench_session.py                      # shipped model, else fake
     .venv/bin/python benchmarks/bench_session.py --generator local-random --duration 60
     .venv/bin/python benchmarks/bench_session.py --sessions 1,2,4,8 --duration 600
+    .venv/bin/python benchmarks/bench_session.py --generator local --step-frames 8,4
 
 Measures: first agent audio -> first packet carrying it; tool call -> packet where the
 action starts (and whether that is the next step); interruption -> flush and -> idle
@@ -32,7 +33,7 @@ from echoagent.client import MotionClient
 from echoagent.client.driver import ClientStats
 from echoagent.constants import SAMPLE_RATE, SAMPLES_PER_STEP, STEP_SECONDS, step_pts
 from echoagent.events import AgentAudio, Interruption, ToolCall
-from echoagent.generator.base import MotionGenerator
+from echoagent.generator.base import GeneratorConfig, MotionGenerator
 from echoagent.generator.remote import RemoteGenerator
 from echoagent.motion.clip import MotionClip
 from echoagent.packets import ActionStarted
@@ -101,8 +102,9 @@ async def feed_realtime(agent: FakeVoiceAgent, audio: np.ndarray, response_id: s
         await anyio.sleep(max(0.0, t0 + (k + 1) * chunk_s - time.monotonic()))
 
 
-async def bench_session(gen: MotionGenerator, trials: int) -> dict[str, Any]:
-    """One realtime session: first packet, tool call, barge-in, audio latency."""
+async def bench_session(gen: MotionGenerator, trials: int, step_frames: int = 8) -> dict[str, Any]:
+    """One realtime session: first packet, tool call, barge-in, audio latency (its steps
+    ``step_frames`` long)."""
     first_ms: list[float] = []
     tool_ms: list[float] = []
     tool_steps: list[int] = []
@@ -111,7 +113,9 @@ async def bench_session(gen: MotionGenerator, trials: int) -> dict[str, Any]:
     gesture_idle_ms: list[float] = []  # the same with a gesture running at the barge-in
     silent_ms: list[float] = []  # until the first packet generated from silence plays
     agent = FakeVoiceAgent(end=False)
-    session = AvatarSession(agent, gen, realtime=True, exemplar_loader=exemplar_loader)
+    session = AvatarSession(agent, gen, realtime=True, exemplar_loader=exemplar_loader,
+                            config=GeneratorConfig(step_frames=step_frames))
+    step = session.client.step
     marks: dict[str, Any] = {}
     jitter = np.random.default_rng(0)
     async with session, anyio.create_task_group() as tg:
@@ -126,7 +130,7 @@ async def bench_session(gen: MotionGenerator, trials: int) -> dict[str, Any]:
         async def barge_in(rid: str) -> float:
             """Interrupt ``rid`` at a seeded point inside a step; flush and silent-packet
             times are recorded, the time to idle motion (on the playout clock) returned."""
-            await anyio.sleep(float(jitter.uniform(0.0, STEP_SECONDS)))
+            await anyio.sleep(float(jitter.uniform(0.0, step.seconds)))
             played_at = session.client.played_seconds()
             n_barge = len(session.barge_ins)
             agent.push(Interruption(response_id=rid))
@@ -134,20 +138,20 @@ async def bench_session(gen: MotionGenerator, trials: int) -> dict[str, Any]:
                 await anyio.sleep(0.001)
             b = session.barge_ins[-1]
             flush_ms.append((b.flushed_at - b.at) * 1000)
-            silent_ms.append((step_pts(b.result.from_seq) - played_at) * 1000)
+            silent_ms.append((step.pts(b.result.from_seq) - played_at) * 1000)
             while True:  # the first frame, on the playout clock, moving no more than idle
                 p = await next_packet()
                 speeds = frame_speeds(p)
                 calm = [i for i in range(len(speeds)) if speeds[i:].max() <= idle_level]
                 if p.seq >= b.result.from_seq and calm:
                     return (p.pts + (calm[0] + 1) / 30 - played_at) * 1000
-                if p.seq > b.result.from_seq + 40:
+                if p.pts > step.pts(b.result.from_seq) + 10.0:
                     return math.inf
 
         for trial in range(trials):
             rid = f"r{trial}"
             # 1. first agent audio -> first packet carrying it (arriving anywhere in a step)
-            await anyio.sleep(float(jitter.uniform(0.0, STEP_SECONDS)))
+            await anyio.sleep(float(jitter.uniform(0.0, step.seconds)))
             t = time.monotonic()
             tg.start_soon(feed_realtime, agent, tone(3.0), rid, 0.02, f"item{trial}")
             while True:
@@ -166,7 +170,7 @@ async def bench_session(gen: MotionGenerator, trials: int) -> dict[str, Any]:
             rid = f"g{trial}"
             tg.start_soon(feed_realtime, agent, tone(3.0), rid, 0.02, f"gitem{trial}")
             call_id = f"c{trial}"
-            await anyio.sleep(float(jitter.uniform(0.0, STEP_SECONDS)))
+            await anyio.sleep(float(jitter.uniform(0.0, step.seconds)))
             marks["next_seq"] = session.client.next_seq
             t = time.monotonic()
             agent.push(ToolCall(call_id, "send_action", {"action": "raise_up_both_hands"}))
@@ -184,7 +188,7 @@ async def bench_session(gen: MotionGenerator, trials: int) -> dict[str, Any]:
         # 4. added latency with real-time input
         session.client.stats.audio_latency_ms.clear()
         tg.start_soon(feed_realtime, agent, tone(4.0), "lat")
-        for _ in range(int(4.0 / STEP_SECONDS) + 3):
+        for _ in range(int(4.0 / step.seconds) + 3):
             await next_packet()
         lat = list(session.client.stats.audio_latency_ms)
         stats = session.client.stats
@@ -208,6 +212,7 @@ async def bench_session(gen: MotionGenerator, trials: int) -> dict[str, Any]:
         "step_ms_p50": pct(list(stats.step_ms), 50),
         "late_steps": stats.late_steps,
         "trials": trials,
+        "step_frames": step_frames,
     }
 
 
@@ -296,6 +301,17 @@ async def concurrent_clients(url: str, n: int, duration: float,
     }
 
 
+async def step_sizes(gen: MotionGenerator, trials: int, frames: list[int]) -> list[dict[str, Any]]:
+    """The one-session measures for each step size, in turn, each session talking to the
+    motion server on loopback (`RemoteGenerator` -> `MotionServer` -> ``gen``): the
+    protocol carries the session's step size."""
+    out = []
+    async with MotionServer(gen, port=0) as server, RemoteGenerator(server.url) as remote:
+        for f in frames:
+            out.append(await bench_session(remote, trials, f))
+    return out
+
+
 async def main(args: argparse.Namespace) -> dict[str, Any]:
     gen, label = make_generator(args.generator)
     out: dict[str, Any] = {"generator": label}
@@ -303,6 +319,10 @@ async def main(args: argparse.Namespace) -> dict[str, Any]:
         s = await gen.open()  # warm up: load weights, first-step compile
         await s.step(np.zeros(SAMPLES_PER_STEP, np.float32))
         await s.close()
+    if args.step_frames:
+        out["step_sizes"] = await step_sizes(gen, args.trials,
+                                             [int(f) for f in args.step_frames.split(",")])
+        return out
     out["session"] = await bench_session(gen, args.trials)
     out["roundtrip"] = await bench_roundtrip(gen, args.steps)
     out["concurrency"] = [
@@ -311,7 +331,36 @@ async def main(args: argparse.Namespace) -> dict[str, Any]:
     return out
 
 
+STEP_SIZE_ROWS = (
+    ("step_frames", "frames per step", "{:d}"),
+    ("added_latency_ms_p50", "added latency audio-in -> packet-out, p50 (ms)", "{:.0f}"),
+    ("added_latency_ms_p95", "added latency audio-in -> packet-out, p95 (ms)", "{:.0f}"),
+    ("first_audio_to_first_packet_ms", "first agent audio -> first packet (ms)", "{:.0f}"),
+    ("interruption_to_flush_ms_p50", "interruption -> flush, p50 (ms)", "{:.2f}"),
+    ("interruption_to_idle_ms_p50", "interruption while speaking -> idle motion, p50 (ms)", "{:.0f}"),
+    ("interruption_to_idle_ms_p90", "interruption while speaking -> idle motion, p90 (ms)", "{:.0f}"),
+    ("interruption_during_gesture_to_idle_ms_p50", "interruption during a gesture -> idle, p50 (ms)",
+     "{:.0f}"),
+    ("tool_call_to_action_packet_ms_cached", "tool call -> action packet, cached (ms)", "{:.0f}"),
+    ("step_ms_p50", "generator step through the server, p50 (ms)", "{:.1f}"),
+    ("late_steps", "late steps", "{:d}"),
+)
+
+
+def report_step_sizes(r: dict[str, Any]) -> str:
+    runs = r["step_sizes"]
+    lines = [f"Generator: {r['generator']}, one real-time session over the motion server "
+             "(loopback), each step size in turn.", "",
+             "| measure | " + " | ".join(f"{x['step_frames']}-frame steps" for x in runs) + " |",
+             "|---|" + "---|" * len(runs)]
+    for key, label, fmt in STEP_SIZE_ROWS[1:]:
+        lines.append(f"| {label} | " + " | ".join(fmt.format(x[key]) for x in runs) + " |")
+    return "\n".join(lines)
+
+
 def report(r: dict[str, Any]) -> str:
+    if "step_sizes" in r:
+        return report_step_sizes(r)
     s, rt = r["session"], r["roundtrip"]
     lines = [
         f"Generator: {r['generator']}.",
@@ -358,6 +407,9 @@ if __name__ == "__main__":
     ap.add_argument("--sessions", default="1,2,4,8", help="concurrency levels to try")
     ap.add_argument("--duration", type=float, default=30.0,
                     help="seconds per concurrency level (the issue's bound: 600)")
+    ap.add_argument("--step-frames", default="",
+                    help="e.g. 8,4: only the one-session measures, per step size, over the "
+                         "motion server (issue 19 item 4)")
     ap.add_argument("--json", action="store_true", help="print JSON instead of markdown")
     a = ap.parse_args()
     result = anyio.run(main, a)

@@ -585,6 +585,9 @@ def bench(
         bool, typer.Option("--reference", help="The old path (whole-history motion "
                                                "decoding, reference LM ops), for A/B runs.")
     ] = False,
+    step_frames: Annotated[
+        int, typer.Option("--step-frames", help="Frames per step: 8 (266.7 ms) or 4 (133.3 ms).")
+    ] = 8,
 ) -> None:
     """Per-stage latency per 266.7 ms step (the paper's Table 6) on this machine."""
     import json
@@ -616,7 +619,7 @@ def bench(
     try:
         report = run_bench(preset, pattern=pattern, device=device, steps=steps, warmup=warmup,
                            sessions=counts, weights=weights, threads=threads, mode=mode,
-                           limits=limits, reference=reference)
+                           limits=limits, reference=reference, step_frames=step_frames)
     except (EchoAgentError, ValueError) as err:
         raise _fail(str(err), code=1) from err
     typer.echo(report.markdown())
@@ -831,6 +834,10 @@ def simulate(
                           "except with --live, --interactive or a real agent)."),
     ] = None,
     seed: Annotated[int, typer.Option("--seed", help="Seeds the voices and the motion.")] = 0,
+    step_frames: Annotated[
+        int, typer.Option("--step-frames", help="Motion frames per step: 8 (266.7 ms) or 4 "
+                                                "(133.3 ms: lower latency, twice the steps).")
+    ] = 8,
     out: Annotated[
         str | None, typer.Option("--out", "-o", help="Recording directory (default ./echoagent-out/TIME).")
     ] = None,
@@ -877,8 +884,8 @@ def simulate(
         script=script, interactive=interactive, agent=agent, llm=llm, llm_model=llm_model,
         llm_api_key=os.environ.get("ECHOAGENT_LLM_API_KEY") or os.environ.get("OPENAI_API_KEY")
         if llm else None,
-        generator=generator, weights=weights, realtime=rt, seed=seed, out=out, live=live,
-        live_port=port,
+        generator=generator, weights=weights, realtime=rt, seed=seed, step_frames=step_frames,
+        out=out, live=live, live_port=port,
         live_allow_origins=tuple(allow_origin or ()),
         live_wait=60.0 if live else 0.0, linger=live and not interactive and sys.stdin.isatty(),
         avatar=avatar,

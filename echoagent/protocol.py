@@ -5,8 +5,9 @@ binary frames for audio and motion. Every binary frame is
 
     kind (4 ASCII bytes) | header length (uint32 LE) | header (UTF-8 JSON) | payload (float32 LE)
 
-kinds: ``STEP`` (client -> server: one step of 24 kHz audio, 6400 floats), ``MOTN``
-(server -> client: root_pos 8x3, rotations 8xJx4, face 8xB), ``EXEM`` (client -> server:
+kinds: ``STEP`` (client -> server: one step of 24 kHz audio, 6400 floats, or 3200 for a
+session opened with ``step_frames`` 4), ``MOTN`` (server -> client: root_pos Nx3, rotations
+NxJx4, face NxB for the session's N = 8 or 4 frames per step), ``EXEM`` (client -> server:
 an exemplar clip to tokenize: root_pos Tx3, rotations TxJx4).
 """
 
@@ -20,7 +21,7 @@ from typing import Any
 import numpy as np
 import numpy.typing as npt
 
-from echoagent.constants import FRAMES_PER_STEP, SAMPLE_RATE, SAMPLES_PER_STEP
+from echoagent.constants import FRAMES_PER_STEP, SAMPLE_RATE, SAMPLES_PER_STEP, STEP_FRAMES
 from echoagent.errors import RemoteProtocolError
 from echoagent.generator.base import Control, Exemplar, GeneratorConfig, GeneratorInfo, MotionChunk
 from echoagent.motion.clip import MotionClip
@@ -110,7 +111,9 @@ def hello(info: GeneratorInfo, server_version: str, limits: dict[str, Any]) -> d
         "generator": {"name": info.name, "version": info.version},
         "audio": {"encoding": "f32le", "sample_rate": SAMPLE_RATE, "channels": 1,
                   "samples_per_step": info.samples_per_step},
-        "motion": {"fps": 30, "frames_per_step": FRAMES_PER_STEP},
+        # the default step; a session may open with config.step_frames from this list
+        "motion": {"fps": 30, "frames_per_step": FRAMES_PER_STEP,
+                   "step_frames": list(STEP_FRAMES)},
         "joint_names": list(info.joint_names),
         "blendshape_names": list(info.blendshape_names),
         "limits": limits,
@@ -190,12 +193,15 @@ def encode_step(seq: int, audio: FloatArray, control: Control | None) -> bytes:
     return encode_binary(KIND_STEP, {"seq": seq, "control": control_to_json(control)}, audio)
 
 
-def decode_step(header: dict[str, Any], payload: FloatArray) -> tuple[int, FloatArray, Control | None]:
+def decode_step(header: dict[str, Any], payload: FloatArray, samples: int = SAMPLES_PER_STEP
+                ) -> tuple[int, FloatArray, Control | None]:
+    """``samples``: the session's step (6400, or 3200 with 4-frame steps)."""
     seq = header.get("seq")
     if not isinstance(seq, int):
         raise RemoteProtocolError("STEP header needs an integer 'seq'")
-    if payload.size != SAMPLES_PER_STEP:
-        raise RemoteProtocolError(f"STEP carries {payload.size} samples, expected {SAMPLES_PER_STEP}")
+    if payload.size != samples:
+        raise RemoteProtocolError(f"STEP carries {payload.size} samples, expected {samples} "
+                                  "(the session's step_frames x 800)")
     return seq, payload, control_from_json(header.get("control"))
 
 
@@ -205,8 +211,10 @@ def encode_motion(seq: int, chunk: MotionChunk, steps_done: int) -> bytes:
     return encode_binary(KIND_MOTION, header, chunk.root_pos, chunk.rotations, chunk.face)
 
 
-def decode_motion(header: dict[str, Any], payload: FloatArray, n_joints: int, n_blend: int) -> MotionChunk:
-    f = FRAMES_PER_STEP
+def decode_motion(header: dict[str, Any], payload: FloatArray, n_joints: int, n_blend: int,
+                  frames: int = FRAMES_PER_STEP) -> MotionChunk:
+    """``frames``: the session's frames per step."""
+    f = frames
     sizes = (f * 3, f * n_joints * 4, f * n_blend)
     if payload.size != sum(sizes):
         raise RemoteProtocolError(f"MOTN payload has {payload.size} floats, expected {sum(sizes)}")

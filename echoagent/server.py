@@ -34,6 +34,7 @@ from websockets.http11 import Request, Response
 
 import echoagent
 from echoagent import protocol as p
+from echoagent.constants import SAMPLES_PER_STEP
 from echoagent.errors import ConfigurationError, EchoAgentError, RemoteProtocolError
 from echoagent.generator.base import GeneratorSession, MotionGenerator
 from echoagent.handshake import HandshakePolicy, constant_time_equal, is_loopback
@@ -106,6 +107,7 @@ class _Conn:
     refilled: float = 0.0
     steps: int = 0
     closing: bool = False  # the client sent "close"
+    step_samples: int = SAMPLES_PER_STEP  # the open session's step (its config.step_frames)
 
 
 class MotionServer:
@@ -311,6 +313,7 @@ class MotionServer:
                 return self._err(p.ALREADY_OPEN, "this connection already has a session")
             config = p.config_from_json(msg.get("config"))
             conn.session = await self.generator.open(config)
+            conn.step_samples = config.step.samples
             return p.encode_json({"type": "opened", "session": conn.id, "version": version})
         if kind == "rollback":
             if conn.session is None:
@@ -335,16 +338,17 @@ class MotionServer:
         return self._err(p.BAD_MESSAGE, f"unknown message type {kind!r}")
 
     async def _step(self, conn: _Conn, header: dict[str, Any], payload: np.ndarray) -> str | bytes:
-        seq, audio, control = p.decode_step(header, payload)
+        seq, audio, control = p.decode_step(header, payload, conn.step_samples)
         if conn.session is None:
             return self._err(p.NOT_OPEN, "send 'open' before steps", seq=seq)
         now = time.monotonic()
         rate = self.limits.max_steps_per_second
         conn.tokens = min(rate, conn.tokens + (now - conn.refilled) * rate)
         conn.refilled = now
-        if conn.tokens < 1.0:
+        cost = audio.size / SAMPLES_PER_STEP  # in 8-frame steps: a 4-frame step costs half
+        if conn.tokens < cost:
             return self._err(p.RATE_LIMITED, f"over {rate:g} steps per second", seq=seq)
-        conn.tokens -= 1.0
+        conn.tokens -= cost
         try:
             chunk = await conn.session.step(audio, control)
         except (EchoAgentError, ValueError) as err:

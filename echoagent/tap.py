@@ -25,7 +25,7 @@ from echoagent.client.timeline import (
     apply_requests,
     start_action,
 )
-from echoagent.constants import step_pts
+from echoagent.constants import StepSize
 from echoagent.errors import ToolError
 from echoagent.generator.base import (
     Control,
@@ -47,8 +47,8 @@ if TYPE_CHECKING:
 class _TapSession:
     """One served session; only the tap's current one reaches the page."""
 
-    def __init__(self, tap: ViewerTap, inner: GeneratorSession) -> None:
-        self.tap, self.inner, self.seq = tap, inner, 0
+    def __init__(self, tap: ViewerTap, inner: GeneratorSession, step: StepSize) -> None:
+        self.tap, self.inner, self.seq, self.step_size = tap, inner, 0, step
 
     @property
     def steps_done(self) -> int:
@@ -61,7 +61,7 @@ class _TapSession:
             control, events = self.tap._control_at(self.seq, control)
         chunk = await self.inner.step(audio, control)
         if shown:
-            packet = Packet(self.seq, step_pts(self.seq), np.asarray(audio, np.float32), chunk,
+            packet = Packet(self.seq, self.step_size.pts(self.seq), np.asarray(audio, np.float32), chunk,
                             tuple(events))
             await self.tap.viewer.on_packet(packet)
         self.seq += 1
@@ -102,9 +102,11 @@ class ViewerTap:
 
     async def send_action(self, action: str) -> dict[str, Any]:
         spec = self.exemplars.action(action)
-        request = start_action(action, spec.kind, spec.duration_s, await self.exemplars.get(action))
+        step = self.current.step_size if self.current is not None else StepSize()
+        request = start_action(action, spec.kind, spec.duration_s,
+                               await self.exemplars.get(action), step)
         self._requests.append(request)
-        return action_result(request, self.current.seq if self.current is not None else 0)
+        return action_result(request, self.current.seq if self.current is not None else 0, step)
 
     async def play_music(self, title: str | None = None) -> dict[str, Any]:
         raise ToolError("music is mixed by the client session; the motion server only hears its audio")
@@ -135,7 +137,8 @@ class ViewerTap:
         return self.inner.info
 
     async def open(self, config: GeneratorConfig | None = None) -> _TapSession:
-        session = _TapSession(self, await self.inner.open(config))
+        cfg = config or GeneratorConfig()
+        session = _TapSession(self, await self.inner.open(cfg), cfg.step)
         self.current = session
         self._reset()
         await self.viewer.reset()

@@ -26,7 +26,6 @@ import numpy as np
 import numpy.typing as npt
 
 from echoagent.constants import (
-    FRAMES_PER_STEP,
     NUM_BLENDSHAPES,
     SAMPLE_RATE,
     SAMPLES_PER_FRAME,
@@ -140,7 +139,7 @@ class FakeGeneratorSession:
     async def step(self, audio: FloatArray, control: Control | None = None) -> MotionChunk:
         if self._closed:
             raise GeneratorError("this generator session is closed")
-        a = check_step_audio(audio)
+        a = check_step_audio(audio, self._config.step.samples)
         if self._compute_seconds > 0:
             await anyio.sleep(self._compute_seconds)
         self._history.append(self._state)
@@ -154,7 +153,8 @@ class FakeGeneratorSession:
     def _generate(
         self, audio: FloatArray, control: Control | None, state: _FakeState
     ) -> tuple[MotionChunk, _FakeState]:
-        frames = audio.reshape(FRAMES_PER_STEP, SAMPLES_PER_FRAME).astype(np.float64)
+        n = audio.size // SAMPLES_PER_FRAME  # the session's frames per step
+        frames = audio.reshape(n, SAMPLES_PER_FRAME).astype(np.float64)
         rms = np.sqrt(np.mean(frames**2, axis=1))
         exemplar = control.exemplar if control is not None else None
         want_left = want_right = 0.0
@@ -166,13 +166,13 @@ class FakeGeneratorSession:
                 want_right = 0.0 if "left" in name and "right" not in name else 1.0
             else:  # a mood or a head gesture: the upper body leans forward instead
                 lean = 0.3
-        rot = np.zeros((FRAMES_PER_STEP, NUM_JOINTS, 4), dtype=np.float64)
+        rot = np.zeros((n, NUM_JOINTS, 4), dtype=np.float64)
         rot[..., 0] = 1.0
-        root = np.zeros((FRAMES_PER_STEP, 3), dtype=np.float64)
-        face = np.zeros((FRAMES_PER_STEP, self._blendshapes), dtype=np.float64)
+        root = np.zeros((n, 3), dtype=np.float64)
+        face = np.zeros((n, self._blendshapes), dtype=np.float64)
         energy, left, right = state.energy, state.arm_left, state.arm_right
         seed = self._config.seed
-        for i in range(FRAMES_PER_STEP):
+        for i in range(n):
             f = state.frame + i
             energy = 0.6 * energy + 0.4 * min(1.0, float(rms[i]) * 5.0)
             left += 0.45 * (want_left - left)
@@ -199,7 +199,7 @@ class FakeGeneratorSession:
             face.astype(np.float32),
             timings={"model": 0.0},
         )
-        return chunk, _FakeState(state.frame + FRAMES_PER_STEP, energy, left, right)
+        return chunk, _FakeState(state.frame + n, energy, left, right)
 
     async def rollback(self, n_steps: int) -> None:
         if n_steps < 0 or n_steps > len(self._history):

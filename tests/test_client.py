@@ -459,3 +459,34 @@ async def test_a_barge_in_too_late_in_a_packet_lets_the_next_one_play() -> None:
     # packet 3 will be heard whole: the truncation point is its end
     assert end.audio_end_ms == int(4 * STEP_SECONDS * 1000)  # type: ignore[attr-defined]
     assert end.flushed_packets == mid.flushed_packets - 1  # type: ignore[attr-defined]
+
+
+async def test_four_frame_steps_carry_half_a_step_and_keep_the_timeline() -> None:
+    """A client with ``step_frames=4``: 3200 samples and 4 frames per packet at pts
+    seq x 133.3 ms, the audio is the input plus silence, an action lasts whole short steps,
+    and a barge-in takes back exactly the packets after the one playing."""
+    speech = tone(1.0)
+    half = N // 2
+    packets: list[Packet] = []
+    async with client(config=GeneratorConfig(step_frames=4)) as c:
+        assert c.step.frames == 4 and c.step.samples == half
+        c.push_audio(speech, response_id="r1", item_id="i1")
+        async for p in c:
+            packets.append(p)
+            if p.seq == 1 and len(packets) == 2:
+                answer = await c.send_action("raise_up_right_hand")
+            if p.seq == 4 and len(packets) == 5:
+                result = c.interrupt("r1")
+            if len(packets) == 10:
+                break
+    assert all(p.audio.size == half and p.motion.num_frames == 4 for p in packets)
+    assert [p.pts for p in packets[:5]] == [step_pts(i, 4) for i in range(5)]
+    assert packets[4].pts == pytest.approx(4 * STEP_SECONDS / 2)
+    assert answer["seq"] == 3 and answer["starts_at_pts"] == pytest.approx(0.4)
+    assert answer["duration_s"] == pytest.approx(
+        np.ceil(answer["duration_s"] / (STEP_SECONDS / 2) - 1e-9) * STEP_SECONDS / 2)
+    assert result.from_seq == 5 and (result.item_id, result.audio_end_ms) == ("i1", 666)
+    played = timeline(packets)
+    audio = np.concatenate([p.audio for p in played])
+    np.testing.assert_array_equal(audio[: 5 * half], speech[: 5 * half])
+    assert not audio[5 * half :].any()

@@ -484,3 +484,38 @@ async def test_a_long_lived_remote_generator_keeps_only_its_open_sessions() -> N
         assert [r() for r in refs] == [None, None, None]
         assert remote._sessions == [still_open]
     assert still_open._closed  # closed by the generator's aclose
+
+
+async def test_four_frame_sessions_over_the_server_equal_local_ones() -> None:
+    """The session's step size travels in its config: the server steps 3200-sample audio
+    into 4-frame motion, refuses an 8-frame step for that session with the reason, and a
+    remote client's packets equal a local client's."""
+    cfg = GeneratorConfig(seed=5, step_frames=4)
+
+    async def run(gen: object) -> list[bytes]:
+        out = []
+        async with MotionClient(gen, realtime=False, config=cfg,  # type: ignore[arg-type]
+                                exemplar_loader=lambda ref: _clip()) as client:
+            client.push_audio(tone(0.8), response_id="r")
+            async for packet in client:
+                assert packet.motion.num_frames == 4 and packet.audio.size == 3200
+                out.append(packet.motion.rotations.tobytes() + packet.audio.tobytes())
+                if packet.seq == 8:
+                    break
+        return out
+
+    local = await run(FakeGenerator())
+    async with MotionServer(FakeGenerator(), port=0) as server, RemoteGenerator(server.url) as remote:
+        assert await run(remote) == local
+        async with connect(server.url, compression=None) as ws:
+            await ws.recv()  # hello
+            await ws.send(p.encode_json({"type": "open", "version": 1,
+                                         "config": p.config_to_json(cfg)}))
+            assert json.loads(await ws.recv())["type"] == "opened"
+            await ws.send(p.encode_step(0, np.zeros(6400, np.float32), None))
+            err = json.loads(await ws.recv())
+            assert err["code"] == p.BAD_MESSAGE and "expected 3200" in err["message"]
+            await ws.send(p.encode_step(0, np.zeros(3200, np.float32), None))
+            kind, header, payload = p.decode_binary(await ws.recv())
+            assert kind == p.KIND_MOTION
+            assert p.decode_motion(header, payload, 52, 52, frames=4).num_frames == 4

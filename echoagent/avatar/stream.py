@@ -32,7 +32,7 @@ from typing import Any, Literal
 import numpy as np
 import numpy.typing as npt
 
-from echoagent.constants import FPS, FRAMES_PER_STEP, SAMPLE_RATE, SAMPLES_PER_STEP
+from echoagent.constants import FPS, SAMPLE_RATE, StepSize
 from echoagent.motion.face import ARKIT_BLENDSHAPES
 from echoagent.motion.skeleton import HIPS_HEIGHT, JOINT_NAMES, OFFSETS, PARENTS
 from echoagent.packets import AnyPacketEvent, Packet, describe_event, event_to_dict
@@ -95,12 +95,13 @@ def pcm16(audio: npt.ArrayLike) -> npt.NDArray[np.int16]:
     return (np.clip(a, -1.0, 1.0) * 32767.0).round().astype("<i2")
 
 
-def hello_message(encoding: Encoding = "json", actions: Sequence[str] | None = None) -> dict[str, Any]:
-    """The first message of every stream: what the packets mean."""
+def hello_message(encoding: Encoding = "json", actions: Sequence[str] | None = None,
+                  step: StepSize = StepSize()) -> dict[str, Any]:
+    """The first message of every stream: what the packets mean (``step``: the session's)."""
     msg: dict[str, Any] = {
         "type": "hello", "v": STREAM_VERSION, "format": STREAM_FORMAT, "encoding": encoding,
-        "fps": FPS, "sample_rate": SAMPLE_RATE, "frames_per_packet": FRAMES_PER_STEP,
-        "samples_per_packet": SAMPLES_PER_STEP, "quaternion_order": "xyzw",
+        "fps": FPS, "sample_rate": SAMPLE_RATE, "frames_per_packet": step.frames,
+        "samples_per_packet": step.samples, "quaternion_order": "xyzw",
         "axes": {"handedness": "right", "up": "+Y", "forward": "+Z", "left": "+X", "units": "m"},
         "skeleton": {
             "joints": list(JOINT_NAMES),
@@ -184,14 +185,16 @@ def result_message(ok: bool, content: str) -> dict[str, Any]:
 class StreamEncoder:
     """Messages of one stream in one encoding, ready to send (str or bytes)."""
 
-    def __init__(self, encoding: Encoding = "json", actions: Sequence[str] | None = None) -> None:
+    def __init__(self, encoding: Encoding = "json", actions: Sequence[str] | None = None,
+                 step: StepSize = StepSize()) -> None:
         if encoding not in ("json", "binary"):
             raise ValueError(f"encoding must be 'json' or 'binary', got {encoding!r}")
         self.encoding: Encoding = encoding
         self.actions = None if actions is None else list(actions)
+        self.step = step
 
     def hello(self) -> str:
-        return _dumps(hello_message(self.encoding, self.actions))
+        return _dumps(hello_message(self.encoding, self.actions, self.step))
 
     def packet(self, packet: Packet) -> str | bytes:
         return packet_frame(packet) if self.encoding == "binary" else _dumps(packet_message(packet))
@@ -227,6 +230,8 @@ class AvatarStreamSink:
             await self._send(self.encoder.hello())
 
     async def on_packet(self, packet: Packet) -> None:
+        if not self._said_hello:  # the hello says the step size the packets have
+            self.encoder.step = StepSize(packet.motion.num_frames)
         await self._hello()
         self._last_seq = packet.seq
         await self._send(self.encoder.packet(packet))

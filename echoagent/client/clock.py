@@ -3,7 +3,7 @@
 Two strategies behind one small interface, so the driver never asks "real time or not":
 
 * `WallClock`: the wall clock drives playout. Packet ``seq`` plays from
-  ``t0 + seq * STEP_SECONDS``; ``t0`` is when packet 0 was ready. A step that finishes
+  ``t0 + seq * step.seconds``; ``t0`` is when packet 0 was ready. A step that finishes
   after its pts is late, and the clock slips by the delay (as a renderer stalls on an
   underrun), so audio and motion never drift: they travel in the same packet.
 * `ConsumerClock`: a virtual clock for offline runs and tests. A packet is playing once
@@ -19,7 +19,7 @@ from typing import Protocol
 
 import anyio
 
-from echoagent.constants import STEP_SECONDS, step_pts
+from echoagent.constants import StepSize
 
 
 class PlayoutClock(Protocol):
@@ -75,8 +75,10 @@ class WallClock:
 
     realtime = True
 
-    def __init__(self, clock: Callable[[], float] = time.monotonic) -> None:
+    def __init__(self, clock: Callable[[], float] = time.monotonic,
+                 step: StepSize = StepSize()) -> None:
         self._clock = clock
+        self.step = step
         self.t0: float | None = None  # clock time packet 0 started playing
 
     @property
@@ -89,20 +91,20 @@ class WallClock:
     def playing_seq(self) -> int:
         if self.t0 is None:
             return -1
-        return int(math.floor((self._clock() - self.t0) / STEP_SECONDS + 1e-9))
+        return int(math.floor((self._clock() - self.t0) / self.step.seconds + 1e-9))
 
     def played_seconds(self) -> float:
         return 0.0 if self.t0 is None else max(0.0, self._clock() - self.t0)
 
     def fraction_played(self, playing: int) -> float:
-        return self.played_seconds() / STEP_SECONDS - playing
+        return self.played_seconds() / self.step.seconds - playing
 
     def has_room(self, next_seq: int, lookahead: int) -> bool:
         return next_seq == 0 or next_seq <= max(self.playing_seq(), 0) + lookahead
 
     def seconds_until_room(self, next_seq: int, lookahead: int) -> float | None:
         assert self.t0 is not None, "step 0 always has room"
-        return self.t0 + (next_seq - lookahead) * STEP_SECONDS - self._clock()
+        return self.t0 + (next_seq - lookahead) * self.step.seconds - self._clock()
 
     async def settle(self) -> None:
         return None  # a live session never waits for its producers
@@ -117,7 +119,7 @@ class WallClock:
         if self.t0 is None:  # the first packet is ready: it plays from now
             self.t0 = self._clock()
             return None
-        due = self.t0 + step_pts(seq)
+        due = self.t0 + self.step.pts(seq)
         if t_done <= due:
             return None
         self.t0 += t_done - due
@@ -129,8 +131,10 @@ class ConsumerClock:
 
     realtime = False
 
-    def __init__(self, clock: Callable[[], float] = time.monotonic) -> None:
+    def __init__(self, clock: Callable[[], float] = time.monotonic,
+                 step: StepSize = StepSize()) -> None:
         self._clock = clock
+        self.step = step
         self.consumed_seq = -1  # the last packet the consumer took: it is playing
         self._started = False
 
@@ -145,7 +149,7 @@ class ConsumerClock:
         return self.consumed_seq
 
     def played_seconds(self) -> float:
-        return step_pts(self.consumed_seq + 1)
+        return self.step.pts(self.consumed_seq + 1)
 
     def fraction_played(self, playing: int) -> float:
         return 1.0  # a taken packet counts as heard whole
@@ -171,5 +175,6 @@ class ConsumerClock:
         return None
 
 
-def make_clock(realtime: bool, clock: Callable[[], float] = time.monotonic) -> PlayoutClock:
-    return WallClock(clock) if realtime else ConsumerClock(clock)
+def make_clock(realtime: bool, clock: Callable[[], float] = time.monotonic,
+               step: StepSize = StepSize()) -> PlayoutClock:
+    return WallClock(clock, step) if realtime else ConsumerClock(clock, step)

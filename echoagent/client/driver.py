@@ -67,14 +67,7 @@ from echoagent.client.timeline import (
     music_title_after,
     start_action,
 )
-from echoagent.constants import (
-    FRAMES_PER_STEP,
-    NUM_BLENDSHAPES,
-    SAMPLE_RATE,
-    SAMPLES_PER_STEP,
-    STEP_SECONDS,
-    step_pts,
-)
+from echoagent.constants import NUM_BLENDSHAPES, SAMPLE_RATE
 from echoagent.errors import ConfigurationError, EchoAgentError, GeneratorError
 from echoagent.generator.base import (
     Control,
@@ -171,7 +164,8 @@ class MotionClient:
                 "take it back"
             )
         self.lookahead = lookahead
-        self.clock: PlayoutClock = make_clock(realtime, clock)
+        self.step = self.config.step  # 8 frames, or 4 (GeneratorConfig.step_frames)
+        self.clock: PlayoutClock = make_clock(realtime, clock, self.step)
         self.exemplars = ExemplarCache(generator, actions, exemplar_loader)
         self.stats = ClientStats()
         self._music_library = music
@@ -258,7 +252,7 @@ class MotionClient:
     def finish(self, tail_seconds: float = 0.0) -> None:
         """End the stream once queued audio has played, then ``tail_seconds`` of silence."""
         self._finishing = True
-        self._tail_steps = math.ceil(tail_seconds / STEP_SECONDS - 1e-9)
+        self._tail_steps = math.ceil(tail_seconds / self.step.seconds - 1e-9)
         self._wake.set()
 
     @property
@@ -331,8 +325,9 @@ class MotionClient:
     async def send_action(self, name: str) -> dict[str, Any]:
         """Start action ``name`` at the next step; returns its kind, seq and pts."""
         action = self.exemplars.action(name)
-        request = start_action(name, action.kind, action.duration_s, await self.exemplars.get(name))
-        return action_result(request, self._request(request))
+        request = start_action(name, action.kind, action.duration_s,
+                               await self.exemplars.get(name), self.step)
+        return action_result(request, self._request(request), self.step)
 
     def _request(self, request: Request) -> int:
         self._requests.append(request)
@@ -367,14 +362,14 @@ class MotionClient:
             "genre": track.genre,
             "bpm": track.bpm,
             "seq": seq,
-            "starts_at_pts": round(step_pts(seq), 6),
+            "starts_at_pts": round(self.step.pts(seq), 6),
         }
 
     async def stop_music(self) -> dict[str, Any]:
         """Fade the music out from the next step."""
         title = self.music_title
         seq = self._request(StopMusic())
-        return {"stopped": title, "seq": seq, "at_pts": round(step_pts(seq), 6)}
+        return {"stopped": title, "seq": seq, "at_pts": round(self.step.pts(seq), 6)}
 
     @property
     def music_title(self) -> str | None:
@@ -388,7 +383,7 @@ class MotionClient:
         playing = self.clock.playing_seq()
         fraction = self.clock.fraction_played(playing)
         if self.clock.realtime and playing >= 0 \
-                and (1.0 - fraction) * STEP_SECONDS < self._regenerate_seconds():
+                and (1.0 - fraction) * self.step.seconds < self._regenerate_seconds():
             # too close to the next packet's pts to regenerate it in time: it plays as
             # made, and the barge-in takes back from the one after (no slip of the clock)
             playing, fraction = playing + 1, 1.0
@@ -497,7 +492,7 @@ class MotionClient:
             log.warning("generator step %d failed, holding the pose: %s", seq, err)
             self.stats.generator_errors += 1
             events.append(GeneratorFailed(seq, str(err)))
-            return _hold(self._last_chunk), False
+            return _hold(self._last_chunk, self.step.frames), False
         finally:
             self._in_progress = None
 
@@ -505,7 +500,7 @@ class MotionClient:
         before = self._state
         requests, self._requests = self._requests, []
         state, events = apply_requests(before, requests, seq, self._player)
-        speech, pieces = self._queue.take(SAMPLES_PER_STEP)
+        speech, pieces = self._queue.take(self.step.samples)
         if not pieces and self._finishing:
             self._tail_steps -= 1
         music, music_state = self._player.render(state.music, speech)
@@ -523,7 +518,7 @@ class MotionClient:
         if self._rewind is not None and self._rewind.from_seq <= seq:
             # a barge-in arrived while this step ran: record it only to undo it exactly
             self._log.append(StepRecord(seq, before, requests, pieces, advanced,
-                                        Packet(seq, step_pts(seq), audio, chunk)))
+                                        Packet(seq, self.step.pts(seq), audio, chunk)))
             return
         self.stats.steps += 1
         self.stats.step_ms.append((t_done - t_start) * 1000.0)
@@ -538,7 +533,7 @@ class MotionClient:
             self._flush_next = False
         carried, self._pending_events = self._pending_events, []
         events.extend(carried)
-        packet = Packet(seq, step_pts(seq), audio, chunk, tuple(events))
+        packet = Packet(seq, self.step.pts(seq), audio, chunk, tuple(events))
         self._log.append(StepRecord(seq, before, requests, pieces, advanced, packet, carried))
         for p in pieces:
             self.stats.audio_latency_ms.append((t_done - p.pushed_at) * 1000.0)
@@ -575,13 +570,13 @@ class MotionClient:
             await self._out_ready.wait()
 
 
-def _hold(last: MotionChunk | None) -> MotionChunk:
+def _hold(last: MotionChunk | None, frames: int) -> MotionChunk:
     """A step repeating the last frame (when the generator fails), so the stream goes on."""
     if last is None:
-        root = np.tile(np.array([0.0, HIPS_HEIGHT, 0.0], np.float32), (FRAMES_PER_STEP, 1))
-        rot = np.zeros((FRAMES_PER_STEP, NUM_JOINTS, 4), np.float32)
+        root = np.tile(np.array([0.0, HIPS_HEIGHT, 0.0], np.float32), (frames, 1))
+        rot = np.zeros((frames, NUM_JOINTS, 4), np.float32)
         rot[..., 0] = 1.0
     else:
-        root = np.repeat(last.root_pos[-1:], FRAMES_PER_STEP, axis=0)
-        rot = np.repeat(last.rotations[-1:], FRAMES_PER_STEP, axis=0)
-    return MotionChunk(root, rot, np.zeros((FRAMES_PER_STEP, NUM_BLENDSHAPES), np.float32))
+        root = np.repeat(last.root_pos[-1:], frames, axis=0)
+        rot = np.repeat(last.rotations[-1:], frames, axis=0)
+    return MotionChunk(root, rot, np.zeros((frames, NUM_BLENDSHAPES), np.float32))

@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 
 from echoagent.client.audio_queue import AudioQueue, Segment
 from echoagent.client.timeline import Request, StepState
-from echoagent.constants import SAMPLE_RATE, SAMPLES_PER_STEP
+from echoagent.constants import SAMPLE_RATE
 from echoagent.packets import AnyPacketEvent, Packet
 
 
@@ -66,7 +66,8 @@ class RollbackLog:
         for rec in reversed(self._records):
             if rec.seq > playing:
                 continue
-            limit = SAMPLES_PER_STEP if rec.seq < playing else int(fraction * SAMPLES_PER_STEP)
+            n = rec.packet.audio.size  # the step's samples
+            limit = n if rec.seq < playing else int(fraction * n)
             for p in reversed(rec.pieces):
                 if p.of(response_id) and p.start < limit:
                     heard = min(p.audio.size, limit - p.start)

@@ -15,7 +15,7 @@ from dataclasses import dataclass, replace
 from typing import TYPE_CHECKING, Any, Literal, assert_never
 
 from echoagent.audio.player import MusicPlayer, MusicState
-from echoagent.constants import STEP_SECONDS, step_pts
+from echoagent.constants import StepSize
 from echoagent.generator.base import Exemplar
 from echoagent.packets import ActionEnded, ActionStarted, AnyPacketEvent, MusicStarted, MusicStopped
 
@@ -75,22 +75,22 @@ class StepState:
 
 
 def start_action(name: str, kind: Literal["gesture", "posture"], duration_s: float,
-                 exemplar: Exemplar) -> StartAction:
+                 exemplar: Exemplar, step: StepSize = StepSize()) -> StartAction:
     """The request that starts action ``name``; a gesture lasts whole steps covering its
     ``duration_s``, a posture until it is replaced."""
-    steps = max(1, math.ceil(duration_s / STEP_SECONDS - 1e-9))
+    steps = max(1, math.ceil(duration_s / step.seconds - 1e-9))
     return StartAction(RunningAction(name, kind, exemplar, steps))
 
 
-def action_result(request: StartAction, seq: int) -> dict[str, Any]:
+def action_result(request: StartAction, seq: int, step: StepSize = StepSize()) -> dict[str, Any]:
     """What `send_action` answers (the LLM reads it): the action, when it starts, how long."""
     action = request.action
     return {
         "action": action.name,
         "kind": action.kind,
         "seq": seq,
-        "starts_at_pts": round(step_pts(seq), 6),
-        "duration_s": round(action.steps * STEP_SECONDS, 6) if action.kind == "gesture" else None,
+        "starts_at_pts": round(step.pts(seq), 6),
+        "duration_s": round(action.steps * step.seconds, 6) if action.kind == "gesture" else None,
     }
 
 

@@ -26,7 +26,7 @@ from typing import Any
 
 import numpy as np
 
-from echoagent.constants import SAMPLE_RATE, SAMPLES_PER_STEP, STEP_SECONDS
+from echoagent.constants import FRAMES_PER_STEP, SAMPLE_RATE, SAMPLES_PER_STEP, StepSize
 
 STAGE_ROWS = (
     ("audio_encoder", "audio encoder"),
@@ -85,6 +85,7 @@ class BenchReport:
     mode: str = "batched"
     runs: list[RunStats] = field(default_factory=list)
     limits: LimitsReport | None = None
+    step_frames: int = FRAMES_PER_STEP
 
     def to_dict(self) -> dict[str, Any]:
         return {
@@ -95,6 +96,7 @@ class BenchReport:
             "rss_per_session_bytes": self.rss_per_session_bytes, "mode": self.mode,
             "runs": [r.to_dict() for r in self.runs],
             "limits": None if self.limits is None else self.limits.to_dict(),
+            "step_frames": self.step_frames,
         }
 
     def markdown(self) -> str:
@@ -109,13 +111,14 @@ class BenchReport:
             f"{r.total_p50:.1f} / {r.total_p99:.1f}" for r in self.runs) + " |")
         rows.append("| tick (all sessions) mean / p99 | " + " | ".join(
             f"{r.tick_mean:.1f} / {r.tick_p99:.1f}" for r in self.runs) + " |")
-        rows.append("| real time (tick p99 < 266.7 ms) | " + " | ".join(
+        step_ms = StepSize(self.step_frames).seconds * 1e3
+        rows.append(f"| real time (tick p99 < {step_ms:.1f} ms) | " + " | ".join(
             "yes" if r.realtime else "no" for r in self.runs) + " |")
         info = (f"preset `{self.preset}` ({self.params / 1e6:.1f}M LM parameters), pattern "
                 f"`{self.pattern}`, {self.weights} weights, device `{self.device}`, "
                 f"{self.threads} torch thread(s), {self.machine}; several sessions step "
                 + ("as one batch" if self.mode == "batched" else "on worker threads")
-                + "; ms per 266.7 ms step, "
+                + f"; ms per {step_ms:.1f} ms step ({self.step_frames} frames), "
                 f"mean ± std over {self.runs[0].steps if self.runs else 0} steps; "
                 f"state per session {self.memory_per_session_bytes / 1e6:.2f} MB "
                 f"(RSS growth per session {self.rss_per_session_bytes / 1e6:.1f} MB)")
@@ -187,6 +190,7 @@ def run_bench(
     mode: str = "batched",
     limits: bool = False,
     reference: bool = False,
+    step_frames: int = FRAMES_PER_STEP,
 ) -> BenchReport:
     import torch
 
@@ -199,8 +203,10 @@ def run_bench(
     if mode not in BENCH_MODES:
         raise ValueError(f"mode must be one of {', '.join(BENCH_MODES)}, got {mode!r}")
     engine, source = make_engine(preset, pattern, device, weights, reference)
-    audio = bench_audio(steps + warmup).reshape(-1, SAMPLES_PER_STEP)
+    step = StepSize(step_frames)
+    audio = bench_audio(steps + warmup)[: (steps + warmup) * step.samples].reshape(-1, step.samples)
     report = BenchReport(
+        step_frames=step_frames,
         preset=preset, pattern=engine.lm.cfg.pattern, device=device, weights=source,
         params=engine.lm.num_params(), threads=torch.get_num_threads(), machine=_machine(),
         memory_per_session_bytes=0, rss_per_session_bytes=0, mode=mode,
@@ -208,7 +214,8 @@ def run_bench(
     sync = torch.cuda.synchronize if device.startswith("cuda") else (lambda: None)
     for n in sessions:
         rss0 = _rss_bytes()
-        states = [engine.new_session(GeneratorConfig(seed=i, ik=ik, face=face))
+        states = [engine.new_session(GeneratorConfig(seed=i, ik=ik, face=face,
+                                                     step_frames=step_frames))
                   for i in range(n)]
         per_stage: dict[str, list[float]] = {k: [] for k, _ in STAGE_ROWS}
         ticks: list[float] = []
@@ -241,7 +248,7 @@ def run_bench(
             stages={k: (float(np.mean(v)), float(np.std(v))) for k, v in per_stage.items()},
             total_p50=float(np.percentile(total, 50)), total_p99=float(np.percentile(total, 99)),
             tick_mean=float(tick_arr.mean()), tick_p99=float(np.percentile(tick_arr, 99)),
-            realtime=bool(np.percentile(tick_arr, 99) < STEP_SECONDS * 1e3),
+            realtime=bool(np.percentile(tick_arr, 99) < step.seconds * 1e3),
         ))
     if limits:
         report.limits = measure_limits(engine, steps=min(steps, 30), warmup=warmup,

@@ -25,7 +25,13 @@ from typing import Protocol, runtime_checkable
 import numpy as np
 import numpy.typing as npt
 
-from echoagent.constants import FRAMES_PER_STEP, NUM_BLENDSHAPES, SAMPLES_PER_STEP
+from echoagent.constants import (
+    FRAMES_PER_STEP,
+    NUM_BLENDSHAPES,
+    SAMPLES_PER_STEP,
+    STEP_FRAMES,
+    StepSize,
+)
 from echoagent.motion.clip import MotionClip
 from echoagent.motion.skeleton import NUM_JOINTS
 
@@ -49,6 +55,10 @@ class GeneratorConfig:
     max_rollback_steps: int = 8  # how many recent steps `rollback` can undo
     ik: bool = True  # run the hand/torso penetration fix
     face: bool = True  # run the face animator
+    # Frames per step: 8 (266.7 ms, two latents) or 4 (133.3 ms, one latent; the same
+    # weights: the LM decodes latent by latent). Shorter steps cut the latency a step adds
+    # and cost more per second of motion (docs/benchmarks.md).
+    step_frames: int = FRAMES_PER_STEP
 
     def __post_init__(self) -> None:
         # Configs arrive over the wire too: a wrong type or range is refused here, with
@@ -80,6 +90,13 @@ class GeneratorConfig:
                              f"got {self.max_rollback_steps!r}")
         if self.context_seconds <= 0:
             raise ValueError(f"GeneratorConfig.context_seconds must be positive, got {self.context_seconds!r}")
+        if self.step_frames not in STEP_FRAMES:
+            raise ValueError(f"GeneratorConfig.step_frames must be one of {STEP_FRAMES}, "
+                             f"got {self.step_frames!r}")
+
+    @property
+    def step(self) -> StepSize:
+        return StepSize(self.step_frames)
 
 
 @dataclass(frozen=True, eq=False)
@@ -104,11 +121,11 @@ class Control:
 
 @dataclass(frozen=True, eq=False)
 class MotionChunk:
-    """One step of generated motion (8 frames at 30 fps).
+    """One step of generated motion (8 frames at 30 fps, or 4 with 4-frame steps: N below).
 
-    root_pos:  (8, 3) float32 metres
-    rotations: (8, J, 4) float32 local quaternions (w, x, y, z), skeleton joint order
-    face:      (8, 52) float32 ARKit blendshape weights in [0, 1]
+    root_pos:  (N, 3) float32 metres
+    rotations: (N, J, 4) float32 local quaternions (w, x, y, z), skeleton joint order
+    face:      (N, 52) float32 ARKit blendshape weights in [0, 1]
     timings:   per-stage milliseconds for this step (audio_encoder, model, decoder, ik, face)
     """
 
@@ -118,9 +135,15 @@ class MotionChunk:
     timings: dict[str, float] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
-        assert self.root_pos.shape == (FRAMES_PER_STEP, 3), self.root_pos.shape
-        assert self.rotations.shape == (FRAMES_PER_STEP, NUM_JOINTS, 4), self.rotations.shape
-        assert self.face.shape == (FRAMES_PER_STEP, NUM_BLENDSHAPES), self.face.shape
+        n = self.root_pos.shape[0]
+        assert n in STEP_FRAMES, self.root_pos.shape
+        assert self.root_pos.shape == (n, 3), self.root_pos.shape
+        assert self.rotations.shape == (n, NUM_JOINTS, 4), self.rotations.shape
+        assert self.face.shape == (n, NUM_BLENDSHAPES), self.face.shape
+
+    @property
+    def num_frames(self) -> int:
+        return int(self.root_pos.shape[0])
 
     def to_clip(self) -> MotionClip:
         return MotionClip(self.root_pos, self.rotations)
@@ -143,7 +166,8 @@ class GeneratorSession(Protocol):
     def steps_done(self) -> int: ...
 
     async def step(self, audio: npt.NDArray[np.float32], control: Control | None = None) -> MotionChunk:
-        """Generate the next 8 frames from one step (6400 samples) of 24 kHz mono audio."""
+        """Generate the next step of frames (8, or the session's ``step_frames``) from one
+        step of 24 kHz mono audio (6400 samples, or 800 per frame)."""
         ...
 
     async def rollback(self, n_steps: int) -> None:
@@ -167,12 +191,15 @@ class MotionGenerator(Protocol):
     async def aclose(self) -> None: ...
 
 
-def check_step_audio(audio: npt.NDArray[np.float32]) -> npt.NDArray[np.float32]:
-    """Validate one step of audio; returns it as contiguous float32."""
+def check_step_audio(
+    audio: npt.NDArray[np.float32], samples: int = SAMPLES_PER_STEP
+) -> npt.NDArray[np.float32]:
+    """Validate one step of audio (``samples`` long: the session's step); returns it as
+    contiguous float32."""
     a = np.ascontiguousarray(audio, dtype=np.float32)
-    if a.shape != (SAMPLES_PER_STEP,):
+    if a.shape != (samples,):
         raise ValueError(
-            f"a generator step takes {SAMPLES_PER_STEP} samples of 24 kHz mono audio, "
+            f"a generator step takes {samples} samples of 24 kHz mono audio, "
             f"got shape {a.shape}"
         )
     return a

@@ -34,7 +34,6 @@ import torch
 
 from echoagent.audio.noise import pink_noise
 from echoagent.constants import (
-    FRAMES_PER_STEP,
     LATENT_HZ,
     NUM_BLENDSHAPES,
     SAMPLES_PER_STEP,
@@ -67,6 +66,14 @@ DITHER_DBFS = -56.0
 
 _DITHER = (pink_noise(SAMPLES_PER_STEP, np.random.default_rng(0))
            * 10 ** (DITHER_DBFS / 20)).astype(np.float32)
+
+
+def _dithered(audio: npt.NDArray[np.float32], steps_done: int) -> npt.NDArray[np.float32]:
+    """The step's audio plus its part of the room tone: a 4-frame step takes the halves in
+    turn, so two of them hear exactly what one 8-frame step hears."""
+    n = audio.shape[0]
+    start = (steps_done * n) % SAMPLES_PER_STEP
+    return np.asarray(audio, dtype=np.float32) + _DITHER[start : start + n]
 
 
 class _MixedSampler:
@@ -273,7 +280,8 @@ class StreamingEngine:
     def step(
         self, s: SessionState, audio: npt.NDArray[np.float32], control: Control | None = None
     ) -> MotionChunk:
-        """One step for one session; ``audio`` is (6400,) float32 at 24 kHz."""
+        """One step for one session; ``audio`` is (6400,) float32 at 24 kHz ((3200,) for a
+        session with 4-frame steps)."""
         ctl = control or Control()
         s.history.append(self._snapshot(s))
         while len(s.history) > s.config.max_rollback_steps:
@@ -289,9 +297,9 @@ class StreamingEngine:
         self._set_exemplar(s, ctl.exemplar)
 
         # 1. audio encoder
-        a = torch.from_numpy(np.asarray(audio, dtype=np.float32) + _DITHER).to(self.device)
+        a = torch.from_numpy(_dithered(audio, s.steps_done)).to(self.device)
         codes_t, s.audio_state = self.audio_tokenizer.encode_step(s.audio_state, a)
-        audio_codes = codes_t.cpu().numpy().astype(np.int64)  # (20, 2)
+        audio_codes = codes_t.cpu().numpy().astype(np.int64)  # (10 per latent, 2)
         self._sync()
         t1 = time.perf_counter()
         timings["audio_encoder"] = (t1 - t0) * 1e3
@@ -299,7 +307,7 @@ class StreamingEngine:
             hook("model")
 
         # 2. audio-to-motion model
-        motion = self.generate_codes(s, audio_codes)  # (2, Q, P)
+        motion = self.generate_codes(s, audio_codes)  # (latents, Q, P)
         self._sync()
         t2 = time.perf_counter()
         timings["model"] = (t2 - t1) * 1e3
@@ -307,7 +315,7 @@ class StreamingEngine:
             hook("decoder")
 
         # 3. motion decoder (codes -> features -> poses)
-        codes_pq = torch.from_numpy(motion.transpose(0, 2, 1).copy()).to(self.device)  # (2, P, Q)
+        codes_pq = torch.from_numpy(motion.transpose(0, 2, 1).copy()).to(self.device)  # (L, P, Q)
         feats, s.decode_state = self.motion_tokenizer.decode_step(
             s.decode_state, codes_pq, full=self.reference)
         root_pos, rotations = s.integrator.push(feats.cpu().numpy())
@@ -328,7 +336,7 @@ class StreamingEngine:
         if s.face is not None:
             face = np.asarray(s.face.step(audio), dtype=np.float32)
         else:
-            face = np.zeros((FRAMES_PER_STEP, NUM_BLENDSHAPES), dtype=np.float32)
+            face = np.zeros((s.config.step_frames, NUM_BLENDSHAPES), dtype=np.float32)
         t5 = time.perf_counter()
         timings["face"] = (t5 - t4) * 1e3
         timings["total"] = (t5 - t0) * 1e3
@@ -370,7 +378,7 @@ class StreamingEngine:
             if ctl.reset:
                 self._reset_context(s)
             self._set_exemplar(s, ctl.exemplar)
-            x = torch.from_numpy(np.asarray(a, dtype=np.float32) + _DITHER).to(self.device)
+            x = torch.from_numpy(_dithered(a, s.steps_done)).to(self.device)
             ac, s.audio_state = self.audio_tokenizer.encode_step(s.audio_state, x)
             codes_list.append(ac.cpu().numpy().astype(np.int64))
         self._sync()
@@ -379,7 +387,8 @@ class StreamingEngine:
         motion: list[np.ndarray | None] = [None] * n
         groups: dict[tuple[object, ...], list[int]] = {}
         for i, s in enumerate(states):  # caches stack only when their shapes agree
-            key: tuple[object, ...] = (s.pending is None, s.cache.ring, s.cache.window)
+            key: tuple[object, ...] = (s.pending is None, s.cache.ring, s.cache.window,
+                                       s.config.step_frames)
             if s.shadow is not None:  # guided sessions step alone (two caches each)
                 key = ("guided", i)
             groups.setdefault(key, []).append(i)
@@ -400,12 +409,13 @@ class StreamingEngine:
             fixed = _apply_ik(ik,
                               np.concatenate([poses[i][0] for i in with_ik]),
                               np.concatenate([poses[i][1] for i in with_ik]))
+            ends = np.cumsum([states[i].config.step_frames for i in with_ik])
             for j, i in enumerate(with_ik):
-                rots[i] = fixed[j * FRAMES_PER_STEP : (j + 1) * FRAMES_PER_STEP]
+                rots[i] = fixed[ends[j] - states[i].config.step_frames : ends[j]]
         t4 = time.perf_counter()
         faces = [
             np.asarray(s.face.step(a), dtype=np.float32) if s.face is not None
-            else np.zeros((FRAMES_PER_STEP, NUM_BLENDSHAPES), dtype=np.float32)
+            else np.zeros((s.config.step_frames, NUM_BLENDSHAPES), dtype=np.float32)
             for s, a in zip(states, audios, strict=True)
         ]
         t5 = time.perf_counter()
@@ -439,9 +449,10 @@ class StreamingEngine:
         assert len(pendings) in (0, len(states)), "a batch's sessions are at the same phase"
         pending = torch.cat(pendings) if pendings else None
         temps = {(s.config.temperature, s.config.top_k) for s in states}
-        out = np.zeros((len(states), lay.latents_per_step, lay.motion_layers, lay.motion_parts),
+        latents = states[0].config.step.latents  # a group shares its step size
+        out = np.zeros((len(states), latents, lay.motion_layers, lay.motion_parts),
                        dtype=np.int64)
-        for li in range(lay.latents_per_step):
+        for li in range(latents):
             blocks = [self.pattern.audio_block(ac[li * lay.audio_frames:(li + 1) *
                                                   lay.audio_frames]) for ac in audio_codes]
             ids = torch.from_numpy(np.stack(blocks)).to(self.device)
@@ -471,12 +482,12 @@ class StreamingEngine:
                            torch.from_numpy(m.transpose(0, 2, 1).copy()).to(self.device)])
                 for s, m in zip(states, motion, strict=True)]
         out: list[np.ndarray | None] = [None] * len(states)
-        by_len: dict[int, list[int]] = {}
+        by_len: dict[tuple[int, int], list[int]] = {}  # (history, new latents) -> rows
         for i, b in enumerate(bufs):
-            by_len.setdefault(int(b.shape[0]), []).append(i)
+            by_len.setdefault((int(b.shape[0]), motion[i].shape[0]), []).append(i)
         keep = mt.config.decoder_history_latents
-        n_frames = self.lm.cfg.layout.latents_per_step * mt.config.downsample
         for idx in by_len.values():
+            n_frames = motion[idx[0]].shape[0] * mt.config.downsample
             stacked = torch.stack([bufs[i] for i in idx])
             feats = mt.decode(stacked) if self.reference else mt.decode_last(stacked, n_frames)
             for j, i in enumerate(idx):
@@ -487,12 +498,13 @@ class StreamingEngine:
         return [o for o in out if o is not None]
 
     def generate_codes(self, s: SessionState, audio_codes: np.ndarray) -> np.ndarray:
-        """LM only: audio codes (20, 2) of one step -> motion codes (2, Q, P)."""
+        """LM only: audio codes (10 per latent, 2) of one step -> motion codes (latents, Q,
+        P): two latents for an 8-frame step, one for a 4-frame step."""
         lay = self.lm.cfg.layout
         sampler = Sampler([s.generator], s.config.temperature, s.config.top_k,
                           inverse_cdf=not self.reference)
         out = []
-        for i in range(lay.latents_per_step):
+        for i in range(s.config.step.latents):
             block = audio_codes[i * lay.audio_frames : (i + 1) * lay.audio_frames]
             ids = torch.from_numpy(self.pattern.audio_block(block))[None].to(self.device)
             guide = None if s.shadow is None else (s.shadow, s.config.exemplar_guidance)

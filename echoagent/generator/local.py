@@ -213,7 +213,7 @@ class LocalSession:
         self, audio: npt.NDArray[np.float32], control: Control | None = None
     ) -> MotionChunk:
         self._check_open()
-        a = check_step_audio(audio)
+        a = check_step_audio(audio, self._state.config.step.samples)
         step = self._batcher.step if self._batcher is not None else self._engine.step
         async with self._lock:
             return await anyio.to_thread.run_sync(step, self._state, a, control)

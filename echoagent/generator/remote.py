@@ -172,7 +172,7 @@ class RemoteGeneratorSession:
         raise GeneratorError("motion server connection keeps dropping")
 
     async def step(self, audio: npt.NDArray[np.float32], control: Control | None = None) -> MotionChunk:
-        a = check_step_audio(audio)
+        a = check_step_audio(audio, self._config.step.samples)
         seq = self._steps
         reply = await self._roundtrip(p.encode_step(seq, a, control))
         if isinstance(reply, str):
@@ -184,7 +184,8 @@ class RemoteGeneratorSession:
         if kind != p.KIND_MOTION or header.get("seq") != seq:
             raise RemoteProtocolError(f"expected MOTN seq {seq}, got {kind!r} {header.get('seq')}")
         info = self._gen.info
-        chunk = p.decode_motion(header, payload, len(info.joint_names), len(info.blendshape_names))
+        chunk = p.decode_motion(header, payload, len(info.joint_names), len(info.blendshape_names),
+                                self._config.step_frames)
         self._steps += 1
         self._server_steps += 1
         return chunk

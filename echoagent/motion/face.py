@@ -20,7 +20,6 @@ import numpy as np
 import numpy.typing as npt
 
 from echoagent.constants import (
-    FRAMES_PER_STEP,
     NUM_BLENDSHAPES,
     SAMPLE_RATE,
     SAMPLES_PER_FRAME,
@@ -141,19 +140,23 @@ class FaceAnimator:
         return int(self._rng.integers(60, 180))
 
     def step(self, audio: npt.ArrayLike) -> FloatArray:
+        """One step of audio (any whole number of frames: 6400 or 3200 samples) -> one row
+        of blendshape weights per frame; frame by frame the same for any step size."""
         x = np.asarray(audio, dtype=np.float32).reshape(-1)
-        if x.size != SAMPLES_PER_STEP:
-            raise ValueError(f"a face step takes {SAMPLES_PER_STEP} samples, got {x.size}")
+        if x.size == 0 or x.size % SAMPLES_PER_FRAME:
+            raise ValueError(f"a face step takes a whole number of {SAMPLES_PER_FRAME}-sample "
+                             f"frames (e.g. {SAMPLES_PER_STEP}), got {x.size}")
+        n = x.size // SAMPLES_PER_FRAME
         s = self._s
-        out = np.zeros((FRAMES_PER_STEP, NUM_BLENDSHAPES), dtype=np.float32)
+        out = np.zeros((n, NUM_BLENDSHAPES), dtype=np.float32)
         buf = np.concatenate([s.history, x])
         # frame i analyses the _ANALYSIS samples ending at its own last sample (causal)
         frames = np.lib.stride_tricks.sliding_window_view(buf, _ANALYSIS)[::SAMPLES_PER_FRAME]
         spectra = np.abs(np.fft.rfft(frames * self._window, axis=1)) ** 2  # (8, 513)
         sums = spectra.astype(np.float64) @ self._proj  # (8, 6)
-        recent = x.reshape(FRAMES_PER_STEP, SAMPLES_PER_FRAME).astype(np.float64)
+        recent = x.reshape(n, SAMPLES_PER_FRAME).astype(np.float64)
         power = np.mean(recent * recent, axis=1)
-        for i in range(FRAMES_PER_STEP):
+        for i in range(n):
             self._frame(float(power[i]), sums[i], out[i])
         s.history = buf[-(_ANALYSIS - SAMPLES_PER_FRAME) :].copy()
         np.clip(out, 0.0, 1.0, out=out)

@@ -39,7 +39,7 @@ import numpy as np
 import numpy.typing as npt
 
 from echoagent.agent import VoiceAgent
-from echoagent.constants import SAMPLE_RATE, STEP_SECONDS, step_pts
+from echoagent.constants import FRAMES_PER_STEP, SAMPLE_RATE, STEP_FRAMES, STEP_SECONDS
 from echoagent.errors import ConfigurationError, EchoAgentError
 from echoagent.events import (
     AgentAudio,
@@ -102,6 +102,7 @@ class SimulationOptions:
     weights: str | Path | None = None  # local: a weights directory (default: the shipped one)
     realtime: bool = False
     seed: int = 0
+    step_frames: int = FRAMES_PER_STEP  # 8, or 4 for 133 ms steps (GeneratorConfig.step_frames)
     out: str | Path | None = None  # default ./echoagent-out/<timestamp>/
     live: bool = False
     live_host: str = "127.0.0.1"
@@ -144,6 +145,7 @@ class SimulationResult:
     latency_ms: dict[str, tuple[float, float]] = field(default_factory=dict)  # stage -> p50, p95
     lines: list[LiveLine] = field(default_factory=list)
     warnings: list[str] = field(default_factory=list)
+    step_seconds: float = STEP_SECONDS
 
     @property
     def realtime_factor(self) -> float:
@@ -158,7 +160,7 @@ class SimulationResult:
             ("wall time", f"{self.wall_s:.1f} s"),
             ("real-time factor", f"{self.realtime_factor:.3f} (wall / playout; "
                                  f"{1 / self.realtime_factor if self.realtime_factor else 0:.1f}x real time)"),
-            ("steps", f"{self.steps} x {STEP_SECONDS * 1000:.1f} ms"),
+            ("steps", f"{self.steps} x {self.step_seconds * 1000:.1f} ms"),
             ("late steps", f"{self.late_steps} (max {self.max_late_ms:.0f} ms)" if self.realtime
              else "n/a (fast mode has no clock to fall behind)"),
         ]
@@ -343,7 +345,7 @@ class _Director:
             return 0.0
         if self.options.realtime or self.options.interactive or self.options.agent != "sim":
             return float(self.client.played_seconds())
-        return step_pts(self.client.next_seq)
+        return self.client.step.pts(self.client.next_seq)
 
     # the backlog the simulated agent paces itself by
     def backlog(self) -> float:
@@ -439,7 +441,7 @@ class _Director:
         what it sends plays from step k + 1."""
         if self.client is None:
             return
-        pts = step_pts(self.client.next_seq)
+        pts = self.client.step.pts(self.client.next_seq)
         if pts > self.options.max_seconds or (self.sim is not None and self.sim.errors):
             self._finish(pts)
         if self.finished.is_set():
@@ -456,7 +458,7 @@ class _Director:
         while not self.finished.is_set():
             if self.client is not None and self.client.clock.started:
                 pts = float(self.client.played_seconds())
-                self._observe(step_pts(self.client.next_seq))
+                self._observe(self.client.step.pts(self.client.next_seq))
                 if pts > self.options.max_seconds or (self.sim is not None and self.sim.errors):
                     self._finish(pts)
                     break
@@ -588,7 +590,8 @@ async def run_simulation(
         narrator = _Narrator(say, on_progress)
         session = AvatarSession(
             watched, gated, tools=registry, sinks=[Recorder(out_dir, title="echoagent simulate"), narrator],
-            realtime=realtime, config=GeneratorConfig(seed=options.seed),
+            realtime=realtime,
+            config=GeneratorConfig(seed=options.seed, step_frames=options.step_frames),
             tail_seconds=options.tail_seconds,
         )
         if options.live:
@@ -634,6 +637,7 @@ async def run_simulation(
         latency_ms=_latencies(gated, session, watched, realtime),
         lines=collected,
         warnings=[ln.text for ln in collected if ln.kind == "note"],
+        step_seconds=session.client.step.seconds,
     )
 
 
@@ -643,6 +647,9 @@ def _check_options(options: SimulationOptions) -> None:
     if options.llm is not None and options.agent != "sim":
         raise ConfigurationError("--llm drives the simulated agent; it does not go with --agent "
                                  f"{options.agent}")
+    if options.step_frames not in STEP_FRAMES:
+        raise ConfigurationError(f"--step-frames takes {' or '.join(map(str, STEP_FRAMES))}; got "
+                                 f"{options.step_frames!r}")
 
 
 def _registry(tools: Any, say: Callable[[LiveLine], None]) -> Any:
@@ -827,7 +834,8 @@ class _Narrator:
     async def on_packet(self, packet: Packet) -> None:
         self._max_seq = packet.seq if packet.seq > self._max_seq else self._max_seq
         self.packets = self._max_seq + 1
-        self.played_s = step_pts(self._max_seq + 1)
+        if packet.seq == self._max_seq:  # the newest packet ends the playout so far
+            self.played_s = packet.pts + packet.audio.size / SAMPLE_RATE
         for e in packet.events:
             kind = self._line_kind(e, packet.pts)
             if kind is not None:

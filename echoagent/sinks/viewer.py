@@ -44,6 +44,7 @@ from websockets.exceptions import ConnectionClosed
 from websockets.http11 import Request, Response
 
 from echoagent.avatar.stream import StreamEncoder
+from echoagent.constants import StepSize
 from echoagent.errors import ConfigurationError, ToolError
 from echoagent.handshake import TOKEN_COOKIE, HandshakePolicy, constant_time_equal, is_loopback
 from echoagent.packets import Packet
@@ -246,6 +247,7 @@ class LiveViewer:
 
     # -- Sink protocol -------------------------------------------------------------
     async def on_packet(self, packet: Packet) -> None:
+        self.encoder.step = StepSize(packet.motion.num_frames)  # the hello of later pages
         frame = self.encoder.packet(packet)
         self._backlog.append(frame)
         await self._broadcast(frame)

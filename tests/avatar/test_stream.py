@@ -167,6 +167,29 @@ def test_hello_describes_the_skeleton_and_the_face() -> None:
     assert (hello["fps"], hello["frames_per_packet"], hello["samples_per_packet"]) == (30, 8, 6400)
 
 
+def test_the_hello_says_the_step_size_of_the_packets() -> None:
+    """A 4-frame session's stream: the hello (sent with the first packet) says 4 frames and
+    3200 samples per packet."""
+    from echoagent.avatar.stream import AvatarStreamSink
+    from echoagent.generator.base import MotionChunk
+    from echoagent.packets import Packet
+
+    sent: list[str | bytes] = []
+
+    async def send(m: str | bytes) -> None:
+        sent.append(m)
+
+    rot = np.zeros((4, len(JOINT_NAMES), 4), np.float32)
+    rot[..., 0] = 1.0
+    chunk = MotionChunk(np.zeros((4, 3), np.float32), rot, np.zeros((4, 52), np.float32))
+    sink = AvatarStreamSink(send)
+    anyio.run(sink.on_packet, Packet(0, 0.0, np.zeros(3200, np.float32), chunk))
+    hello = json.loads(sent[0])
+    validate_message(hello)
+    assert (hello["frames_per_packet"], hello["samples_per_packet"]) == (4, 3200)
+    assert json.loads(sent[1])["frames"] == 4
+
+
 def test_packet_layout_and_quaternion_order() -> None:
     ev = (ActionStarted(action="wave", action_kind="gesture", seq=3, until_seq=40),
           LateStep(seq=3, late_ms=float("nan")))

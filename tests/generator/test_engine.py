@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
 import torch
@@ -257,3 +259,57 @@ def test_fast_decoder_path_matches_the_reference_path_with_rollback(engine) -> N
     single = ref.step(ref.new_session(cfg), audio[0])
     for c in batch:
         np.testing.assert_allclose(c.rotations, single.rotations, atol=1e-4)
+
+
+# --- 4-frame steps (GeneratorConfig.step_frames) --------------------------------------
+
+
+def test_four_frame_steps_make_the_motion_of_eight_frame_steps(engine) -> None:
+    """The same weights, one latent per step: two 4-frame steps hear what one 8-frame step
+    hears (its half of the room tone too) and draw the same codes, so the poses and the
+    face equal the 8-frame stream's, frame by frame; batched 4-frame sessions beside an
+    8-frame one step as they do alone."""
+    audio = speechy(5, seed=8)
+    cfg = GeneratorConfig(seed=4)
+    _, eight = run(engine, audio, cfg)
+    short = replace(cfg, step_frames=4)
+    s = engine.new_session(short)
+    four = [engine.step(s, a) for a in audio.reshape(-1, SAMPLES_PER_STEP // 2)]
+    assert all(c.rotations.shape[0] == 4 and c.face.shape == (4, 52) for c in four)
+    for name in ("root_pos", "rotations", "face"):
+        np.testing.assert_allclose(np.concatenate([getattr(c, name) for c in four]),
+                                   np.concatenate([getattr(c, name) for c in eight]), atol=2e-4)
+    a, b = engine.new_session(short), engine.new_session(cfg)
+    halves = audio.reshape(-1, SAMPLES_PER_STEP // 2)
+    for t in range(4):  # the 8-frame session steps every other tick
+        batch = [a, b] if t % 2 == 0 else [a]
+        audios = [halves[t], audio.reshape(-1, SAMPLES_PER_STEP)[t // 2]][: len(batch)]
+        out = engine.step_batch(batch, audios)
+        np.testing.assert_allclose(out[0].rotations, four[t].rotations, atol=2e-4)
+        if t % 2 == 0:
+            np.testing.assert_allclose(out[1].rotations, eight[t // 2].rotations, atol=2e-4)
+
+
+def test_four_frame_steps_roll_back_and_refuse_eight_frame_audio(par_engine) -> None:
+    cfg = GeneratorConfig(seed=2, step_frames=4, ik=False)
+    halves = speechy(3, seed=3).reshape(-1, SAMPLES_PER_STEP // 2)
+    s, chunks = par_engine.new_session(cfg), []
+    for a in halves:
+        chunks.append(par_engine.step(s, a))
+    par_engine.rollback(s, 2)
+    redo = [par_engine.step(s, a) for a in halves[-2:]]
+    for x, y in zip(redo, chunks[-2:], strict=True):
+        np.testing.assert_allclose(x.rotations, y.rotations, atol=1e-5)
+    from echoagent.generator.local import LocalGenerator
+
+    async def wrong_size() -> None:
+        gen = LocalGenerator(engine=par_engine)
+        session = await gen.open(cfg)
+        await session.step(np.zeros(SAMPLES_PER_STEP, np.float32))
+
+    import anyio
+
+    with pytest.raises(ValueError, match="3200 samples"):
+        anyio.run(wrong_size)
+    with pytest.raises(ValueError, match="step_frames"):
+        GeneratorConfig(step_frames=6)

@@ -140,3 +140,14 @@ def test_step_is_cheap_enough_to_measure() -> None:
     t0 = time.perf_counter()
     fa.step(np.zeros(SAMPLES_PER_STEP, dtype=np.float32))
     assert time.perf_counter() >= t0
+
+
+def test_two_half_steps_animate_like_one_step() -> None:
+    """4-frame steps (GeneratorConfig.step_frames): frame by frame the same face."""
+    audio = _vowel(2 * SAMPLES_PER_STEP / SR)
+    whole, halves = FaceAnimator(seed=3), FaceAnimator(seed=3)
+    a = np.concatenate([whole.step(c) for c in audio.reshape(2, -1)])
+    b = np.concatenate([halves.step(c) for c in audio.reshape(4, -1)])
+    np.testing.assert_array_equal(a, b)
+    with pytest.raises(ValueError, match="whole number"):
+        whole.step(np.zeros(1000))

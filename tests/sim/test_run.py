@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import threading
+import wave
 from collections.abc import Iterator
 from functools import partial
 from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
@@ -206,3 +207,27 @@ def test_agent_openai_sends_input_text_and_response_create(tmp_path, monkeypatch
     assert fake.received_of("response.create")
     assert [c["arguments"] for c in result.tool_calls] == [{"action": "thinking"}]
     assert all(c["ok"] for c in result.tool_calls)
+
+
+def test_four_frame_steps_record_the_same_conversation(tmp_path):
+    """`simulate --step-frames 4`: twice the packets of half the length; the recording's
+    audio and motion stay frame-exact (BVH frames = 2 x motion frames at 60 fps, audio =
+    800 samples per motion frame), and the barge-in and tool call land as with 8 frames."""
+    script = [ScriptLine("Tell me a long story please.", after=0.3),
+              ScriptLine("Sorry, point to the left!", barge_in=1.5)]
+    runs = {f: anyio.run(lambda f=f: run_simulation(SimulationOptions(
+        out=tmp_path / f"rec{f}", generator="fake", script=script, step_frames=f)))
+        for f in (8, 4)}
+    for f, result in runs.items():
+        played, _ = read_timeline(result.files["timeline"])
+        assert result.step_seconds == pytest.approx(f / 30)
+        assert result.interruptions == 1
+        assert [c["arguments"] for c in result.tool_calls] == [{"action": "point_to_left"}]
+        frames = int(result.files["motion"].read_text().split("Frames:")[1].split()[0])
+        with wave.open(str(result.files["audio"])) as w:
+            samples = w.getnframes()
+        assert samples == (frames // 2) * 800, (f, samples, frames)
+        assert played[1]["pts"] == pytest.approx(f / 30, abs=1e-6)
+    assert abs(runs[4].duration_s - runs[8].duration_s) < 0.6
+    with pytest.raises(ConfigurationError, match="--step-frames"):
+        simulate(tmp_path, step_frames=6, script=[ScriptLine("hi")])
