@@ -15,7 +15,9 @@ and adds the tick (the batch's wall time) and its p99.
 
 Variants: ``baseline`` (the --baseline checkout, as it is), ``reference`` (this tree,
 ``reference=True``: the old motion-decoder path, LM ops and sampler) and ``fast`` (this
-tree's default), all one torch thread; ``--threads N`` adds the fast path on N threads.
+tree's default), all one torch thread; ``--threads N`` adds the fast path on N threads,
+``--step-frames`` the fast path in 4-frame steps (two steps per 8 frames; their times
+summed, so the ratio shows what shorter steps cost).
 """
 
 from __future__ import annotations
@@ -33,26 +35,33 @@ HERE = Path(__file__).resolve().parents[1]
 WORKER = r"""
 import json, sys
 import numpy as np, torch
+kwargs = json.loads(sys.argv[1])
+torch.set_num_threads(int(kwargs.pop("threads", 1)))
+halves = int(kwargs.pop("step_frames", 8)) == 4  # two 4-frame steps per 8 frames of audio
 from echoagent.constants import SAMPLES_PER_STEP
 from echoagent.eval.latency import bench_audio
 from echoagent.generator.base import GeneratorConfig
 from echoagent.generator.local import build_engine
 import time
-kwargs = json.loads(sys.argv[1])
-torch.set_num_threads(int(kwargs.pop("threads", 1)))
 engine = build_engine(**kwargs)
 audio = bench_audio(int(sys.argv[2])).reshape(-1, SAMPLES_PER_STEP)
 n = int(sys.argv[3])
-states = [engine.new_session(GeneratorConfig(seed=i)) for i in range(n)]
+cfg = {"step_frames": 4} if halves else {}
+states = [engine.new_session(GeneratorConfig(seed=i, **cfg)) for i in range(n)]
 print("ready", flush=True)
+
+def step(a):
+    return ([engine.step(states[0], a)] if n == 1
+            else engine.step_batch(states, [a] * n))
+
 for line in sys.stdin:
     i = int(line)
     t0 = time.perf_counter()
-    chunks = ([engine.step(states[0], audio[i])] if n == 1
-              else engine.step_batch(states, [audio[i]] * n))
+    parts = [step(a) for a in np.split(audio[i], 2)] if halves else [step(audio[i])]
     tick = (time.perf_counter() - t0) * 1e3
-    print(json.dumps({"t": {**chunks[0].timings, "tick": tick},
-                      "root": chunks[0].root_pos.tolist()}), flush=True)
+    timings = {k: sum(p[0].timings[k] for p in parts) for k in parts[0][0].timings}
+    root = np.concatenate([p[0].root_pos for p in parts])
+    print(json.dumps({"t": {**timings, "tick": tick}, "root": root.tolist()}), flush=True)
 """
 
 STAGES = ("audio_encoder", "model", "decoder", "ik", "face", "total", "tick")
@@ -96,6 +105,9 @@ def main(argv: list[str] | None = None) -> int:
                     help="sessions stepped as one batch per worker (tick = the batch)")
     ap.add_argument("--threads", type=int, default=0,
                     help="also run this tree's fast path with this many torch threads")
+    ap.add_argument("--step-frames", action="store_true",
+                    help="also run the fast path in 4-frame steps (two per 8 frames of audio: "
+                         "the per-step overhead of shorter steps, issue 19 item 4)")
     ap.add_argument("--json", default=None)
     args = ap.parse_args(argv)
     n = args.steps + args.warmup
@@ -103,6 +115,8 @@ def main(argv: list[str] | None = None) -> int:
     if args.baseline:
         specs.append(("baseline", Path(args.baseline).resolve(), {}))
     specs += [("reference", HERE, {"reference": True}), ("fast", HERE, {})]
+    if args.step_frames:
+        specs.append(("fast, 2 x 4-frame steps", HERE, {"step_frames": 4}))
     if args.threads > 1:
         specs.append((f"fast, {args.threads} threads", HERE, {"threads": args.threads}))
     workers = [Worker(name, tree, kw, n, args.sessions) for name, tree, kw in specs]

@@ -58,6 +58,9 @@ class EvalSpec:
     actions: tuple[str, ...] | None = None  # None: the 12 built-ins + "wave"
     temperature: float = 0.8
     top_k: int = 0
+    # Shifts every generation seed (not the clips): another draw of the same report, for
+    # the noise band of a comparison (docs/benchmarks.md, issue 19 item 2).
+    sampling_seed: int = 0
     exemplar_strength: float = GeneratorConfig.exemplar_strength
     exemplar_guidance: float = GeneratorConfig.exemplar_guidance
     workers: int = 2
@@ -106,7 +109,8 @@ def generate_many(
     for lo in range(0, len(audios), batch):
         idx = list(range(lo, min(lo + batch, len(audios))))
         states = [engine.new_session(GeneratorConfig(
-            seed=seeds[i], temperature=spec.temperature, top_k=spec.top_k, face=False,
+            seed=seeds[i] + spec.sampling_seed * 1_000_003, temperature=spec.temperature,
+            top_k=spec.top_k, face=False,
             exemplar_strength=spec.exemplar_strength,
             exemplar_guidance=spec.exemplar_guidance))
             for i in idx]
@@ -476,6 +480,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--reference", action="store_true",
                     help="the engine's reference path (the old kernels and sampler): A/B of "
                          "the fast path's quality on the same seeds")
+    ap.add_argument("--sampling-seed", type=int, default=0,
+                    help="another draw of the same report (generation seeds shifted)")
     ap.add_argument("--temperature", type=float, default=EvalSpec.temperature)
     ap.add_argument("--exemplar-strength", type=float, default=EvalSpec.exemplar_strength)
     ap.add_argument("--exemplar-guidance", type=float, default=EvalSpec.exemplar_guidance)
@@ -484,7 +490,7 @@ def main(argv: list[str] | None = None) -> int:
     spec = EvalSpec() if not args.quick else EvalSpec(n_speech=2, n_music=2, n_idle=1,
                                                        n_turns=2, confusion_seeds=2, seconds=8.0,
                                                        action_seeds=4)
-    spec = replace(spec, temperature=args.temperature,
+    spec = replace(spec, temperature=args.temperature, sampling_seed=args.sampling_seed,
                    exemplar_strength=args.exemplar_strength,
                    exemplar_guidance=args.exemplar_guidance)
     command = "python -m echoagent.eval.generator " + " ".join(argv or sys.argv[1:])

@@ -79,9 +79,9 @@ def _dithered(audio: npt.NDArray[np.float32], steps_done: int) -> npt.NDArray[np
 class _MixedSampler:
     """Rows of one batch with different temperature / top-k settings."""
 
-    def __init__(self, states: list[SessionState], inverse_cdf: bool) -> None:
-        self.samplers = [Sampler([s.generator], s.config.temperature, s.config.top_k,
-                                 inverse_cdf) for s in states]
+    def __init__(self, states: list[SessionState]) -> None:
+        self.samplers = [Sampler([s.generator], s.config.temperature, s.config.top_k)
+                         for s in states]
 
     def __call__(self, logits: torch.Tensor) -> torch.Tensor:
         return torch.cat([f(logits[i : i + 1]) for i, f in enumerate(self.samplers)])
@@ -158,8 +158,7 @@ class StreamingEngine:
         self.motion_tokenizer = motion_tokenizer.to(self.device).eval()
         self.pattern = lm.pattern
         # Reference path (A/B benchmarks, the code as it was): the motion decoder decodes
-        # its whole history, the LM runs its reference ops (no fused attention) and codes
-        # are drawn with torch.multinomial (the fast path: one uniform per code).
+        # its whole history and the LM runs its reference ops (no fused attention).
         self.reference = reference
         # Called with a stage name as `step` enters it ("" when done): per-stage counters
         # (`echoagent.eval.latency.measure_limits`); None costs one check per stage. Set
@@ -459,9 +458,9 @@ class StreamingEngine:
             sampler: Callable[[torch.Tensor], torch.Tensor]
             if len(temps) == 1:
                 t, k = next(iter(temps))
-                sampler = Sampler([s.generator for s in states], t, k, not self.reference)
+                sampler = Sampler([s.generator for s in states], t, k)
             else:
-                sampler = _MixedSampler(states, not self.reference)
+                sampler = _MixedSampler(states)
             codes, pending = self.lm.decode_latent(batch, pending, ids, sampler,
                                                    fused=not self.reference)
             out[:, li] = codes.cpu().numpy()
@@ -501,8 +500,7 @@ class StreamingEngine:
         """LM only: audio codes (10 per latent, 2) of one step -> motion codes (latents, Q,
         P): two latents for an 8-frame step, one for a 4-frame step."""
         lay = self.lm.cfg.layout
-        sampler = Sampler([s.generator], s.config.temperature, s.config.top_k,
-                          inverse_cdf=not self.reference)
+        sampler = Sampler([s.generator], s.config.temperature, s.config.top_k)
         out = []
         for i in range(s.config.step.latents):
             block = audio_codes[i * lay.audio_frames : (i + 1) * lay.audio_frames]

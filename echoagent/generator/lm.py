@@ -416,19 +416,12 @@ class KVCache:
 
 
 class Sampler:
-    """Seeded temperature / top-k sampling, one `torch.Generator` per row.
+    """Seeded temperature / top-k sampling, one `torch.Generator` per row."""
 
-    ``inverse_cdf`` (the engine's fast path) draws each code from one uniform number per
-    row and part (the first code whose cumulative probability passes it); the reference
-    ``torch.multinomial`` draws one exponential number per code, 512 per part, which costs
-    more than the rest of the head. Same distribution, different draws for a seed."""
-
-    def __init__(self, generators: list[torch.Generator], temperature: float, top_k: int,
-                 inverse_cdf: bool = False) -> None:
+    def __init__(self, generators: list[torch.Generator], temperature: float, top_k: int) -> None:
         self.generators = generators
         self.temperature = temperature
         self.top_k = top_k
-        self.inverse_cdf = inverse_cdf
 
     def __call__(self, logits: torch.Tensor) -> torch.Tensor:
         """logits (B, N, K) -> codes (B, N) int64."""
@@ -440,24 +433,11 @@ class Sampler:
             x = x.masked_fill(x < kth, float("-inf"))
         # Generators live on the CPU (seeded streams that do not depend on the device).
         probs = torch.softmax(x, dim=-1).cpu()
-        if self.inverse_cdf:
-            return self._inverse_cdf(probs).to(logits.device)
         rows = [
             torch.multinomial(probs[b], 1, generator=g)[:, 0]
             for b, g in enumerate(self.generators)
         ]
         return torch.stack(rows).to(logits.device)
-
-    def _inverse_cdf(self, probs: torch.Tensor) -> torch.Tensor:
-        n = probs.shape[1]
-        u = torch.stack([torch.rand(n, generator=g) for g in self.generators])  # (B, N)
-        cdf = probs.cumsum(-1)
-        # u scaled by the row's total: a sum of rounded floats may end just under 1.
-        # right=True: a zero-probability code (cdf equal to the one before) is never taken.
-        total = cdf[..., -1:]
-        codes = torch.searchsorted(cdf, (u[..., None] * total), right=True)[..., 0]
-        # u * total can round up to total itself: then the last code with any probability.
-        return torch.minimum(codes, (cdf < total).sum(-1))
 
 
 # --- the model ------------------------------------------------------------------------

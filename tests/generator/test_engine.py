@@ -241,12 +241,11 @@ def test_step_batch_matches_single_stepping(engine) -> None:
 def test_fast_decoder_path_matches_the_reference_path_with_rollback(engine) -> None:
     """`reference=True` (the old path: decode the whole history) and the default (only
     the new frames) give the same poses, step by step, through a rollback and re-run,
-    and in batched stepping. Greedy: the two paths draw codes differently (see
-    `test_inverse_cdf_sampler_draws_the_same_distribution`)."""
+    and in batched stepping."""
     ref = type(engine)(engine.lm, engine.audio_tokenizer, engine.motion_tokenizer,
                        reference=True)
     audio = speechy(6, seed=5).reshape(6, SAMPLES_PER_STEP)
-    cfg = GeneratorConfig(seed=3, ik=False, face=False, temperature=0.0)
+    cfg = GeneratorConfig(seed=3, ik=False, face=False)
     sa, sb = engine.new_session(cfg), ref.new_session(cfg)
     for i, a in enumerate(audio):
         x, y = engine.step(sa, a), ref.step(sb, a)

@@ -142,56 +142,18 @@ def test_hierarchical_loss_weights_decay() -> None:
     assert float(w.mean()) == pytest.approx(1.0)
 
 
-@pytest.mark.parametrize("inverse_cdf", [False, True])
-def test_sampler_temperature_zero_is_argmax_and_seeded(inverse_cdf: bool) -> None:
+def test_sampler_temperature_zero_is_argmax_and_seeded() -> None:
     logits = torch.randn(2, 3, 50)
-    s0 = Sampler([torch.Generator().manual_seed(1)] * 2, 0.0, 0, inverse_cdf)
+    s0 = Sampler([torch.Generator().manual_seed(1)] * 2, 0.0, 0)
     assert torch.equal(s0(logits), logits.argmax(-1))
 
     def draw(seed: int) -> torch.Tensor:
         gens = [torch.Generator().manual_seed(seed), torch.Generator().manual_seed(seed + 1)]
-        return Sampler(gens, 1.0, 5, inverse_cdf)(logits)
+        return Sampler(gens, 1.0, 5)(logits)
 
     assert torch.equal(draw(3), draw(3))
     top5 = torch.topk(logits, 5, dim=-1).indices
     assert bool((draw(4)[..., None] == top5).any(-1).all())
-
-
-def test_inverse_cdf_sampler_draws_the_same_distribution() -> None:
-    """The fast path's sampler against the probabilities themselves (and so against
-    torch.multinomial): frequencies over 20,000 draws within 4 standard errors, no code
-    outside the top-k ever drawn, and a batch row draws what that row draws alone."""
-    logits = torch.tensor([[[2.0, 1.0, 0.0, -1.0, 0.5, -3.0]]])
-    for top_k in (0, 3):
-        sampler = Sampler([torch.Generator().manual_seed(11)], 0.7, top_k, inverse_cdf=True)
-        x = logits / 0.7
-        if top_k:
-            x = x.masked_fill(x < torch.topk(x, top_k).values[..., -1:], float("-inf"))
-        p = torch.softmax(x, -1)[0, 0].double()
-        counts = torch.bincount(torch.cat([sampler(logits)[0] for _ in range(20_000)]),
-                                minlength=6).double()
-        se = (p * (1 - p) / 20_000).sqrt()
-        assert bool(((counts / 20_000 - p).abs() <= 4 * se + 1e-12).all()), (top_k, counts, p)
-        if top_k:
-            assert counts[p == 0].sum() == 0
-    rows = torch.randn(3, 4, 50)
-    together = Sampler([torch.Generator().manual_seed(s) for s in (1, 2, 3)], 0.5, 0, True)(rows)
-    alone = [Sampler([torch.Generator().manual_seed(s)], 0.5, 0, True)(rows[i : i + 1])
-             for i, s in enumerate((1, 2, 3))]
-    assert torch.equal(together, torch.cat(alone))
-
-
-def test_inverse_cdf_sampler_never_draws_a_code_with_no_probability(
-    monkeypatch: pytest.MonkeyPatch,
-) -> None:
-    """u * total may round up to the row's total (u = 1 stands for that here): the draw
-    lands on the last code that has probability, not on the masked ones after it; and
-    u = 0 never takes a leading zero-probability code."""
-    sampler = Sampler([torch.Generator()], 1.0, 0, inverse_cdf=True)
-    monkeypatch.setattr(torch, "rand", lambda n, generator=None: torch.ones(n))
-    assert sampler._inverse_cdf(torch.tensor([[[0.25, 0.75, 0.0, 0.0]]])).tolist() == [[1]]
-    monkeypatch.setattr(torch, "rand", lambda n, generator=None: torch.zeros(n))
-    assert sampler._inverse_cdf(torch.tensor([[[0.0, 0.5, 0.5]]])).tolist() == [[1]]
 
 
 def test_presets() -> None:
