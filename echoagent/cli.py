@@ -1039,9 +1039,7 @@ def recover(
         raise _fail(str(err)) from err
     except OSError as err:
         raise _fail(f"recover: {err}", code=1) from err
-    from echoagent.constants import STEP_SECONDS
-
-    typer.echo(f"recovered {found.packets} packets ({found.packets * STEP_SECONDS:.1f} s) from "
+    typer.echo(f"recovered {found.packets} packets ({found.seconds:.1f} s) from "
                f"{found.records} journal records"
                + (f"; {found.torn_bytes} bytes of an unfinished record dropped" if found.torn_bytes else ""))
     for name, path in found.files.items():

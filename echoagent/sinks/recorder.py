@@ -226,6 +226,7 @@ class Recovery:
     records: int  # finished journal records (packets and flushes)
     torn_bytes: int  # bytes at the journal's end that a crash left unfinished
     files: dict[str, Path]
+    seconds: float = 0.0  # audio (and motion) in the media files, whatever the step size
 
 
 def recover_recording(out_dir: str | Path, title: str = "echoagent session (recovered)") -> Recovery:
@@ -241,4 +242,6 @@ def recover_recording(out_dir: str | Path, title: str = "echoagent session (reco
                                  "Recorder (or made before recordings had a journal)")
     records, torn = read_journal(journal)
     files = write_recording_media(out_dir, title=title)
-    return Recovery(len(played(records)), len(records), torn, files)
+    kept = played(records)
+    seconds = sum(p.audio.size for p in kept) / SAMPLE_RATE
+    return Recovery(len(kept), len(records), torn, files, seconds)

@@ -17,7 +17,7 @@ import numpy as np
 import pytest
 
 from echoagent.audio.wav import read_wav
-from echoagent.constants import FRAMES_PER_STEP, SAMPLES_PER_STEP, step_pts
+from echoagent.constants import FRAMES_PER_STEP, SAMPLE_RATE, SAMPLES_PER_STEP, step_pts
 from echoagent.motion.bvh import read_bvh
 from echoagent.packets import AgentSaid, Packet
 from echoagent.sinks.journal import JOURNAL_NAME, iter_played, read_journal
@@ -134,6 +134,7 @@ def test_a_torn_record_is_dropped_and_every_finished_one_recovered(tmp_path):
     journal.write_bytes(data[: len(data) - 1000])  # the last record cut mid-write
     found = recover_recording(tmp_path)
     assert (found.packets, found.records) == (4, 4)
+    assert found.seconds == pytest.approx(4 * SAMPLES_PER_STEP / SAMPLE_RATE)
     assert found.torn_bytes > 0
     _check_media(tmp_path, 4)
     journal.write_bytes(data[:-1] + bytes([data[-1] ^ 0xFF]))  # a flipped bit: CRC catches it
