@@ -169,7 +169,13 @@ def test_demo_through_an_official_sdk(agent: str, tmp_path: Path) -> None:
     clip = read_bvh(out / "motion.bvh")
     assert abs(audio.size / rate - clip.num_frames / clip.fps) < 1 / 30
     packets, flushes = read_timeline(out / "timeline.jsonl")
-    assert flushes  # the barge-in flushed the recording too
+    cut = [(p["seq"], e["from_seq"]) for p in packets for e in p["events"]
+           if e["kind"] == "interruption"]
+    assert len(cut) == 1 and cut[0][0] == cut[0][1], cut  # it rides on the first new packet
+    # The recording was flushed where the barge-in took packets back; a barge-in in the
+    # last milliseconds of a packet lets the next one play as made and takes nothing back
+    # (the client's regeneration margin), and then there is nothing to flush.
+    assert flushes in ([cut[0][1]], [])
 
 
 def test_weights_option_uses_the_given_weights_or_fails_clearly(tmp_path):
