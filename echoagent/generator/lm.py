@@ -217,12 +217,9 @@ class Attention(nn.Module):
         self.qkv = Linear(cfg.dim, (self.h + 2 * self.hkv) * self.d)
         self.o = Linear(self.h * self.d, cfg.dim)
 
-    def project(
-        self, x: torch.Tensor, fast: bool = False
-    ) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+    def project(self, x: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
         b, c, _ = x.shape
-        qkv = self.qkv.fast(x) if fast else self.qkv(x)
-        q, k, v = qkv.split([self.h * self.d, self.hkv * self.d, self.hkv * self.d], -1)
+        q, k, v = self.qkv(x).split([self.h * self.d, self.hkv * self.d, self.hkv * self.d], -1)
         return (
             q.view(b, c, self.h, self.d),
             k.view(b, c, self.hkv, self.d),

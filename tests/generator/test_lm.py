@@ -156,6 +156,29 @@ def test_sampler_temperature_zero_is_argmax_and_seeded() -> None:
     assert bool((draw(4)[..., None] == top5).any(-1).all())
 
 
+def test_fast_kernels_equal_the_module_and_follow_weight_updates() -> None:
+    """`RMSNorm.fast` is bit for bit `forward`; `Linear.fast` equals `forward` and reads a
+    transposed copy that is rebuilt when the weight changes in place (an optimizer step,
+    `load_state_dict`), as alignment training does between fused rollouts."""
+    from echoagent.generator.lm import Linear, RMSNorm
+
+    x = torch.randn(2, 3, 16, generator=torch.Generator().manual_seed(0))
+    norm = RMSNorm(16, 1e-5)
+    with torch.no_grad():
+        norm.weight.mul_(torch.linspace(0.5, 1.5, 16))
+    assert torch.equal(norm.fast(x), norm(x))
+    lin = Linear(16, 8)
+    torch.testing.assert_close(lin.fast(x), lin(x))
+    before = lin.fast(x)
+    opt = torch.optim.SGD(lin.parameters(), lr=0.5)
+    lin(x).square().sum().backward()
+    opt.step()
+    assert not torch.allclose(lin.fast(x), before)
+    torch.testing.assert_close(lin.fast(x), lin(x))
+    lin.load_state_dict({"weight": torch.zeros(8, 16)})
+    assert torch.equal(lin.fast(x), torch.zeros(2, 3, 8))
+
+
 def test_presets() -> None:
     paper = preset("paper")
     assert (paper.dim, paper.n_layers, paper.n_heads, paper.n_kv_heads, paper.mlp_hidden) == (
