@@ -125,7 +125,10 @@ async def bench_session(gen: MotionGenerator, trials: int, step_frames: int = 8)
             return await packets.__anext__()
 
         # idle baseline
-        idle = [frame_speeds(await next_packet()).max() for _ in range(8)][2:]
+        # idle baseline: the same 1.6 s of idle motion (after 0.53 s) for any step size, so a
+        # shorter step does not see a lower maximum from fewer frames
+        per_8 = 8 // step.frames
+        idle = [frame_speeds(await next_packet()).max() for _ in range(8 * per_8)][2 * per_8:]
         idle_level = max(idle) * 1.5 + 1e-6
         async def barge_in(rid: str) -> float:
             """Interrupt ``rid`` at a seeded point inside a step; flush and silent-packet
