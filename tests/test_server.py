@@ -17,7 +17,7 @@ from echoagent.generator.base import Control, GeneratorConfig
 from echoagent.generator.remote import RemoteGenerator
 from echoagent.motion.clip import MotionClip
 from echoagent.motion.skeleton import NUM_JOINTS
-from echoagent.packets import ActionStarted
+from echoagent.packets import ActionStarted, Packet
 from echoagent.server import MotionServer, ServerLimits, check_bind
 from echoagent.testing import FakeGenerator, tone
 
@@ -64,23 +64,32 @@ async def test_remote_equals_local_for_the_same_seed() -> None:
         np.testing.assert_array_equal(a.rotations, b.rotations)
 
 
-async def test_whole_client_gives_identical_packets_remote_and_local() -> None:
-    async def run(gen: object) -> list[bytes]:
-        out = []
-        async with MotionClient(gen, realtime=False, config=GeneratorConfig(seed=5),  # type: ignore[arg-type]
-                                exemplar_loader=lambda ref: _clip()) as client:
-            client.push_audio(tone(0.8), response_id="r")
-            async for packet in client:
-                if packet.seq == 1:
-                    await client.send_action("raise_up_right_hand")
-                out.append(packet.motion.rotations.tobytes() + packet.audio.tobytes())
-                if packet.seq == 6:
-                    break
-        return out
+async def _client_packets(gen: object, config: GeneratorConfig, last_seq: int,
+                          action_at: int | None = None) -> list[Packet]:
+    """A fast-mode client's packets 0..last_seq for 0.8 s of speech (``action_at``: the
+    seq at which it sends an action)."""
+    out = []
+    async with MotionClient(gen, realtime=False, config=config,  # type: ignore[arg-type]
+                            exemplar_loader=lambda ref: _clip()) as client:
+        client.push_audio(tone(0.8), response_id="r")
+        async for packet in client:
+            if packet.seq == action_at:
+                await client.send_action("raise_up_right_hand")
+            out.append(packet)
+            if packet.seq == last_seq:
+                break
+    return out
 
-    local = await run(FakeGenerator())
+
+def _wire_bytes(packets: list[Packet]) -> list[bytes]:
+    return [p.motion.rotations.tobytes() + p.audio.tobytes() for p in packets]
+
+
+async def test_whole_client_gives_identical_packets_remote_and_local() -> None:
+    cfg = GeneratorConfig(seed=5)
+    local = _wire_bytes(await _client_packets(FakeGenerator(), cfg, 6, action_at=1))
     async with MotionServer(FakeGenerator(), port=0) as server, RemoteGenerator(server.url) as remote:
-        assert await run(remote) == local
+        assert _wire_bytes(await _client_packets(remote, cfg, 6, action_at=1)) == local
 
 
 async def test_token_missing_or_wrong_is_an_authentication_error() -> None:
@@ -491,22 +500,10 @@ async def test_four_frame_sessions_over_the_server_equal_local_ones() -> None:
     into 4-frame motion, refuses an 8-frame step for that session with the reason, and a
     remote client's packets equal a local client's."""
     cfg = GeneratorConfig(seed=5, step_frames=4)
-
-    async def run(gen: object) -> list[bytes]:
-        out = []
-        async with MotionClient(gen, realtime=False, config=cfg,  # type: ignore[arg-type]
-                                exemplar_loader=lambda ref: _clip()) as client:
-            client.push_audio(tone(0.8), response_id="r")
-            async for packet in client:
-                assert packet.motion.num_frames == 4 and packet.audio.size == 3200
-                out.append(packet.motion.rotations.tobytes() + packet.audio.tobytes())
-                if packet.seq == 8:
-                    break
-        return out
-
-    local = await run(FakeGenerator())
+    local = await _client_packets(FakeGenerator(), cfg, 8)
+    assert all(p.motion.num_frames == 4 and p.audio.size == 3200 for p in local)
     async with MotionServer(FakeGenerator(), port=0) as server, RemoteGenerator(server.url) as remote:
-        assert await run(remote) == local
+        assert _wire_bytes(await _client_packets(remote, cfg, 8)) == _wire_bytes(local)
         async with connect(server.url, compression=None) as ws:
             await ws.recv()  # hello
             await ws.send(p.encode_json({"type": "open", "version": 1,
