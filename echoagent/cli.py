@@ -159,6 +159,10 @@ def corpus_build(
         typer.Option("--mix", help="KIND=SHARE, repeatable: change one kind's share of the "
                      "seconds (the others keep the default's), e.g. --mix turns=0.25."),
     ] = None,
+    music_bed: Annotated[
+        float, typer.Option("--music-bed", help="Share of speech clips with quiet music "
+                            "under the voice (16-26 dB down; the motion stays co-speech).")
+    ] = 0.0,
 ) -> None:
     """Generate shards + manifest.json of seeded speech, music, idle and action clips."""
     from rich.progress import BarColumn, Progress, TextColumn, TimeRemainingColumn
@@ -186,7 +190,7 @@ def corpus_build(
         try:
             manifest = build_corpus(out, hours, seed=seed, exclude_actions=exclude,
                                     mix=shares if mix else None, workers=workers,
-                                    progress=report)
+                                    progress=report, music_bed=music_bed)
         except EchoAgentError as err:
             raise _fail(str(err)) from err
     typer.echo(f"wrote {manifest}")

@@ -120,7 +120,8 @@ def _speech_layer(ch: Channels, rng: np.random.Generator, T: int,
         speech = synthesize_babble(T / FPS, seed=speech_seed)
     meta["voice"] = voice
     audio = _fit(speech.audio, T * SAMPLES_PER_FRAME)
-    loud = frame_loudness(audio)
+    loud = frame_loudness(audio)  # of the voice alone: the gestures follow it, not the bed
+    audio = _music_bed(audio, meta, float(opts.get("music_bed", 0.0)))
     timing = SpeechTiming(speech.syllable_times, speech.stressed, speech.pauses, loud)
     add_idle(ch, rng, energy=0.8)
     add_cospeech(ch, rng, timing, energy=float(rng.uniform(0.7, 1.15)))
@@ -133,6 +134,29 @@ def _speech_layer(ch: Channels, rng: np.random.Generator, T: int,
         pauses=[[round(a, 4), round(b, 4)] for a, b in speech.pauses],
     )
     return audio
+
+
+MUSIC_BED_DB = (-26.0, -16.0)  # a music bed's level against the voice's RMS
+
+
+def _music_bed(voice: F32, meta: dict[str, Any], share: float) -> F32:
+    """With probability ``share``, quiet background music under the voice (a radio in the
+    room, a jingle under a reply): speech that must not be danced to (issue 18, item 6).
+    Drawn from its own random stream, so the voice and the motion are the clip's own
+    either way."""
+    if not 0.0 <= share <= 1.0:
+        raise ValueError(f"music_bed must be a share in [0, 1], got {share}")
+    rng = np.random.default_rng(np.random.SeedSequence([int(meta["seed"]), 0xBED]))
+    if share == 0.0 or rng.random() >= share:
+        return voice
+    genre = str(rng.choice(sorted(GENRES)))
+    bpm, db = float(rng.uniform(80, 140)), float(rng.uniform(*MUSIC_BED_DB))
+    bed = _fit(render_music(genre, bpm, len(voice) / SAMPLE_RATE,
+                            seed=int(rng.integers(0, 2**31))).audio, len(voice))
+    level = float(np.sqrt(np.mean(voice.astype(np.float64) ** 2)))
+    level /= float(np.sqrt(np.mean(bed.astype(np.float64) ** 2))) + 1e-12
+    meta["music_bed"] = {"genre": genre, "bpm": round(bpm, 2), "db": round(db, 2)}
+    return np.clip(voice + bed * (level * 10 ** (db / 20)), -1.0, 1.0).astype(np.float32)
 
 
 def _music_layer(ch: Channels, rng: np.random.Generator, T: int, meta: dict[str, Any],
@@ -313,7 +337,9 @@ def generate_clip(kind: str, seed: int, seconds: float | None = None, **opts: An
     action's own length). Options:
 
     - speech (and speech episodes): ``voice`` ("babble" | "espeak"; default: espeak-ng
-      for ``espeak_share`` (0.3) of clips when it is installed, babble otherwise);
+      for ``espeak_share`` (0.3) of clips when it is installed, babble otherwise),
+      ``music_bed`` (default 0: the share of clips with quiet music under the voice,
+      `MUSIC_BED_DB` against it; the motion stays co-speech);
     - music: ``genre`` (one of `GENRES`), ``bpm``;
     - action_episode: ``action`` (default: seeded pick, 60 % built-ins), ``audio``
       ("speech" | "music" | "idle", default mostly speech), ``exemplar_seed``;

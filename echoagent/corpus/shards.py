@@ -112,11 +112,15 @@ def clip_seed(seed: int, index: int) -> int:
 
 
 def plan_corpus(hours: float, seed: int = 0, mix: Mapping[str, float] | None = None,
-                exclude_actions: tuple[str, ...] = DEFAULT_EXCLUDE
+                exclude_actions: tuple[str, ...] = DEFAULT_EXCLUDE, music_bed: float = 0.0,
                 ) -> list[tuple[str, int, dict[str, Any]]]:
     """The (kind, seed, options) of every clip, before generating any. Kinds are picked
     so the seconds follow `mix`; action episodes and exemplars cycle through all actions
-    (built-ins and extras alternating) so even a small corpus covers many of them."""
+    (built-ins and extras alternating) so even a small corpus covers many of them.
+    ``music_bed``: the share of speech and episode clips with quiet music under the
+    voice (`generate_clip`'s option; 0 leaves the plan as it was)."""
+    if not 0.0 <= music_bed <= 1.0:
+        raise ConfigurationError(f"music_bed must be a share in [0, 1], got {music_bed}")
     mix = dict(DEFAULT_MIX if mix is None else mix)
     bad = set(mix) - set(KINDS)
     if bad:
@@ -152,6 +156,8 @@ def plan_corpus(hours: float, seed: int = 0, mix: Mapping[str, float] | None = N
         if kind in ("action_episode", "exemplar"):
             opts["action"] = cycle[n_action % len(cycle)]
             n_action += 1
+        if music_bed > 0 and kind in ("speech", "action_episode"):
+            opts["music_bed"] = music_bed
         # Length is known without generating: mirror generate_clip's seeded draw.
         if kind == "exemplar":
             seconds = 2.6
@@ -176,14 +182,16 @@ def build_corpus(out_dir: str | Path, hours: float, seed: int = 0,
                  mix: Mapping[str, float] | None = None,
                  exclude_actions: tuple[str, ...] = DEFAULT_EXCLUDE,
                  workers: int = 1, shard_seconds: float = SHARD_SECONDS,
-                 progress: Callable[[float, float], None] | None = None) -> Path:
+                 progress: Callable[[float, float], None] | None = None,
+                 music_bed: float = 0.0) -> Path:
     """Generate `hours` of corpus into `out_dir` (shards + manifest); returns the
     manifest path. `exclude_actions` are held out of every clip (default: ``wave``, the
     example plugin's action, so exemplar control can be tested on an unseen action).
-    `progress(seconds_done, seconds_total)` is called after each clip."""
+    `progress(seconds_done, seconds_total)` is called after each clip; ``music_bed``: see
+    `plan_corpus`."""
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
-    plan = plan_corpus(hours, seed, mix, tuple(exclude_actions))
+    plan = plan_corpus(hours, seed, mix, tuple(exclude_actions), music_bed)
     total = hours * 3600.0
     shards: list[dict[str, Any]] = []
     shares = DEFAULT_MIX if mix is None else mix
@@ -231,6 +239,7 @@ def build_corpus(out_dir: str | Path, hours: float, seed: int = 0,
         "hours": float(hours),
         "mix": dict(DEFAULT_MIX if mix is None else mix),
         "exclude_actions": list(exclude_actions),
+        "music_bed": float(music_bed),
         "espeak_ng": _espeak_version(),
         "sample_rate": SAMPLE_RATE,
         "fps": FPS,

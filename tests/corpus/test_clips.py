@@ -204,7 +204,7 @@ def test_turns_clips_follow_what_is_heard_now() -> None:
     assert max(jerks) < 2.0 * max(inside)  # the stop is no harder than the motion itself
 
 
-def test_corpus_build_mix_option_adds_turns(tmp_path) -> None:  # type: ignore[no-untyped-def]
+def test_corpus_build_mix_and_music_bed_options(tmp_path) -> None:  # type: ignore[no-untyped-def]
     from typer.testing import CliRunner
 
     from echoagent.cli import app
@@ -213,11 +213,48 @@ def test_corpus_build_mix_option_adds_turns(tmp_path) -> None:  # type: ignore[n
     runner = CliRunner()
     out = tmp_path / "c"
     res = runner.invoke(app, ["corpus", "build", "--hours", "0.05", "--out", str(out),
-                              "--mix", "turns=0.5"])
+                              "--mix", "turns=0.5", "--music-bed", "0.2"])
     assert res.exit_code == 0, res.output
     m = read_manifest(out)
     assert m["counts"]["turns"] > 0 and m["mix"]["turns"] == 0.5
+    assert m["music_bed"] == 0.2
     assert m["mix"]["speech"] == 0.38  # the other kinds keep the default's shares
     bad = runner.invoke(app, ["corpus", "build", "--hours", "0.05", "--out", str(out),
                               "--mix", "turns"])
     assert bad.exit_code != 0 and "KIND=SHARE" in bad.output
+
+
+def test_music_bed_puts_quiet_music_under_the_voice_and_keeps_the_motion() -> None:
+    """A speech clip with a music bed has the same voice and motion as the same clip
+    without it; the difference is music 16-26 dB under the voice; share 0 is the default
+    clip, a share outside [0, 1] is refused."""
+    from echoagent.corpus.clips import MUSIC_BED_DB
+
+    plain = generate_clip("speech", seed=3, seconds=6.0, voice="babble")
+    bed = generate_clip("speech", seed=3, seconds=6.0, voice="babble", music_bed=1.0)
+    assert np.array_equal(bed.motion.rotations, plain.motion.rotations)
+    assert np.array_equal(bed.motion.root_pos, plain.motion.root_pos)
+    music = bed.audio.astype(np.float64) - plain.audio
+    db = 10 * np.log10(np.mean(music**2) / np.mean(plain.audio.astype(np.float64) ** 2))
+    assert MUSIC_BED_DB[0] - 0.5 <= db <= MUSIC_BED_DB[1] + 0.5
+    assert bed.meta["music_bed"]["genre"] and abs(bed.meta["music_bed"]["db"] - db) < 0.5
+    none = generate_clip("speech", seed=3, seconds=6.0, voice="babble", music_bed=0.0)
+    assert np.array_equal(none.audio, plain.audio) and "music_bed" not in none.meta
+    shares = [("music_bed" in generate_clip("speech", seed=s, seconds=2.0, voice="babble",
+                                            music_bed=0.5).meta) for s in range(24)]
+    assert 4 <= sum(shares) <= 20  # about half
+    with pytest.raises(ValueError, match="music_bed"):
+        generate_clip("speech", seed=3, seconds=2.0, music_bed=1.5)
+
+
+def test_corpus_plan_passes_the_music_bed_to_speech_clips_only() -> None:
+    from echoagent.corpus.shards import plan_corpus
+    from echoagent.errors import ConfigurationError
+
+    assert plan_corpus(0.2, seed=1) == [
+        (k, s, {o: v for o, v in opts.items() if o != "music_bed"})
+        for k, s, opts in plan_corpus(0.2, seed=1, music_bed=0.3)]
+    for kind, _seed, opts in plan_corpus(0.2, seed=1, music_bed=0.3):
+        assert ("music_bed" in opts) == (kind in ("speech", "action_episode"))
+    with pytest.raises(ConfigurationError, match="music_bed"):
+        plan_corpus(0.2, music_bed=-0.1)
