@@ -158,7 +158,8 @@ def test_sampler_temperature_zero_is_argmax_and_seeded() -> None:
 
 def test_draw_is_torch_multinomial_bit_for_bit() -> None:
     """The sampler's draw gives torch.multinomial's codes for the same generator state,
-    and leaves the generator where multinomial leaves it (later draws agree too)."""
+    and leaves the generator where multinomial leaves it (later draws agree too); the
+    sampler still refuses non-finite probabilities, as multinomial's checks did."""
     rng = torch.Generator().manual_seed(0)
     for shape, temp in (((3, 512), 1.0), ((3, 512), 0.3), ((1, 7), 2.0), ((6, 16), 0.05)):
         probs = torch.softmax(torch.randn(shape, generator=rng) / temp, dim=-1)
@@ -166,6 +167,10 @@ def test_draw_is_torch_multinomial_bit_for_bit() -> None:
         for _ in range(50):
             assert torch.equal(draw(probs, ours), torch.multinomial(probs, 1, generator=theirs)[:, 0])
         assert torch.equal(ours.get_state(), theirs.get_state())
+    broken = torch.zeros(1, 3, 16)
+    broken[0, 1, 4] = float("nan")
+    with pytest.raises(RuntimeError, match="non-finite probabilities"):
+        Sampler([torch.Generator().manual_seed(0)], 1.0, 0)(broken)
 
 
 def test_fast_kernels_equal_the_module_and_follow_weight_updates() -> None:
