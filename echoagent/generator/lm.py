@@ -430,23 +430,11 @@ class Sampler:
             x = x.masked_fill(x < kth, float("-inf"))
         # Generators live on the CPU (seeded streams that do not depend on the device).
         probs = torch.softmax(x, dim=-1).cpu()
-        if not bool(torch.isfinite(probs).all()):  # `draw` would not notice: say it here
-            raise RuntimeError("the motion model produced non-finite probabilities "
-                               "(NaN or inf logits: broken or diverged weights?)")
-        if len(self.generators) == 1:
-            return draw(probs[0], self.generators[0])[None].to(logits.device)
-        rows = [draw(probs[b], g) for b, g in enumerate(self.generators)]
+        rows = [
+            torch.multinomial(probs[b], 1, generator=g)[:, 0]
+            for b, g in enumerate(self.generators)
+        ]
         return torch.stack(rows).to(logits.device)
-
-
-def draw(probs: torch.Tensor, generator: torch.Generator) -> torch.Tensor:
-    """One code per row of ``probs`` (N, K), a softmax: the draw of
-    ``torch.multinomial(probs, 1, generator=generator)[:, 0]``, bit for bit (its one-sample
-    path divides the probabilities by Exp(1) noise from the generator and takes the
-    argmax; tested), without its checks for a valid distribution, which cost half of each
-    call: a softmax is one once it is finite (`Sampler` checks that, once for all rows)."""
-    noise = torch.empty_like(probs).exponential_(1, generator=generator)
-    return (probs / noise).argmax(-1)
 
 
 # --- the model ------------------------------------------------------------------------
