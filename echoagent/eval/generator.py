@@ -488,6 +488,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--confusion-clips", type=int, default=None,
                     help="clips of each confusing kind of speech for the dance detector "
                          f"(default {EvalSpec.confusion_seeds}; 20 or more resolve 5 %%)")
+    ap.add_argument("--turns-clips", type=int, default=None,
+                    help="held-out `turns` clips for the clean-stop measures "
+                         f"(default {EvalSpec.n_turns}: about 10 speech and 3 music cuts)")
     args = ap.parse_args(argv)
     torch.set_num_threads(args.threads)
     spec = EvalSpec() if not args.quick else EvalSpec(n_speech=2, n_music=2, n_idle=1,
@@ -496,10 +499,12 @@ def main(argv: list[str] | None = None) -> int:
     spec = replace(spec, temperature=args.temperature, sampling_seed=args.sampling_seed,
                    exemplar_strength=args.exemplar_strength,
                    exemplar_guidance=args.exemplar_guidance)
-    if args.confusion_clips is not None:
-        if args.confusion_clips < 0:
-            ap.error("--confusion-clips must be >= 0")
-        spec = replace(spec, confusion_seeds=args.confusion_clips)
+    for flag, value, name in (("--confusion-clips", args.confusion_clips, "confusion_seeds"),
+                              ("--turns-clips", args.turns_clips, "n_turns")):
+        if value is not None:
+            if value < 0:
+                ap.error(f"{flag} must be >= 0")
+            spec = replace(spec, **{name: value})
     command = "python -m echoagent.eval.generator " + " ".join(argv or sys.argv[1:])
     models = {"ours (tiny, parallel pattern, hierarchical corruption)":
               build_engine(args.weights, lm_dir=args.lm_dir, lm_name=args.lm_name,

@@ -48,12 +48,11 @@ def test_write_section_replaces_only_its_block(tmp_path: Path) -> None:
     assert text.count(START) == 1 and text.count(END) == 1
 
 
-def test_main_refuses_a_negative_confusion_clip_count(
-    capsys: pytest.CaptureFixture[str],
-) -> None:
+@pytest.mark.parametrize("flag", ["--confusion-clips", "--turns-clips"])
+def test_main_refuses_a_negative_clip_count(flag: str, capsys: pytest.CaptureFixture[str]) -> None:
     from echoagent.eval.generator import main
 
     with pytest.raises(SystemExit) as err:
-        main(["--confusion-clips", "-1"])
+        main([flag, "-1"])
     assert err.value.code == 2
-    assert "--confusion-clips must be >= 0" in capsys.readouterr().err
+    assert f"{flag} must be >= 0" in capsys.readouterr().err
