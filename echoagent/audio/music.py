@@ -259,4 +259,12 @@ def render_music(genre: str, bpm: float, seconds: float, seed: int,
     return MusicAudio(mix.astype(np.float32), sr, beats, downbeats, float(bpm), genre)
 
 
-__all__ = ["GENRES", "Genre", "MusicAudio", "render_music"]
+def under_voice(voice: F32, bed: F32, db: float) -> F32:
+    """``voice`` with ``bed`` mixed in ``db`` below it (RMS against RMS; the same length)."""
+    rms = float(np.sqrt(np.mean(voice.astype(np.float64) ** 2)) + 1e-9)
+    bed_rms = float(np.sqrt(np.mean(bed.astype(np.float64) ** 2)) + 1e-9)
+    mixed: F32 = voice + bed * (10 ** (db / 20) * rms / bed_rms)
+    return mixed
+
+
+__all__ = ["GENRES", "Genre", "MusicAudio", "render_music", "under_voice"]

@@ -25,7 +25,7 @@ from typing import Any
 import numpy as np
 import numpy.typing as npt
 
-from echoagent.audio.music import GENRES, render_music
+from echoagent.audio.music import GENRES, render_music, under_voice
 from echoagent.audio.noise import pink_noise
 from echoagent.audio.speech import espeak_available, synthesize_babble, synthesize_speech
 from echoagent.constants import FPS, SAMPLE_RATE, SAMPLES_PER_FRAME
@@ -153,10 +153,8 @@ def _music_bed(voice: F32, meta: dict[str, Any], share: float) -> F32:
     bpm, db = float(rng.uniform(80, 140)), float(rng.uniform(*MUSIC_BED_DB))
     bed = _fit(render_music(genre, bpm, len(voice) / SAMPLE_RATE,
                             seed=int(rng.integers(0, 2**31))).audio, len(voice))
-    level = float(np.sqrt(np.mean(voice.astype(np.float64) ** 2)))
-    level /= float(np.sqrt(np.mean(bed.astype(np.float64) ** 2))) + 1e-12
     meta["music_bed"] = {"genre": genre, "bpm": round(bpm, 2), "db": round(db, 2)}
-    return np.clip(voice + bed * (level * 10 ** (db / 20)), -1.0, 1.0).astype(np.float32)
+    return np.clip(under_voice(voice, bed, db), -1.0, 1.0).astype(np.float32)
 
 
 def _music_layer(ch: Channels, rng: np.random.Generator, T: int, meta: dict[str, Any],

@@ -69,7 +69,7 @@ def _fit(x: F32, n: int) -> F32:
 
 def speech_variants(seconds: float, seed: int) -> dict[str, F32]:
     """The four confusing kinds of speech, each ``seconds`` long at 24 kHz."""
-    from echoagent.audio.music import GENRES, render_music
+    from echoagent.audio.music import GENRES, render_music, under_voice
     from echoagent.audio.resample import resample
     from echoagent.audio.speech import synthesize_babble
 
@@ -83,9 +83,7 @@ def speech_variants(seconds: float, seed: int) -> dict[str, F32]:
     genre = str(rng.choice(sorted(GENRES)))
     bed = render_music(genre, float(rng.uniform(90, 130)), seconds, seed=seed + 3).audio
     speech = synthesize_babble(seconds, seed=seed + 4).audio
-    rms = float(np.sqrt(np.mean(speech.astype(np.float64) ** 2)) + 1e-9)
-    bed_rms = float(np.sqrt(np.mean(bed.astype(np.float64) ** 2)) + 1e-9)
-    over = speech + bed * (0.1 * rms / bed_rms)  # music 20 dB under the voice
+    over = under_voice(speech, bed, -20.0)
     return {name: np.clip(_fit(np.asarray(a, dtype=np.float32), n), -1.0, 1.0)
             for name, a in zip(VARIANTS, (low, fast, sung, over), strict=True)}
 
