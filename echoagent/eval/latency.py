@@ -388,6 +388,12 @@ def _counting_mode(buckets: dict[str, list[int]], current: list[str],
     class _Count(TorchDispatchMode):
         def __torch_dispatch__(self, func: Any, types: Any, args: Any = (),
                                kwargs: Any = None) -> Any:
+            # Composite ops (matmul, conv1d, ...) arrive undecomposed in inference mode (the
+            # engine's): count the kernels they run, as outside it.
+            with self:
+                decomposed = func.decompose(*args, **(kwargs or {}))
+            if decomposed is not NotImplemented:
+                return decomposed
             bucket = buckets.get(current[0])
             if bucket is None or func.overloadpacket.__name__ not in _MATMUL_OPS:
                 out = func(*args, **(kwargs or {}))

@@ -205,6 +205,7 @@ class StreamingEngine:
             shadow_length=0 if s.shadow is None else int(s.shadow.length[0]),
         )
 
+    @torch.inference_mode()
     def rollback(self, s: SessionState, n_steps: int) -> None:
         if n_steps < 0:
             raise ValueError(f"cannot roll back {n_steps} steps")
@@ -275,7 +276,12 @@ class StreamingEngine:
         s.exemplar = ex
 
     # --- stepping ---------------------------------------------------------------------
-    @torch.no_grad()
+    # Stepping runs in inference mode rather than no_grad: the same kernels and results
+    # bit for bit, without the version counters and view tracking a step's ~2,000 small
+    # ops would otherwise pay for (docs/benchmarks.md, issue 19 item 2). A session's
+    # tensors are then inference tensors, so every method that writes them (step,
+    # step_batch, rollback) runs in it too.
+    @torch.inference_mode()
     def step(
         self, s: SessionState, audio: npt.NDArray[np.float32], control: Control | None = None
     ) -> MotionChunk:
@@ -350,7 +356,7 @@ class StreamingEngine:
             timings=timings,
         )
 
-    @torch.no_grad()
+    @torch.inference_mode()
     def step_batch(
         self,
         states: list[SessionState],

@@ -110,10 +110,13 @@ def default_part_indices(feature_dim: int, parts: tuple[str, ...]) -> dict[str, 
 def _rope_table(t: int, half: int, device: torch.device, dtype: torch.dtype
                 ) -> tuple[torch.Tensor, torch.Tensor]:
     """cos, sin (T, half) of `_rope`, computed once per shape (the streaming decoder asks
-    for the same few lengths every step; rebuilding them was a third of its kernels)."""
-    freqs = 1.0 / (10000.0 ** (torch.arange(half, dtype=torch.float32, device=device) / half))
-    ang = torch.arange(t, dtype=torch.float32, device=device)[:, None] * freqs[None]  # (T, half)
-    return ang.cos().to(dtype), ang.sin().to(dtype)
+    for the same few lengths every step; rebuilding them was a third of its kernels).
+    Normal tensors even when first asked for in inference mode (the streaming engine):
+    training reads the same cache and autograd cannot save inference tensors."""
+    with torch.inference_mode(False):
+        freqs = 1.0 / (10000.0 ** (torch.arange(half, dtype=torch.float32, device=device) / half))
+        ang = torch.arange(t, dtype=torch.float32, device=device)[:, None] * freqs[None]  # (T, half)
+        return ang.cos().to(dtype), ang.sin().to(dtype)
 
 
 def _rope(x: torch.Tensor) -> torch.Tensor:
@@ -128,9 +131,10 @@ def _rope(x: torch.Tensor) -> torch.Tensor:
 
 @functools.lru_cache(maxsize=64)
 def _band_mask(t: int, window: int, device: torch.device | None) -> torch.Tensor:
-    i = torch.arange(t, device=device)[:, None]
-    j = torch.arange(t, device=device)[None, :]
-    return (j <= i) & (j > i - window)
+    with torch.inference_mode(False):  # shared with training, like `_rope_table`
+        i = torch.arange(t, device=device)[:, None]
+        j = torch.arange(t, device=device)[None, :]
+        return (j <= i) & (j > i - window)
 
 
 def band_mask(t: int, window: int, device: torch.device | None = None) -> torch.Tensor:
