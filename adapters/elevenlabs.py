@@ -74,6 +74,7 @@ from echoagent.events import (
     SessionStarted,
     ToolCall,
     TurnEnded,
+    UserSpeech,
     UserTranscript,
 )
 
@@ -85,6 +86,10 @@ WS_PATH = "/v1/convai/conversation"
 SIGNED_URL_PATH = "/v1/convai/conversation/get-signed-url"
 DEFAULT_FORMAT = "pcm_16000"  # what JS assumes when the metadata omits a format
 MAX_HELD_AUDIO_S = 5.0  # mic audio kept while the input format is not known yet
+# The user talks from a `vad_score` of VAD_START up until it falls below VAD_STOP (the gap
+# keeps a score hovering around one threshold from flickering the avatar's listening).
+VAD_START = 0.6
+VAD_STOP = 0.3
 
 # Sent by the server, no typed equivalent, never acted upon (tool notifications included:
 # executing on agent_tool_request runs the tool twice, Android SDK #76).
@@ -109,7 +114,6 @@ _PASSTHROUGH = frozenset(
 )
 _QUIET = frozenset(
     {
-        "vad_score",
         "internal_turn_probability",
         "internal_tentative_agent_response",
         "agent_reasoning_response_part",
@@ -320,6 +324,7 @@ class ElevenLabsTranslator:
         self._input_key: tuple[int, int] | None = None
         self._held_audio: list[tuple[npt.NDArray[np.float32], int]] = []
         self.last_error_type: str | None = None  # of the latest ``error`` event
+        self.user_speaking = False  # from the ``vad_score`` stream (`UserSpeech`)
 
     def start(self) -> list[str]:
         """Frames to send right after the socket opens (also after a reconnect, which is
@@ -369,9 +374,12 @@ class ElevenLabsTranslator:
             part = get_obj(msg, "text_response_part")
             text = opt_str(part, "text") or ""
             return [AgentTranscript(text, final=False)] if text else []
+        if mtype == "vad_score":
+            return self._on_vad(get_obj(msg, "vad_score_event").get("vad_score"))
         if mtype == "user_transcript":
             ev = get_obj(msg, "user_transcription_event")
-            return [UserTranscript(get_str(ev, "user_transcript").strip(), final=True)]
+            done = [UserTranscript(get_str(ev, "user_transcript").strip(), final=True)]
+            return [*self._user_stopped(), *done]
         if mtype == "tentative_user_transcript":
             ev = get_obj(msg, "tentative_user_transcription_event")
             return [UserTranscript(get_str(ev, "user_transcript").strip(), final=False)]
@@ -470,6 +478,22 @@ class ElevenLabsTranslator:
         if event_id is None:
             return None
         return dumps({"type": "pong", "event_id": event_id})
+
+    def _on_vad(self, score: Any) -> list[Event]:
+        """The user's voice activity, 0..1, with hysteresis: talking from `VAD_START`
+        up, quiet again below `VAD_STOP` (or when the final transcript comes)."""
+        if isinstance(score, bool) or not isinstance(score, (int, float)) or not 0 <= score <= 1:
+            raise Malformed(f"vad_score must be a number in [0, 1], got {score!r}")
+        if not self.user_speaking and score >= VAD_START:
+            self.user_speaking = True
+            return [UserSpeech(True)]
+        return self._user_stopped() if score < VAD_STOP else []
+
+    def _user_stopped(self) -> list[Event]:
+        if not self.user_speaking:
+            return []
+        self.user_speaking = False
+        return [UserSpeech(False)]
 
     def _on_ping(self, ev: dict[str, Any]) -> list[Event]:
         raw_id = ev.get("event_id")

@@ -15,7 +15,9 @@ each packet out when it is due: its audio to the worker output (an audio track) 
 packet as a renderer-stream message (``docs/avatar-stream.md``) on the data topic
 `MOTION_TOPIC`. ``clear_buffer`` interrupts the avatar at once and answers
 ``playback_finished(position, interrupted=True)`` with what the user heard of the
-segment; a segment that played out answers ``interrupted=False`` with its length.
+segment; a segment that played out answers ``interrupted=False`` with its length. The
+agent session's ``user_state_changed`` goes to the worker over RPC (`USER_SPEECH_RPC`):
+its avatar listens while the user talks.
 
 Video. LiveKit's `AvatarRunner` and `AvatarSession` assume a video track: the runner
 publishes one through an `AVSynchronizer` (the generator must yield `VideoFrame`s), and
@@ -70,6 +72,7 @@ log = logging.getLogger("echoagent.livekit")
 DEFAULT_AVATAR_IDENTITY = "echoagent-avatar"
 MOTION_TOPIC = "echoagent.avatar-stream"  # text streams, one renderer-stream message each
 TOOL_RPC = "echoagent.call_tool"  # agent -> worker: {"name", "arguments"} -> {"ok", "content"}
+USER_SPEECH_RPC = "echoagent.user_speech"  # agent -> worker: {"speaking": bool} -> {"ok"}
 
 
 # --- agent side ---------------------------------------------------------------------------
@@ -137,6 +140,7 @@ class EchoAvatarSession(AvatarSession[Any]):  # type: ignore[misc,unused-ignore]
         self.launcher = launcher
         self.sample_rate = sample_rate
         self.audio_output: DataStreamAudioOutput | None = None
+        self._user_tasks: set[asyncio.Task[None]] = set()
 
     @property
     def avatar_identity(self) -> str:
@@ -171,6 +175,26 @@ class EchoAvatarSession(AvatarSession[Any]):  # type: ignore[misc,unused-ignore]
             room, destination_identity=self._identity, sample_rate=self.sample_rate,
             wait_remote_track=rtc.TrackKind.KIND_AUDIO)
         agent_session.output.audio = self.audio_output
+        agent_session.on("user_state_changed", self._on_user_state)
+
+    # --- the user talks: the avatar listens (on the worker) -----------------------------
+
+    def _on_user_state(self, event: Any) -> None:
+        """``user_state_changed``: tell the worker when the user starts or stops talking."""
+        if (event.new_state == "speaking") == (event.old_state == "speaking"):
+            return
+        task = asyncio.ensure_future(self.user_speaking(event.new_state == "speaking"))
+        self._user_tasks.add(task)
+        task.add_done_callback(self._user_tasks.discard)
+
+    async def user_speaking(self, speaking: bool) -> None:
+        """Send the user's speech state to the worker (its avatar listens meanwhile); a
+        worker that is gone is logged, not raised: the conversation goes on."""
+        try:
+            await self._rpc(json.dumps({"speaking": bool(speaking)}), USER_SPEECH_RPC)
+        except Exception as err:
+            log.warning("avatar: cannot tell the worker the user %s talking: %s",
+                        "is" if speaking else "stopped", err)
 
     # --- tools: the LLM runs on the agent, the avatar on the worker ---------------------
 
@@ -208,11 +232,11 @@ class EchoAvatarSession(AvatarSession[Any]):  # type: ignore[misc,unused-ignore]
             log.warning("avatar tool %s: no answer from the worker: %s", name, err)
             return f"tool {name} failed: the avatar worker did not answer ({err})"
 
-    async def _rpc(self, payload: str) -> str:
+    async def _rpc(self, payload: str, method: str = TOOL_RPC) -> str:
         if self._room is None or not self._room.isconnected():
             raise RuntimeError("the avatar session is not started in a connected room")
         reply: str = await self._room.local_participant.perform_rpc(
-            destination_identity=self._identity, method=TOOL_RPC, payload=payload,
+            destination_identity=self._identity, method=method, payload=payload,
             response_timeout=15.0)
         return reply
 
@@ -486,6 +510,18 @@ class AvatarWorker:
         result = await self.avatar.call_tool(name, arguments)
         return json.dumps({"ok": result.ok, "content": result.content})
 
+    def answer_user_speech(self, payload: str) -> str:
+        """The worker's side of `USER_SPEECH_RPC`: ``{"speaking": bool}`` in, ``{"ok"}``
+        out (a malformed payload is answered ``ok: false`` with the reason)."""
+        try:
+            speaking = json.loads(payload)["speaking"]
+            if not isinstance(speaking, bool):
+                raise TypeError(f"speaking must be true or false, got {speaking!r}")
+        except (ValueError, KeyError, TypeError) as err:
+            return json.dumps({"ok": False, "content": f"bad user speech request: {err}"})
+        self.avatar.user_speaking(speaking)
+        return json.dumps({"ok": True})
+
     # --- barge-in ---------------------------------------------------------------------
 
     def _on_clear_buffer(self) -> None:
@@ -517,19 +553,27 @@ class AvatarWorker:
 
 def register_tool_rpc(room: rtc.Room, worker: AvatarWorker, *,
                       sender_identity: str | None = None) -> None:
-    """Answer `TOOL_RPC` calls (the agent's `EchoAvatarSession.function_tools`) in ``room``
-    through ``worker``'s avatar. Only agent participants may call (only
-    ``sender_identity``, when given)."""
+    """Answer `TOOL_RPC` calls (the agent's `EchoAvatarSession.function_tools`) and
+    `USER_SPEECH_RPC` calls (the user's speech state) in ``room`` through ``worker``'s
+    avatar. Only agent participants may call (only ``sender_identity``, when given)."""
 
-    async def tool_call(data: rtc.RpcInvocationData) -> str:
+    async def check_caller(data: rtc.RpcInvocationData) -> None:
         caller = room.remote_participants.get(data.caller_identity)
         if caller is None or caller.kind != rtc.ParticipantKind.PARTICIPANT_KIND_AGENT \
                 or (sender_identity is not None and data.caller_identity != sender_identity):
             raise rtc.RpcError(rtc.RpcError.ErrorCode.APPLICATION_ERROR,
                                "only the agent may call the avatar's tools")
+
+    async def tool_call(data: rtc.RpcInvocationData) -> str:
+        await check_caller(data)
         return await worker.answer_tool_call(data.payload)
 
+    async def user_speech(data: rtc.RpcInvocationData) -> str:
+        await check_caller(data)
+        return worker.answer_user_speech(data.payload)
+
     room.local_participant.register_rpc_method(TOOL_RPC, tool_call)
+    room.local_participant.register_rpc_method(USER_SPEECH_RPC, user_speech)
 
 
 async def run_worker(url: str, token: str, generator: MotionGenerator | None = None, *,

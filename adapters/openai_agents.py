@@ -13,6 +13,8 @@
   ``audio_interrupted`` is a barge-in: all queued speech stops (the avatar may still be
   playing an earlier response than the one the SDK names), the avatar flushes and settles;
   late audio of the responses it ended is dropped.
+* The server's ``input_audio_buffer.speech_started`` / ``speech_stopped`` (the SDK's raw
+  server events) say when the user talks: the avatar listens in between.
 * The avatar's playout clock drives the SDK's playback tracker (`AvatarPlaybackTracker`,
   put in the model config by `model_config`): when the user barges in, the SDK truncates
   the assistant's item at what the avatar actually played, not at what was received.
@@ -53,6 +55,8 @@ log = logging.getLogger("echoagent.openai_agents")
 
 PCM16_24K = AudioFormat("pcm16", 24_000)
 # session events that carry nothing for the avatar (tools run through `function_tools`)
+_USER_SPEECH = {"input_audio_buffer.speech_started": True,
+                "input_audio_buffer.speech_stopped": False}
 _IGNORED = frozenset({
     "agent_start", "agent_end", "handoff", "tool_start", "tool_end", "tool_approval_required",
     "raw_model_event", "history_updated", "history_added", "guardrail_tripped",
@@ -140,6 +144,7 @@ class AgentsAvatar:
         self.barge_ins: list[BargeIn] = []
         self.audio_skipped = 0
         self.events_skipped: dict[str, int] = {}
+        self.user_speech: list[bool] = []  # what the server's VAD said, in order
         self._responses: dict[str, str | None] = {}  # item id -> response id
         self._speech_since_barge_in = False
         self._ended: set[str] = set()  # responses a barge-in ended
@@ -207,6 +212,8 @@ class AgentsAvatar:
                 # barge-in): the responses heard so far are over
                 self._ended.update(r for r in self._responses.values() if r is not None)
                 self.barge_ins.append(await self.avatar.interrupt(None))
+        elif kind == "raw_model_event":
+            self._on_raw(getattr(event, "data", None))
         elif kind == "error":
             log.warning("realtime session error: %s", event.error)
             self.avatar.add_event(AgentFailed(str(event.error)))
@@ -215,6 +222,15 @@ class AgentsAvatar:
             if key not in self.events_skipped:
                 log.info("skipped a session event the avatar does not know: %r", kind)
             self.events_skipped[key] = self.events_skipped.get(key, 0) + 1
+
+    def _on_raw(self, data: Any) -> None:
+        """The model's events: only the server's voice activity matters here."""
+        if getattr(data, "type", None) != "raw_server_event" or not isinstance(data.data, dict):
+            return
+        speaking = _USER_SPEECH.get(str(data.data.get("type")))
+        if speaking is not None:
+            self.user_speech.append(speaking)
+            self.avatar.user_speaking(speaking)
 
     def _on_audio(self, event: Any) -> None:
         audio = event.audio

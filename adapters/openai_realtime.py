@@ -14,6 +14,8 @@ the shared transport. Rules followed (see ``/docs/adapters.md``):
   answer is a ``function_call_output`` item, and one ``response.create`` follows once the
   response that held the calls is done and every call of it is answered, deferred while
   another response (one server VAD started) is active;
+* user speech: ``input_audio_buffer.speech_started`` / ``speech_stopped`` -> `UserSpeech`
+  (the avatar listens in between);
 * barge-in: ``input_audio_buffer.speech_started`` -> `Interruption`; late deltas of the
   interrupted response are dropped; ``report_played`` sends ``conversation.item.truncate``
   with the played milliseconds, clamped to the audio received for that item, or
@@ -73,6 +75,7 @@ from echoagent.events import (
     SessionStarted,
     ToolCall,
     TurnEnded,
+    UserSpeech,
     UserTranscript,
 )
 
@@ -121,7 +124,6 @@ _QUIET = frozenset(
         "conversation.item.truncated",
         "conversation.item.deleted",
         "conversation.item.retrieved",
-        "input_audio_buffer.speech_stopped",
         "input_audio_buffer.committed",
         "input_audio_buffer.cleared",
         "input_audio_buffer.timeout_triggered",
@@ -422,7 +424,9 @@ class OpenAIRealtimeTranslator:
         if mtype == "response.done":
             return self._on_response_done(get_obj(msg, "response"))
         if mtype == "input_audio_buffer.speech_started":
-            return self._on_speech_started()
+            return [*self._on_speech_started(), UserSpeech(True)]
+        if mtype == "input_audio_buffer.speech_stopped":
+            return [UserSpeech(False)]
         if mtype == "conversation.item.input_audio_transcription.delta":
             delta = opt_str(msg, "delta") or ""
             return [UserTranscript(delta, final=False)] if delta else []

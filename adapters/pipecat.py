@@ -11,7 +11,8 @@ avatar services (Simli, HeyGen, Tavus)::
 In: the bot's speech (`TTSAudioRawFrame` / `SpeechOutputAudioRawFrame`: int16, any rate,
 mono or stereo, tagged with their ``context_id``), `TTSStoppedFrame` (that response's
 audio is complete), `InterruptionFrame` (barge-in: the avatar is interrupted first, then
-the frame goes on), `EndFrame` / `CancelFrame` (close).
+the frame goes on), `UserStartedSpeakingFrame` / `UserStoppedSpeakingFrame` (the avatar
+listens in between; they go on), `EndFrame` / `CancelFrame` (close).
 
 Out, when each packet becomes due on the avatar's clock: an `OutputTransportMessageFrame`
 whose ``message`` is the packet as a renderer-stream message (``docs/avatar-stream.md``:
@@ -56,6 +57,8 @@ try:
         SystemFrame,
         TTSAudioRawFrame,
         TTSStoppedFrame,
+        UserStartedSpeakingFrame,
+        UserStoppedSpeakingFrame,
     )
     from pipecat.processors.frame_processor import FrameDirection
     from pipecat.services.ai_service import AIService
@@ -223,6 +226,10 @@ class EchoAvatarService(AIService):  # type: ignore[misc,unused-ignore]
         elif isinstance(frame, TTSStoppedFrame) and self._running:
             self._end_speech(frame.context_id)
             await self._hold(frame)
+        elif isinstance(frame, (UserStartedSpeakingFrame, UserStoppedSpeakingFrame)):
+            if self._running:  # the avatar listens while the user talks
+                self.avatar.user_speaking(isinstance(frame, UserStartedSpeakingFrame))
+            await self.push_frame(frame, direction)
         elif isinstance(frame, StartFrame):
             await self.push_frame(frame, direction)
             if self._running:

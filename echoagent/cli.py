@@ -154,6 +154,10 @@ def corpus_build(
     include_wave: Annotated[
         bool, typer.Option("--include-wave", help="Do not hold out the 'wave' action.")
     ] = False,
+    include_listen: Annotated[
+        bool, typer.Option("--include-listen", help="Add the 'listen' family (nods while "
+                           "the user talks; held out by default, like 'wave').")
+    ] = False,
     mix: Annotated[
         list[str] | None,
         typer.Option("--mix", help="KIND=SHARE, repeatable: change one kind's share of the "
@@ -170,7 +174,8 @@ def corpus_build(
     from echoagent.corpus import DEFAULT_MIX, build_corpus
     from echoagent.errors import EchoAgentError
 
-    exclude = () if include_wave else ("wave",)
+    exclude = tuple(name for name, included in (("wave", include_wave),
+                                                 ("listen", include_listen)) if not included)
     shares = dict(DEFAULT_MIX)
     for item in mix or ():
         kind, sep, value = item.partition("=")

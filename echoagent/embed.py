@@ -4,6 +4,7 @@ but not the agent connection, so any integration feeds it:
     async with Avatar(LocalGenerator(), sinks=[Recorder("out/")]) as avatar:
         avatar.push_audio(pcm, 16_000, response_id="r1")   # the agent's speech
         avatar.end_response("r1")                          # that response is complete
+        avatar.user_speaking(True)                         # the user talks: it listens
         result = await avatar.call_tool("send_action", {"action": "thinking"})
         barge = await avatar.interrupt()                   # the user spoke
         async for packet in avatar.packets():              # after every sink has it
@@ -172,6 +173,10 @@ class Avatar:
     def end_response(self, response_id: str | None = None) -> None:
         """All of a response's audio has been pushed."""
         self._on_loop(functools.partial(self.client.end_response, response_id))
+
+    def user_speaking(self, speaking: bool) -> None:
+        """The user started (True) or stopped talking: meanwhile the avatar listens."""
+        self._on_loop(functools.partial(self.client.user_speaking, speaking))
 
     def add_event(self, event: AnyPacketEvent) -> None:
         """Attach an event to the next packet (transcripts, notes)."""

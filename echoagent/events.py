@@ -111,6 +111,15 @@ class UserTranscript:
 
 
 @dataclass(frozen=True, slots=True)
+class UserSpeech:
+    """The user started (``speaking`` True) or stopped talking, as the provider's voice
+    activity detection heard it. The avatar listens while the user talks."""
+
+    speaking: bool
+    type: Literal["user_speech"] = "user_speech"
+
+
+@dataclass(frozen=True, slots=True)
 class TurnEnded:
     """The agent finished a response (all of its audio has been sent)."""
 
@@ -164,6 +173,7 @@ Event = (
     | Interruption
     | AgentTranscript
     | UserTranscript
+    | UserSpeech
     | TurnEnded
     | AgentError
     | Disconnected
@@ -185,5 +195,6 @@ __all__ = [
     "SessionStarted",
     "ToolCall",
     "TurnEnded",
+    "UserSpeech",
     "UserTranscript",
 ]

@@ -108,7 +108,7 @@ def hello(info: GeneratorInfo, server_version: str, limits: dict[str, Any]) -> d
         "protocol": PROTOCOL_NAME,
         "versions": list(SUPPORTED_VERSIONS),
         "server": {"name": "echoagent", "version": server_version},
-        "generator": {"name": info.name, "version": info.version},
+        "generator": {"name": info.name, "version": info.version, "listens": info.listens},
         "audio": {"encoding": "f32le", "sample_rate": SAMPLE_RATE, "channels": 1,
                   "samples_per_step": info.samples_per_step},
         # the default step; a session may open with config.step_frames from this list
@@ -128,6 +128,7 @@ def info_from_hello(msg: dict[str, Any]) -> GeneratorInfo:
             joint_names=tuple(msg["joint_names"]),
             blendshape_names=tuple(msg["blendshape_names"]),
             samples_per_step=int(msg["audio"]["samples_per_step"]),
+            listens=bool(msg["generator"].get("listens", False)),  # absent: an older server
         )
     except (KeyError, TypeError) as err:
         raise RemoteProtocolError(f"malformed hello: {err}") from err

@@ -46,6 +46,7 @@ from echoagent.events import (
     SessionStarted,
     ToolCall,
     TurnEnded,
+    UserSpeech,
     UserTranscript,
 )
 from echoagent.generator.base import GeneratorConfig, MotionGenerator
@@ -261,6 +262,8 @@ class AvatarSession:
             case UserTranscript():
                 if event.final:
                     avatar.add_event(UserSaid(event.text))
+            case UserSpeech():
+                avatar.user_speaking(event.speaking)
             case Disconnected():
                 self.disconnects += 1
                 avatar.add_event(AgentDisconnected(event.reason, event.will_reconnect))

@@ -220,16 +220,18 @@ class FakeGenerator:
     """A deterministic in-memory `MotionGenerator` (no torch, microseconds per step).
 
     compute_seconds: simulated compute time per step (to exercise late steps and jitter).
+    listens: advertise `GeneratorInfo.listens` (clients then send the listening exemplar).
     record: keep every session, every step's control and every exemplar name for a test to
         inspect afterwards (``sessions``, ``controls``, ``exemplars_encoded``). That grows with
         every step, so a long-running server (``echoagent serve --generator fake``) passes
         ``record=False`` and keeps nothing once a session closes.
     """
 
-    def __init__(self, *, compute_seconds: float = 0.0, record: bool = True) -> None:
+    def __init__(self, *, compute_seconds: float = 0.0, record: bool = True,
+                 listens: bool = False) -> None:
         self.compute_seconds = compute_seconds
         self.record = record
-        self._info = GeneratorInfo("fake", "1", JOINT_NAMES, blendshape_names())
+        self._info = GeneratorInfo("fake", "1", JOINT_NAMES, blendshape_names(), listens=listens)
         assert len(self._info.blendshape_names) == NUM_BLENDSHAPES
         self.exemplars_encoded: list[str] = []  # names, in call order (to check caching)
         self.sessions: list[FakeGeneratorSession] = []

@@ -490,3 +490,51 @@ async def test_four_frame_steps_carry_half_a_step_and_keep_the_timeline() -> Non
     audio = np.concatenate([p.audio for p in played])
     np.testing.assert_array_equal(audio[: 5 * half], speech[: 5 * half])
     assert not audio[5 * half :].any()
+
+
+def _control_names(gen: FakeGenerator) -> list[str | None]:
+    return [c.exemplar.name if c and c.exemplar else None for c in gen.sessions[0].controls]
+
+
+async def test_it_listens_while_the_user_talks_over_quiet_steps_only() -> None:
+    gen = FakeGenerator(listens=True)
+    refs: list[str] = []
+
+    def loader(ref: str) -> MotionClip:
+        refs.append(ref)
+        return still_clip(60)
+
+    async with MotionClient(gen, realtime=False, exemplar_loader=loader,
+                            music=music_library()) as c:
+        async for p in c:
+            if p.seq == 2:
+                c.user_speaking(True)  # from seq 4 (seq 3 is already made: look-ahead 1)
+            if p.seq == 6:
+                c.push_audio(tone(2 * STEP_SECONDS), response_id="r1")  # the agent talks over it
+            if p.seq == 12:
+                await c.send_action("raise_up_left_hand")  # an action wins
+            if p.seq == 20:
+                c.user_speaking(False)
+            if p.seq == 26:
+                break
+    names = _control_names(gen)
+    assert refs == ["builtin:listen", "builtin:raise_up_left_hand"]
+    assert gen.exemplars_encoded == ["listen", "raise_up_left_hand"]  # tokenized once
+    assert names[:4] == [None] * 4
+    assert names[4:8] == ["listen"] * 4
+    assert names[8:10] == [None, None]  # the agent's speech: it talks, it does not listen
+    assert names[10:14] == ["listen"] * 4
+    assert names[14:22] == ["raise_up_left_hand"] * 8  # the 2 s gesture
+    assert names[22:] == [None] * (len(names) - 22)  # the user stopped at 22
+
+
+async def test_no_listening_for_a_generator_not_trained_on_it() -> None:
+    gen = FakeGenerator()  # listens=False, like weights from before the `listen` family
+    async with client(gen) as c:
+        async for p in c:
+            if p.seq == 1:
+                c.user_speaking(True)
+            if p.seq == 8:
+                break
+    assert set(_control_names(gen)) == {None}
+    assert gen.exemplars_encoded == []

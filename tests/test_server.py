@@ -46,6 +46,7 @@ async def test_remote_equals_local_for_the_same_seed() -> None:
     async with MotionServer(FakeGenerator(), port=0) as server, RemoteGenerator(server.url) as remote:
         assert remote.info.joint_names == local.info.joint_names
         assert remote.info.blendshape_names == local.info.blendshape_names
+        assert remote.info.listens is False  # as the generator behind it says
         ex_l = await local.encode_exemplar("raise_up_left_hand", _clip())
         ex_r = await remote.encode_exemplar("raise_up_left_hand", _clip())
         np.testing.assert_array_equal(ex_l.tokens, ex_r.tokens)
@@ -516,3 +517,14 @@ async def test_four_frame_sessions_over_the_server_equal_local_ones() -> None:
             kind, header, payload = p.decode_binary(await ws.recv())
             assert kind == p.KIND_MOTION
             assert p.decode_motion(header, payload, 52, 52, frames=4).num_frames == 4
+
+
+async def test_the_hello_says_whether_the_generator_listens() -> None:
+    from echoagent.protocol import hello, info_from_hello
+
+    async with MotionServer(FakeGenerator(listens=True), port=0) as server, \
+            RemoteGenerator(server.url) as remote:
+        assert remote.info.listens is True
+    older = hello(FakeGenerator().info, "0.1.0", {})
+    del older["generator"]["listens"]  # a server from before the field
+    assert info_from_hello(older).listens is False

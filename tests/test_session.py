@@ -17,6 +17,7 @@ from echoagent.events import (
     Interruption,
     ToolCall,
     TurnEnded,
+    UserSpeech,
     UserTranscript,
 )
 from echoagent.motion.clip import MotionClip
@@ -29,6 +30,7 @@ from echoagent.testing import (
     Disconnect,
     FakeGenerator,
     FakeVoiceAgent,
+    Pause,
     motion_energy,
     tone,
 )
@@ -286,3 +288,24 @@ async def test_deprecated_start_still_runs_the_session_and_warns() -> None:
     await s.close()
     assert [p.seq for p in packets] == list(range(len(packets))) and len(packets) >= 2
     assert agent.closed
+
+
+async def test_user_speech_makes_the_avatar_listen_until_the_user_stops() -> None:
+    gen = FakeGenerator(listens=True)
+    agent = FakeVoiceAgent([
+        UserSpeech(True),
+        Pause(0.3),
+        UserSpeech(False),
+        AgentAudio(tone(0.5), response_id="r1"),
+        TurnEnded("r1"),
+    ])
+    async with session(agent, generator=gen) as s:
+        packets = [p async for p in s]
+    names = [c.exemplar.name if c and c.exemplar else None for c in gen.sessions[0].controls]
+    assert len(names) == len(packets)
+    first = names.index("listen")
+    last = len(names) - 1 - names[::-1].index("listen")
+    assert names[first : last + 1] == ["listen"] * (last + 1 - first)  # one stretch
+    speech = [p.seq for p in packets if np.abs(p.audio).max() > 0.05]
+    assert speech and last < speech[0]  # it had stopped listening before the reply
+    assert gen.exemplars_encoded == ["listen"]

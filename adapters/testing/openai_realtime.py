@@ -747,7 +747,8 @@ class FakeOpenAIRealtimeServer(FakeServerBase):
         state: dict[str, Any] = {"item": None, "ms": 0.0, "index": 0}
         conn.speaking = True
         conn.pending_interrupt = None
-        interrupted = False
+        interrupted = spoken = False
+        user_item = ""
         with anyio.CancelScope() as scope:
             conn.turn_scope = scope
             for piece in [*pieces, None]:
@@ -777,6 +778,7 @@ class FakeOpenAIRealtimeServer(FakeServerBase):
             interrupted = True
             text, conn.pending_interrupt = conn.pending_interrupt, None
             spoken = bool(conn.extra.get("interrupt_spoken", True))
+            user_item = self._id("item_user")
             if spoken:
                 await self.send_json(
                     conn,
@@ -784,7 +786,7 @@ class FakeOpenAIRealtimeServer(FakeServerBase):
                         "type": "input_audio_buffer.speech_started",
                         "event_id": self._id("event"),
                         "audio_start_ms": 1000,
-                        "item_id": self._id("item_user"),
+                        "item_id": user_item,
                     },
                 )
             if self.send_stale_audio and state["item"] is not None:
@@ -809,9 +811,19 @@ class FakeOpenAIRealtimeServer(FakeServerBase):
         )
         self.responses_done.append(done)
         self._notify()
+        if interrupted and spoken:  # the interrupting user stops talking, as VAD hears it
+            await self.send_json(
+                conn,
+                {
+                    "type": "input_audio_buffer.speech_stopped",
+                    "event_id": self._id("event"),
+                    "audio_end_ms": 1800,
+                    "item_id": user_item,
+                },
+            )
         if interrupted and text:
             conn.extra["interrupt_spoken"] = False
-            await self._committed(conn, self._id("item_user"), text)
+            await self._committed(conn, user_item, text)
             await conn.send_inbox.send(("user", text))
             return
         # Calls that expect an answer must get one (the client then sends

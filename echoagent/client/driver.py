@@ -62,6 +62,7 @@ from echoagent.client.timeline import (
     StartMusic,
     StepState,
     StopMusic,
+    UserSpeaking,
     action_result,
     apply_requests,
     music_title_after,
@@ -88,6 +89,8 @@ log = logging.getLogger("echoagent.client")
 FloatArray = npt.NDArray[np.float32]
 # a barge-in this close to the next packet's pts (plus two recent steps) lets that packet play
 REGENERATE_MARGIN_SECONDS = 0.015
+# What the avatar does while the user talks (the corpus's `listen` family).
+LISTEN_EXEMPLAR = "builtin:listen"
 
 
 @dataclass
@@ -134,6 +137,9 @@ class MotionClient:
     actions:    the `ActionLibrary` `send_action` resolves names in (default: built-ins).
     music:      the `MusicLibrary` `play_music` searches (default: the bundled tracks).
     exemplar_loader: ``ref -> MotionClip`` (default ``echoagent.motion.exemplars.load_exemplar``).
+    listen_exemplar: the clip reference sent while the user talks (`user_speaking`) over a
+                quiet step, when the generator was trained to follow it
+                (`GeneratorInfo.listens`); None turns listening off.
     clock:      ``() -> seconds``, the time source of the playout clock.
 
     The client is entered and left with ``async with`` in one task; `run` is the step
@@ -151,6 +157,7 @@ class MotionClient:
         music: MusicLibrary | None = None,
         player: MusicPlayer | None = None,
         exemplar_loader: Callable[[str], Any] | None = None,
+        listen_exemplar: str | None = LISTEN_EXEMPLAR,
         clock: Callable[[], float] = time.monotonic,
     ) -> None:
         self.generator = generator
@@ -167,6 +174,8 @@ class MotionClient:
         self.step = self.config.step  # 8 frames, or 4 (GeneratorConfig.step_frames)
         self.clock: PlayoutClock = make_clock(realtime, clock, self.step)
         self.exemplars = ExemplarCache(generator, actions, exemplar_loader)
+        self.listen_exemplar = listen_exemplar
+        self._listen: Exemplar | None = None  # tokenized when the session opens
         self.stats = ClientStats()
         self._music_library = music
         self._player = player or MusicPlayer()
@@ -223,6 +232,8 @@ class MotionClient:
     async def run(self, *, task_status: anyio.abc.TaskStatus[None] = anyio.TASK_STATUS_IGNORED) -> None:
         """Open the generator session and run the step loop until `aclose` (or `finish`)."""
         self._session = await self.generator.open(self.config)
+        if self.listen_exemplar is not None and self.generator.info.listens:
+            self._listen = await self.exemplars.load_ref("listen", self.listen_exemplar)
         task_status.started()
         try:
             await self._loop()
@@ -278,6 +289,12 @@ class MotionClient:
         """The agent finished a response: flush the resampler tails of its audio."""
         self._intake.end_response(response_id, self.clock.now())
         self._wake.set()
+
+    def user_speaking(self, speaking: bool) -> None:
+        """The user started (True) or stopped talking, from the step after this call: on
+        the steps in between without agent speech or music the generator gets the
+        listening exemplar (small nods, calm hands) unless an action runs."""
+        self._request(UserSpeaking(bool(speaking)))
 
     def add_event(self, event: AnyPacketEvent) -> None:
         """Attach an event to the next packet generated (transcripts, tool calls, ...)."""
@@ -506,8 +523,7 @@ class MotionClient:
         music, music_state = self._player.render(state.music, speech)
         state = replace(state, music=music_state)
         audio = speech if music is None else np.clip(speech + music, -1.0, 1.0).astype(np.float32)
-        running = state.running
-        control = Control(exemplar=running.exemplar) if running is not None else None
+        control = self._control(state, listening=not pieces and music is None)
 
         t_start = self.clock.now()
         chunk, advanced = await self._step_generator(seq, audio, control, events)
@@ -541,6 +557,16 @@ class MotionClient:
         self._out_ready.set()
 
     # --- packets out ------------------------------------------------------------------
+
+    def _control(self, state: StepState, listening: bool) -> Control | None:
+        """The running action's exemplar; else, while the user talks over a quiet step,
+        the listening one; else none."""
+        running = state.running
+        if running is not None:
+            return Control(exemplar=running.exemplar)
+        if listening and state.user_speaking and self._listen is not None:
+            return Control(exemplar=self._listen)
+        return None
 
     def __aiter__(self) -> AsyncIterator[Packet]:
         return self.packets()

@@ -27,6 +27,7 @@ class ExemplarCache:
         self._actions = actions
         self._loader = loader
         self._cache: dict[str, Exemplar] = {}
+        self._refs: dict[str, Exemplar] = {}  # exemplars by clip reference (not actions)
         self._locks: dict[str, anyio.Lock] = {}
 
     def __len__(self) -> int:
@@ -69,6 +70,26 @@ class ExemplarCache:
             exemplar = await self.generator.encode_exemplar(name, clip)
             self._cache[name] = exemplar
             return exemplar
+
+    async def load_ref(self, name: str, ref: str) -> Exemplar | None:
+        """The exemplar of a clip reference that is not an action (the listening clip),
+        tokenized once; None, logged, when it cannot be loaded or tokenized."""
+        cached = self._refs.get(ref)
+        if cached is not None:
+            return cached
+        loader = self._loader
+        if loader is None:
+            from echoagent.motion.exemplars import load_exemplar
+
+            loader = load_exemplar
+        try:
+            clip = await anyio.to_thread.run_sync(loader, ref)
+            exemplar = await self.generator.encode_exemplar(name, clip)
+        except Exception as err:  # the stream goes on without it
+            log.warning("cannot load the %s exemplar %r: %s", name, ref, err)
+            return None
+        self._refs[ref] = exemplar
+        return exemplar
 
     async def prefetch(self, names: list[str] | None = None) -> int:
         """Tokenize the exemplars of ``names`` (default: every action), one after another;

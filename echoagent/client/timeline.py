@@ -1,7 +1,7 @@
 """The timeline of requests: what a step depends on besides speech, as a pure reducer.
 
-`send_action`, `play_music`, `stop_music` and a barge-in's end of the running gesture are
-typed requests; `apply_requests(state, requests, seq, player)` applies the requests queued
+`send_action`, `play_music`, `stop_music`, a barge-in's end of the running gesture and the
+user starting or stopping to talk are typed requests; `apply_requests(state, requests, seq, player)` applies the requests queued
 before step ``seq`` to the state of the previous step and returns the step's state and the
 packet events that say what changed. No clock, no generator, no I/O: the client snapshots
 the state per step, so a rollback rewinds it exactly.
@@ -57,7 +57,14 @@ class EndGesture:
     """A barge-in ends the running gesture (it belonged to the interrupted response)."""
 
 
-Request = StartAction | StartMusic | StopMusic | EndGesture
+@dataclass(frozen=True)
+class UserSpeaking:
+    """The user started (True) or stopped talking: the avatar listens meanwhile."""
+
+    speaking: bool
+
+
+Request = StartAction | StartMusic | StopMusic | EndGesture | UserSpeaking
 
 
 @dataclass(frozen=True, eq=False)
@@ -67,6 +74,7 @@ class StepState:
     music: MusicState
     gesture: RunningAction | None = None
     posture: RunningAction | None = None
+    user_speaking: bool = False
 
     @property
     def running(self) -> RunningAction | None:
@@ -104,6 +112,7 @@ def apply_requests(state: StepState, requests: Sequence[Request], seq: int,
                    player: MusicPlayer) -> tuple[StepState, list[AnyPacketEvent]]:
     """The state of step ``seq`` and the events its packet carries."""
     gesture, posture, music = state.gesture, state.posture, state.music
+    user_speaking = state.user_speaking
     events: list[AnyPacketEvent] = []
     for request in requests:
         match request:
@@ -129,12 +138,14 @@ def apply_requests(state: StepState, requests: Sequence[Request], seq: int,
                 if music.playing:
                     events.append(MusicStopped(music.title, seq))
                     music = player.stop(music)
+            case UserSpeaking(speaking=speaking):
+                user_speaking = speaking
             case _:
                 assert_never(request)
     if gesture is not None and gesture.end_seq is not None and seq >= gesture.end_seq:
         events.append(gesture_ended(gesture, posture))
         gesture = None
-    return StepState(music, gesture, posture), events
+    return StepState(music, gesture, posture, user_speaking), events
 
 
 def music_title_after(state: StepState, requests: Sequence[Request]) -> str | None:
@@ -146,7 +157,7 @@ def music_title_after(state: StepState, requests: Sequence[Request]) -> str | No
                 title = track.title
             case StopMusic():
                 title = None
-            case StartAction() | EndGesture():
+            case StartAction() | EndGesture() | UserSpeaking():
                 pass
             case _:
                 assert_never(request)

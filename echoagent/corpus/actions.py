@@ -45,6 +45,8 @@ class ActionFamily:
     description: str
     seconds: tuple[float, float]  # how long one performance takes
     apply: Apply
+    # What an episode of it hears (None: mostly speech, as `generate_clip` draws it).
+    episode_audio: Literal["speech", "music", "idle"] | None = None
 
 
 # --- arm IK -----------------------------------------------------------------------------
@@ -633,6 +635,27 @@ def _nervous(ch: Channels, rng: np.random.Generator, t0: float, t1: float) -> No
     ch.add("head_pitch", w * 5 * D)
 
 
+def _listen(ch: Channels, rng: np.random.Generator, t0: float, t1: float) -> None:
+    """Listening while the user talks: a small nod every 1-2.4 s, the head tilted a
+    little and slightly down, the hands let go to the rest pose (no gestures)."""
+    w = envelope(ch.t, t0, t1, rng.uniform(0.35, 0.5), rng.uniform(0.4, 0.6))
+    _own_head(ch, w)
+    for s in ("l", "r"):
+        for k in ("arm_abd", "arm_flex", "elbow", "pron", "wrist_flex"):
+            ch.blend(f"{s}_{k}", REST.get(k, 0.0), w * 0.7)
+        hand_shape(ch, w * 0.7, s, "relaxed")
+    t = t0 + rng.uniform(0.2, 0.6)
+    while t < t1 - 0.45:
+        ph = np.clip((ch.t - t) / rng.uniform(0.35, 0.55), 0.0, 1.0)
+        dip = np.sin(np.pi * ph) ** 2 * rng.uniform(6, 10) * D
+        ch.add("head_pitch", w * dip)
+        ch.add("neck_pitch", w * 0.3 * dip)
+        t += rng.uniform(1.0, 2.4)
+    tilt = rng.uniform(3, 6) * D * rng.choice([-1.0, 1.0])
+    ch.add("head_roll", w * (tilt + noise(rng, ch.t, 0.25, 2 * D)))
+    ch.add("head_pitch", w * rng.uniform(2, 4) * D)
+
+
 _G: Literal["gesture"] = "gesture"
 _P: Literal["posture"] = "posture"
 
@@ -687,6 +710,10 @@ ACTION_FAMILIES: dict[str, ActionFamily] = {f.name: f for f in [
     ActionFamily("tired", _P, False, "tired: slouched, heavy arms", (2.0, 2.0), _tired),
     ActionFamily("nervous", _P, False, "nervous: shoulders up, fidgeting hands", (2.0, 2.0),
                  _nervous),
+    # Not a tool action: the client sends it while the user talks (held out by default,
+    # like `wave`, so corpora built before it existed build the same).
+    ActionFamily("listen", _G, False, "listen: small nods and head tilts, calm hands",
+                 (4.0, 8.0), _listen, episode_audio="idle"),
 ]}
 
 BUILTIN_ACTIONS: tuple[str, ...] = tuple(n for n, f in ACTION_FAMILIES.items() if f.builtin)

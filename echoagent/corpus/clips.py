@@ -38,7 +38,9 @@ from .actions import ACTION_FAMILIES
 F32 = npt.NDArray[np.float32]
 
 KINDS: tuple[str, ...] = ("speech", "music", "idle", "action_episode", "exemplar", "turns")
-DEFAULT_EXCLUDE: tuple[str, ...] = ("wave",)  # held out: the example plugin's action
+# Held out unless asked for: the example plugin's action, and listening (added later: a
+# corpus command from before it builds the same clips).
+DEFAULT_EXCLUDE: tuple[str, ...] = ("wave", "listen")
 DEFAULT_ESPEAK_SHARE = 0.3  # of speech audio spoken by espeak-ng (when it is installed)
 _KIND_CODE = {k: i + 1 for i, k in enumerate(KINDS)}
 # Moods a `neutral` episode starts in before letting go of them.
@@ -341,7 +343,7 @@ def generate_clip(kind: str, seed: int, seconds: float | None = None, **opts: An
     - music: ``genre`` (one of `GENRES`), ``bpm``;
     - action_episode: ``action`` (default: seeded pick, 60 % built-ins), ``audio``
       ("speech" | "music" | "idle", default mostly speech), ``exemplar_seed``;
-    - action_episode / exemplar: ``exclude_actions`` (default ``("wave",)``: held out);
+    - action_episode / exemplar: ``exclude_actions`` (default `DEFAULT_EXCLUDE`: held out);
     - exemplar: ``action``.
     """
     if kind not in KINDS:

@@ -156,6 +156,9 @@ def plan_corpus(hours: float, seed: int = 0, mix: Mapping[str, float] | None = N
         if kind in ("action_episode", "exemplar"):
             opts["action"] = cycle[n_action % len(cycle)]
             n_action += 1
+            heard = ACTION_FAMILIES[opts["action"]].episode_audio
+            if kind == "action_episode" and heard is not None:
+                opts["audio"] = heard
         if music_bed > 0 and kind in ("speech", "action_episode"):
             opts["music_bed"] = music_bed
         # Length is known without generating: mirror generate_clip's seeded draw.

@@ -51,6 +51,7 @@ class EvalSpec:
     n_idle: int = 2
     n_turns: int = 12  # clips with cuts (speech / music, then silence) for the stop measures
     confusion_seeds: int = 6  # clips of each confusing kind of speech (the dance detector)
+    listening_seeds: int = 8  # streams with a user turn (`echoagent.eval.listening`)
     turns_seconds: float = 20.0
     seconds: float = 12.0
     action_seeds: int = 20
@@ -290,6 +291,7 @@ class QualityReport:
     domains: dict[str, dict[str, dict[str, Any]]] = field(default_factory=dict)
     stops: dict[str, dict[str, dict[str, float]]] = field(default_factory=dict)
     dancing: dict[str, dict[str, float]] = field(default_factory=dict)
+    listening: dict[str, dict[str, dict[str, float]]] = field(default_factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
         return {"rows": self.rows, "silence_stream_ratio": self.silence_stream_ratio,
@@ -297,7 +299,7 @@ class QualityReport:
                 "command": self.command, "notes": self.notes,
                 "domains": {m: {k: {r: vars(v) for r, v in rows.items()}
                                 for k, rows in d.items()} for m, d in self.domains.items()},
-                "stops": self.stops, "dancing": self.dancing}
+                "stops": self.stops, "dancing": self.dancing, "listening": self.listening}
 
     def markdown(self) -> str:
         def f(x: float, nd: int = 3) -> str:
@@ -363,6 +365,14 @@ class QualityReport:
             for name, r in self.dancing.items():
                 lines.append(f"| {name} | " + " | ".join(
                     f"{r[c]:.0%}" if c in r else "–" for c in cols) + " |")
+        for model, rows in self.listening.items():
+            lines += ["", f"Listening, {model} ({self.spec.listening_seeds} streams: the "
+                      "avatar speaks, the user talks while the client sends the `listen` "
+                      "exemplar, the avatar speaks again; `echoagent.eval.listening`; the "
+                      "first second of each stretch left out):", "",
+                      "| stretch | nods per 4 s | wrist speed cm/s |", "|---|---|---|"]
+            for name, r in rows.items():
+                lines.append(f"| {name} | {r['nods_per_4s']:.2f} | {r['wrist_cm_s']:.1f} |")
         for model, acts in self.actions.items():
             lines += ["", f"`send_action` adherence, {model} ({self.spec.action_seeds} seeds; "
                       "detector hit rate in the action's window from the moment it is sent, "
@@ -440,11 +450,18 @@ def run_quality(
                 zip(held, shuffled, strict=True)]
     rows["baseline: real clip, wrong audio"] = score_row(shuffled, held_cut, gt_pos)
     acts = {}
+    listening: dict[str, dict[str, dict[str, float]]] = {}
     for name in action_models:
         say(f"send_action adherence with {name} ...")
         acts[name] = action_adherence(models[name], spec)
+        if spec.listening_seeds:
+            from echoagent.eval.listening import listening_rows
+
+            say(f"listening with {name} ...")
+            listening[name] = listening_rows(models[name], generate_many, spec,
+                                             spec.listening_seeds)
     return QualityReport(rows, ratio, acts, spec, time.perf_counter() - t0, command,
-                         domains=domains, stops=stops, dancing=dancing)
+                         domains=domains, stops=stops, dancing=dancing, listening=listening)
 
 
 def write_section(path: Path, markdown: str) -> None:
@@ -488,6 +505,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--confusion-clips", type=int, default=None,
                     help="clips of each confusing kind of speech for the dance detector "
                          f"(default {EvalSpec.confusion_seeds}; 20 or more resolve 5 %%)")
+    ap.add_argument("--listening-clips", type=int, default=None,
+                    help="streams with a user turn for the listening measure (default: "
+                         f"{EvalSpec.listening_seeds}; 0 skips it)")
     ap.add_argument("--turns-clips", type=int, default=None,
                     help="held-out `turns` clips for the clean-stop measures "
                          f"(default {EvalSpec.n_turns}: about 10 speech and 3 music cuts)")
@@ -495,12 +515,14 @@ def main(argv: list[str] | None = None) -> int:
     torch.set_num_threads(args.threads)
     spec = EvalSpec() if not args.quick else EvalSpec(n_speech=2, n_music=2, n_idle=1,
                                                        n_turns=2, confusion_seeds=2, seconds=8.0,
+                                                       listening_seeds=2,
                                                        action_seeds=4)
     spec = replace(spec, temperature=args.temperature, sampling_seed=args.sampling_seed,
                    exemplar_strength=args.exemplar_strength,
                    exemplar_guidance=args.exemplar_guidance)
     for flag, value, name in (("--confusion-clips", args.confusion_clips, "confusion_seeds"),
-                              ("--turns-clips", args.turns_clips, "n_turns")):
+                              ("--turns-clips", args.turns_clips, "n_turns"),
+                              ("--listening-clips", args.listening_clips, "listening_seeds")):
         if value is not None:
             if value < 0:
                 ap.error(f"{flag} must be >= 0")

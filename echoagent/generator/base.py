@@ -156,6 +156,9 @@ class GeneratorInfo:
     joint_names: tuple[str, ...]
     blendshape_names: tuple[str, ...]
     samples_per_step: int = SAMPLES_PER_STEP
+    # Trained on the `listen` family: clients send it while the user talks
+    # (`MotionClient.user_speaking`); weights without it would do something else.
+    listens: bool = False
 
 
 @runtime_checkable

@@ -20,6 +20,7 @@ import anyio
 import numpy as np
 import numpy.typing as npt
 
+from echoagent.errors import WeightsError
 from echoagent.generator.base import (
     Control,
     Exemplar,
@@ -266,6 +267,7 @@ class LocalGenerator:
         self._batch = batch
         self._batcher: _Batcher | None = None
         self._load_lock = threading.Lock()
+        self._listening: bool | None = None
 
     @classmethod
     def random_init(
@@ -282,8 +284,23 @@ class LocalGenerator:
 
         return GeneratorInfo(
             name="echoagent-local", version=VERSION, joint_names=JOINT_NAMES,
-            blendshape_names=ARKIT_BLENDSHAPES,
+            blendshape_names=ARKIT_BLENDSHAPES, listens=self._listens(),
         )
+
+    def _listens(self) -> bool:
+        """Whether the weights were trained on the `listen` family (their manifest says)."""
+        if self._listening is None:
+            self._listening = False  # an engine handed in (tests, random init): unknown
+            if self._engine is None or self._weights is not None:
+                from echoagent.generator.weights import read_manifest
+
+                try:
+                    files = read_manifest(self._weights)["files"]
+                except WeightsError:  # `load` reports it
+                    return False
+                meta = files.get(f"{GENERATOR_WEIGHTS}.pt", {}).get("meta", {})
+                self._listening = "listen" in meta.get("actions", ())
+        return self._listening
 
     def load(self) -> StreamingEngine:
         """Load the models now (blocking: call it from a worker thread in async code) and

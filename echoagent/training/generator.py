@@ -556,7 +556,9 @@ def train_generator(opts: TrainOptions) -> TrainResult:
     weights: list[Path] = []
     if opts.export:
         meta = {"variant": opts.variant or "tiny", "train": asdict(tcfg), "steps": loop.step,
-                "seconds": round(loop.seconds, 1), "eval": result_eval, "seed": opts.seed}
+                "seconds": round(loop.seconds, 1), "eval": result_eval, "seed": opts.seed,
+                # the exemplar families it was trained to follow (`GeneratorInfo.listens`)
+                "actions": sampler.action_names}
         weights.append(save_weights(
             tcfg.weights_name, {k: v for k, v in model.state_dict().items()}, lm_cfg.to_dict(),
             opts.out,

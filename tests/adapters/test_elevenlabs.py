@@ -41,6 +41,8 @@ from echoagent.events import (
     SessionStarted,
     ToolCall,
     TurnEnded,
+    UserSpeech,
+    UserTranscript,
 )
 from echoagent.tools import (
     HeadlessAvatar,
@@ -520,3 +522,24 @@ async def test_alignment_arrives_as_a_typed_event_after_its_audio() -> None:
     assert timing.chars == ("H", "e", "y") and len(timing.start_ms) == 3
     assert timing.event_id == 1 and timing.start_ms[0] == 0.0
     assert isinstance(events[events.index(timing) - 1], AgentAudio)
+
+
+def test_vad_scores_become_user_speech_with_hysteresis() -> None:
+    tr = ElevenLabsTranslator(ElevenLabsConfig(agent_id="a"))
+    tr.start()
+
+    def vad(score: object) -> list[Event]:
+        return tr.receive(json.dumps({"type": "vad_score", "vad_score_event": {"vad_score": score}}))
+
+    assert vad(0.2) == [] and vad(0.55) == []
+    assert vad(0.95) == [UserSpeech(True)]
+    assert vad(0.9) == [] and vad(0.4) == []  # between the thresholds: still talking
+    assert vad(0.1) == [UserSpeech(False)]
+    assert vad(0.1) == []
+    assert vad(0.7) == [UserSpeech(True)]
+    done = tr.receive(json.dumps({"type": "user_transcript",
+                                  "user_transcription_event": {"user_transcript": "hi there"}}))
+    assert done == [UserSpeech(False), UserTranscript("hi there", final=True)]
+    (err,) = vad("loud")  # malformed: the session hears of it and goes on
+    assert err.type == "agent_error" and "vad_score" in err.message
+    assert vad(0.8) == [UserSpeech(True)]

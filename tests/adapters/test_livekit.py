@@ -206,3 +206,38 @@ async def test_agent_tool_without_a_worker_answers_with_an_error_text():
 
     text = await EchoAvatarSession().call_tool("stop_music", {})
     assert text.startswith("tool stop_music failed: the avatar worker did not answer")
+
+
+@pytest.mark.anyio
+async def test_the_user_state_reaches_the_worker_and_the_avatar_listens():
+    """The agent session's ``user_state_changed`` goes to the worker (the RPC hop is a
+    direct call here, as above) and its avatar listens until the user stops."""
+    from types import SimpleNamespace
+
+    from adapters.livekit import EchoAvatarSession
+
+    gen = FakeGenerator(listens=True)
+    out = QueueAudioOutput(sample_rate=24_000)
+    async with Running(AvatarWorker(out, gen, output=MemoryOutput())) as worker:
+        session = EchoAvatarSession()
+        sent: list[tuple[str, str]] = []
+
+        async def rpc(payload: str, method: str = "") -> str:
+            sent.append((method, payload))
+            return worker.answer_user_speech(payload)
+
+        session._rpc = rpc  # type: ignore[method-assign]
+        await asyncio.sleep(0.3)
+        session._on_user_state(SimpleNamespace(old_state="listening", new_state="speaking"))
+        await asyncio.sleep(1.2)
+        session._on_user_state(SimpleNamespace(old_state="speaking", new_state="away"))
+        session._on_user_state(SimpleNamespace(old_state="away", new_state="listening"))
+        await asyncio.sleep(0.8)
+        assert json.loads(worker.answer_user_speech('{"speaking": "yes"}'))["ok"] is False
+    assert sent == [("echoagent.user_speech", '{"speaking": true}'),
+                    ("echoagent.user_speech", '{"speaking": false}')]  # away -> listening: none
+    names = [c.exemplar.name if c and c.exemplar else None for c in gen.sessions[0].controls]
+    first = names.index("listen")
+    last = len(names) - 1 - names[::-1].index("listen")
+    assert first > 0 and last < len(names) - 1 and last + 1 - first >= 3
+    assert names[first : last + 1] == ["listen"] * (last + 1 - first)

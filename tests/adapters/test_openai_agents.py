@@ -61,6 +61,8 @@ async def test_realtime_session_drives_the_avatar(tmp_path: Path) -> None:
             await fake.wait_until(lambda: avatar.avatar.client.queued_seconds == 0, timeout=10)
             await anyio.sleep(0.4)
     assert {"audio", "audio_end", "audio_interrupted", "tool_start", "tool_end"} <= set(kinds)
+    assert avatar.user_speech[:2] == [True, False]  # the barge-in's VAD: the user talked
+    assert avatar.avatar.client._state.user_speaking is False
 
     # tools: the SDK ran the avatar's function tools; the invalid call got dispatch's error
     outputs = [m["output"] for m in fake.tool_outputs.values()]

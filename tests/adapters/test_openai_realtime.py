@@ -36,6 +36,7 @@ from echoagent.events import (
     Reconnected,
     ToolCall,
     TurnEnded,
+    UserSpeech,
 )
 from echoagent.tools import HeadlessAvatar, ToolContext, builtin_registry, dispatch
 
@@ -295,8 +296,12 @@ def test_without_server_interrupt_the_client_cancels() -> None:
         is False
     )
     tr.receive(json.dumps({"type": "response.created", "response": {"id": "r1"}}))
-    (intr,) = tr.receive(json.dumps({"type": "input_audio_buffer.speech_started", "item_id": "u"}))
+    intr, speech = tr.receive(
+        json.dumps({"type": "input_audio_buffer.speech_started", "item_id": "u"}))
     assert intr.type == "interruption" and intr.response_id == "r1"
+    assert speech == UserSpeech(True)  # the barge-in first, then the avatar listens
+    assert tr.receive(json.dumps({"type": "input_audio_buffer.speech_stopped", "item_id": "u",
+                                  "audio_end_ms": 900})) == [UserSpeech(False)]
     (cancel,) = [json.loads(f) for f in tr.data_to_send()]
     assert cancel["type"] == "response.cancel" and cancel["response_id"] == "r1"
 

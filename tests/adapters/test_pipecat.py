@@ -25,6 +25,8 @@ from pipecat.frames.frames import (
     TTSAudioRawFrame,
     TTSStartedFrame,
     TTSStoppedFrame,
+    UserStartedSpeakingFrame,
+    UserStoppedSpeakingFrame,
 )
 from pipecat.pipeline.pipeline import Pipeline
 from pipecat.processors.aggregators.llm_context import LLMContext
@@ -318,3 +320,19 @@ async def test_a_failing_avatar_reports_an_error_and_lets_speech_through():
     assert len(errors) == 1 and "no model here" in errors[0].error
     sent_audio = [f for f in frames if isinstance(f, TTSAudioRawFrame)]
     assert [f for f in down if isinstance(f, TTSAudioRawFrame)] == sent_audio  # unchanged
+
+
+@pytest.mark.anyio
+async def test_the_avatar_listens_between_the_user_speaking_frames():
+    gen = FakeGenerator(listens=True)
+    svc = EchoAvatarService(gen)
+    started, stopped = UserStartedSpeakingFrame(), UserStoppedSpeakingFrame()
+    down, _ = await run_test(svc, frames_to_send=[SleepFrame(0.3), started, SleepFrame(1.2),
+                                                  stopped, SleepFrame(0.8)])
+    assert any(f is started for f in down) and any(f is stopped for f in down)  # they go on
+    names = [c.exemplar.name if c and c.exemplar else None for c in gen.sessions[0].controls]
+    first = names.index("listen")
+    last = len(names) - 1 - names[::-1].index("listen")
+    assert first > 0 and last < len(names) - 1  # quiet before, and again after it stopped
+    assert names[first : last + 1] == ["listen"] * (last + 1 - first)
+    assert last + 1 - first >= 3  # ~1.2 s of the user talking, at 266.7 ms a step

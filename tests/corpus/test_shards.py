@@ -92,7 +92,7 @@ def test_cli_build_show_export_round_trip(tmp_path: Path) -> None:
                               "--seed", "3"], capture_output=True, text=True, timeout=120)
     assert r.returncode == 0, r.stderr
     manifest = read_manifest(out)
-    assert manifest["seed"] == 3 and manifest["exclude_actions"] == ["wave"]
+    assert manifest["seed"] == 3 and manifest["exclude_actions"] == ["wave", "listen"]
     r = subprocess.run(exe + ["corpus", "show", str(out)], capture_output=True, text=True,
                        timeout=60)
     assert r.returncode == 0 and "total" in r.stdout
@@ -120,3 +120,15 @@ def test_parallel_build_writes_the_same_shards(tmp_path: Path) -> None:
     b = json.loads(build_corpus(tmp_path / "b", hours=0.004, seed=2, workers=2).read_text())
     assert [s["sha256"] for s in a["shards"]] == [s["sha256"] for s in b["shards"]]
     assert a["counts"] == b["counts"]
+
+
+def test_listen_is_held_out_unless_asked_for_and_its_episodes_hear_room_tone() -> None:
+    from echoagent.corpus import plan_corpus
+
+    held = plan_corpus(4.0, seed=0)
+    assert not any(o.get("action") == "listen" for _k, _s, o in held)
+    with_listen = plan_corpus(4.0, seed=0, exclude_actions=("wave",))
+    episodes = [o for k, _s, o in with_listen if k == "action_episode" and o["action"] == "listen"]
+    assert episodes and all(o["audio"] == "idle" for o in episodes)
+    others = [o for k, _s, o in with_listen if k == "action_episode" and o["action"] != "listen"]
+    assert others and not any("audio" in o for o in others)  # drawn as before

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import anyio
 import numpy as np
 import pytest
@@ -153,3 +155,20 @@ def test_missing_weights_raise_weights_error(tmp_path) -> None:
 @pytest.fixture
 def anyio_backend() -> str:
     return "asyncio"
+
+
+def test_info_says_it_listens_when_the_weights_were_trained_on_listen(tmp_path: Path) -> None:
+    import json
+
+    def weights(actions: list[str] | None) -> Path:
+        d = tmp_path / f"w{len(list(tmp_path.iterdir()))}"
+        d.mkdir()
+        meta = {} if actions is None else {"actions": actions}
+        (d / "manifest.json").write_text(json.dumps(
+            {"format": 1, "files": {"generator.pt": {"name": "generator", "meta": meta}}}))
+        return d
+
+    assert LocalGenerator(weights(["angry", "listen", "wave"])).info.listens is True
+    assert LocalGenerator(weights(["angry", "wave"])).info.listens is False
+    assert LocalGenerator(weights(None)).info.listens is False  # trained before the field
+    assert LocalGenerator(tmp_path / "nowhere").info.listens is False
