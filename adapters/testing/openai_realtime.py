@@ -593,26 +593,16 @@ class FakeOpenAIRealtimeServer(FakeServerBase):
             conn.extra["pending_speech"].append(text)  # the client's commit ends the turn
             return
         user_item = self._id("item_user")
-        await self.send_json(
-            conn,
-            {
-                "type": "input_audio_buffer.speech_started",
-                "event_id": self._id("event"),
-                "audio_start_ms": 1000,
-                "item_id": user_item,
-            },
-        )
-        await self.send_json(
-            conn,
-            {
-                "type": "input_audio_buffer.speech_stopped",
-                "event_id": self._id("event"),
-                "audio_end_ms": 1800,
-                "item_id": user_item,
-            },
-        )
+        await self._vad(conn, user_item, started=True)
+        await self._vad(conn, user_item, started=False)
         await self._committed(conn, user_item, text)
         await conn.send_inbox.send(("user", text))  # create_response: true
+
+    async def _vad(self, conn: ConnState, user_item: str, *, started: bool) -> None:
+        """Server VAD hears the user start (1.0 s into the buffer) or stop (at 1.8 s)."""
+        edge = {"type": "input_audio_buffer.speech_started", "audio_start_ms": 1000} if started \
+            else {"type": "input_audio_buffer.speech_stopped", "audio_end_ms": 1800}
+        await self.send_json(conn, {**edge, "event_id": self._id("event"), "item_id": user_item})
 
     async def _committed(self, conn: ConnState, user_item: str, text: str) -> None:
         await self.send_json(
@@ -780,15 +770,7 @@ class FakeOpenAIRealtimeServer(FakeServerBase):
             spoken = bool(conn.extra.get("interrupt_spoken", True))
             user_item = self._id("item_user")
             if spoken:
-                await self.send_json(
-                    conn,
-                    {
-                        "type": "input_audio_buffer.speech_started",
-                        "event_id": self._id("event"),
-                        "audio_start_ms": 1000,
-                        "item_id": user_item,
-                    },
-                )
+                await self._vad(conn, user_item, started=True)
             if self.send_stale_audio and state["item"] is not None:
                 import numpy as np
 
@@ -812,15 +794,7 @@ class FakeOpenAIRealtimeServer(FakeServerBase):
         self.responses_done.append(done)
         self._notify()
         if interrupted and spoken:  # the interrupting user stops talking, as VAD hears it
-            await self.send_json(
-                conn,
-                {
-                    "type": "input_audio_buffer.speech_stopped",
-                    "event_id": self._id("event"),
-                    "audio_end_ms": 1800,
-                    "item_id": user_item,
-                },
-            )
+            await self._vad(conn, user_item, started=False)
         if interrupted and text:
             conn.extra["interrupt_spoken"] = False
             await self._committed(conn, user_item, text)

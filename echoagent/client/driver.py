@@ -556,8 +556,6 @@ class MotionClient:
         self._out.append(packet)
         self._out_ready.set()
 
-    # --- packets out ------------------------------------------------------------------
-
     def _control(self, state: StepState, listening: bool) -> Control | None:
         """The running action's exemplar; else, while the user talks over a quiet step,
         the listening one; else none."""
@@ -567,6 +565,8 @@ class MotionClient:
         if listening and state.user_speaking and self._listen is not None:
             return Control(exemplar=self._listen)
         return None
+
+    # --- packets out ------------------------------------------------------------------
 
     def __aiter__(self) -> AsyncIterator[Packet]:
         return self.packets()

@@ -424,9 +424,19 @@ def run_quality(
         if turns:
             gen_turns = generate_many(engine, [a for a, _m, _meta in turns],
                                       list(range(len(turns))), spec)
-            stops[name] = stop_rows([_positions(c) for c in gen_turns], turns_gt,
-                                    [meta for _a, _m, meta in turns],
+            metas = [meta for _a, _m, meta in turns]
+            stops[name] = stop_rows([_positions(c) for c in gen_turns], turns_gt, metas,
                                     rows["ground truth"]["idle_speed"])
+            if spec.listening_seeds:  # a speech cut as a barge-in: the user talks after it
+                from echoagent.eval.listening import barge_in_controls
+
+                heard = generate_many(engine, [a for a, _m, _meta in turns],
+                                      list(range(len(turns))), spec,
+                                      barge_in_controls(engine, metas))  # type: ignore[arg-type]
+                listened = stop_rows([_positions(c) for c in heard], turns_gt, metas,
+                                     rows["ground truth"]["idle_speed"])
+                stops[f"{name}, the listen exemplar after speech cuts"] = {
+                    k: v for k, v in listened.items() if k.startswith("speech")}
         if spec.confusion_seeds:
             def made(audios: list[np.ndarray], engine: Any = engine) -> list[np.ndarray]:
                 n = SAMPLES_PER_STEP * (min(a.size for a in audios) // SAMPLES_PER_STEP)

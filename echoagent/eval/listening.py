@@ -155,5 +155,28 @@ def listening_rows(engine: Any, generate: Callable[..., list[MotionClip]], spec:
     return rows
 
 
-__all__ = ["count_nods", "head_pitch", "listening_rows", "listening_streams", "stretch_stats",
+def barge_in_controls(engine: Any, metas: list[dict[str, Any]]
+                      ) -> list[Callable[[int], Control | None]]:
+    """Per held-out ``turns`` clip: the `listen` exemplar on the steps of each silence
+    that follows a speech cut, as `MotionClient` sends it when the cut is a barge-in
+    (the user talks over the silence), from the first step after the cut."""
+    from echoagent.motion.exemplars import load_exemplar
+
+    ex = engine.encode_exemplar("listen", load_exemplar("builtin:listen"))
+    out = []
+    for meta in metas:
+        spans = []
+        stretches = meta.get("stretches", [])
+        for (kind, _t0, cut), nxt in zip(stretches, stretches[1:], strict=False):
+            if kind == "speech" and nxt[0] == "silence":
+                spans.append((int(np.ceil(cut * FPS / 8)), int(nxt[2] * FPS // 8)))
+
+        def ctl(i: int, spans: list[tuple[int, int]] = spans) -> Control | None:
+            return Control(exemplar=ex) if any(a <= i < b for a, b in spans) else None
+
+        out.append(ctl)
+    return out
+
+
+__all__ = ["barge_in_controls", "count_nods", "head_pitch", "listening_rows", "listening_streams", "stretch_stats",
            "wrist_speed"]

@@ -8,6 +8,7 @@ real TTS, in process.
 
 It behaves like a hosted agent seen through an adapter: a user line while it speaks is a
 barge-in (`Interruption` of the reply, then a `corrected` transcript of what was heard);
+a user line can take as long to say as its words (`UserSpeech` before and after it);
 each reply is its transcript, 100 ms chunks of 24 kHz speech, the planned tool calls at the
 end of the word the brain chose, and `TurnEnded` once the calls are answered. What it says
 comes from a `Brain` (rules or an LLM); its voice is ``echoagent.audio.speech.speak``
@@ -47,14 +48,16 @@ from echoagent.events import (
     SessionStarted,
     ToolCall,
     TurnEnded,
+    UserSpeech,
 )
 from echoagent.sim.brain import AgentTurn, Brain
 
 log = logging.getLogger("echoagent.sim")
 
 CHUNK_SECONDS = 0.1  # hosted agents send roughly this much audio per message
-State = Literal["starting", "idle", "thinking", "speaking", "waiting_clock", "waiting_room",
-                "waiting_results", "closed"]
+USER_WORDS_PER_SECOND = 2.5  # how fast the simulated user talks (150 words a minute)
+State = Literal["starting", "idle", "listening", "thinking", "speaking", "waiting_clock",
+                "waiting_room", "waiting_results", "closed"]
 
 
 @dataclass
@@ -91,6 +94,10 @@ class SimulatedVoiceAgent:
     lead_seconds: how far ahead of playout the voice stream may run.
     response_delay: playout seconds from the user's line to the reply's first audio.
     clock:        ``() -> seconds`` on the playout clock (None: no response delay).
+    user_words_per_second: how fast the user says a line: it takes that long on the playout
+                  clock, between `UserSpeech` events (0, the default, or no clock: at once;
+                  `echoagent simulate` sets `USER_WORDS_PER_SECOND` for a generator that
+                  listens, `GeneratorInfo.listens`).
     """
 
     def __init__(
@@ -104,6 +111,7 @@ class SimulatedVoiceAgent:
         clock: Callable[[], float] | None = None,
         speed: float = 20.0,
         realtime: bool = False,
+        user_words_per_second: float = 0.0,
     ) -> None:
         self.brain = brain
         self.seed = seed
@@ -113,6 +121,7 @@ class SimulatedVoiceAgent:
         self.clock = clock
         self.speed = speed
         self.realtime = realtime  # True: the clock runs on its own; False: `clock_moved` says so
+        self.user_words_per_second = user_words_per_second
         self.replies: list[SpokenReply] = []
         self.errors: list[str] = []
         self.tool_results: dict[str, tuple[bool, Any]] = {}
@@ -212,7 +221,7 @@ class SimulatedVoiceAgent:
             return False
         if self.state == "idle" or self.state == "closed":
             return True
-        if self.state == "waiting_clock":
+        if self.state in ("waiting_clock", "listening"):
             return not self._clock_reached()
         return self.state == "waiting_room" and not self._room()
 
@@ -236,6 +245,7 @@ class SimulatedVoiceAgent:
 
     async def _reply(self, user_text: str) -> str | None:
         """Speak one reply; returns the user line that barged in, if one did."""
+        await self._hear(user_text)
         self.state = "thinking"
         self._notify()
         index = len(self.replies)
@@ -313,6 +323,19 @@ class SimulatedVoiceAgent:
             self._emit(AgentAudio(piece, SAMPLE_RATE, response_id=response_id, item_id=response_id))
             self._sent += piece.size
             await self._pace(piece.size / SAMPLE_RATE)
+
+    async def _hear(self, text: str) -> None:
+        """The user says ``text`` (its words at ``user_words_per_second`` of playout),
+        bracketed by `UserSpeech` as a hosted agent's voice activity detection reports it."""
+        rate = self.user_words_per_second
+        if self.clock is None or rate <= 0 or not text.split():
+            return
+        self._emit(UserSpeech(True))
+        self._clock_target = self.clock() + len(text.split()) / rate
+        self.state = "listening"
+        while not self._clock_reached():
+            await self._wait_change(self._clock_target - self.clock())
+        self._emit(UserSpeech(False))
 
     async def _wait_clock(self, seconds: float) -> None:
         if self.clock is None or seconds <= 0:

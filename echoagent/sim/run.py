@@ -75,7 +75,7 @@ from echoagent.packets import (
     UserSaid,
     describe_event,
 )
-from echoagent.sim.agent import SimulatedVoiceAgent
+from echoagent.sim.agent import USER_WORDS_PER_SECOND, SimulatedVoiceAgent
 from echoagent.sim.script import DEMO_SCRIPT, ScriptLine, load_script
 
 log = logging.getLogger("echoagent.sim")
@@ -586,6 +586,8 @@ async def run_simulation(
             sim.backlog = director.backlog
             sim.clock = director.now
             sim.realtime = realtime
+            if generator.info.listens:  # the user takes its time to talk: the avatar listens
+                sim.user_words_per_second = USER_WORDS_PER_SECOND
         gated = _GatedGenerator(generator, director.gate if not realtime else _no_gate)
         narrator = _Narrator(say, on_progress)
         session = AvatarSession(

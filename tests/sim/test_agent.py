@@ -13,6 +13,7 @@ from echoagent.events import (
     SessionStarted,
     ToolCall,
     TurnEnded,
+    UserSpeech,
 )
 from echoagent.sim.agent import CHUNK_SECONDS, SimulatedVoiceAgent
 from echoagent.sim.brain import AgentTurn, PlannedToolCall
@@ -117,3 +118,40 @@ def test_a_line_while_speaking_is_a_barge_in():
     after = [e for e in events[cut:] if isinstance(e, AgentAudio)]
     assert after and all(e.response_id == "reply-1" for e in after)  # the answer to "stop"
     assert [r.user_text for r in sim.replies] == ["count", "stop"]
+
+
+def test_the_user_takes_as_long_as_its_words_to_say_a_line():
+    async def go():
+        now = {"t": 0.0}
+        sim = SimulatedVoiceAgent(_Brain(), clock=lambda: now["t"], response_delay=0.5,
+                                  speed=50.0, user_words_per_second=2.0)
+        timeline: list[tuple[float, str]] = []
+
+        async def tick() -> None:  # an offline run: the clock moves only once it is settled
+            while True:
+                await sim.wait_settled()
+                now["t"] = round(now["t"] + 0.1, 6)
+                sim.clock_moved()
+                await anyio.sleep(0)
+
+        async with sim, anyio.create_task_group() as tg:
+            tg.start_soon(tick)
+            await sim.send_text("one two three four")  # 2 s at 2 words a second
+            with anyio.fail_after(20):
+                async for ev in sim:
+                    if isinstance(ev, UserSpeech):
+                        timeline.append((now["t"], f"user {ev.speaking}"))
+                    elif isinstance(ev, AgentAudio) and not any(
+                            k == "audio" for _, k in timeline):
+                        timeline.append((now["t"], "audio"))
+                    if isinstance(ev, ToolCall):
+                        await sim.send_tool_result(ev.call_id, True, "ok")
+                    if isinstance(ev, TurnEnded):
+                        break
+            tg.cancel_scope.cancel()
+        return timeline
+
+    timeline = anyio.run(go)
+    assert [k for _, k in timeline] == ["user True", "user False", "audio"]
+    (t0, _), (t1, _), (t2, _) = timeline
+    assert t0 == 0.0 and 1.95 <= t1 <= 2.15 and 2.45 <= t2 <= 2.7  # then the response delay
