@@ -61,3 +61,9 @@ STEP_FRAMES = (8, 4)  # the step sizes the generator serves (a whole number of l
 # The generator's codebook patterns (echoagent.generator.patterns); here so the CLI can
 # list them without importing numpy.
 PatternName = Literal["flattened", "parallel"]
+
+# Listening (docs/session.md): the exemplar clients send while the user talks, and the
+# guidance it is followed with. Actions need the shipped exemplar guidance (3); a calm
+# target under it flails (docs/results.md, round three), so listening goes without it.
+LISTEN_EXEMPLAR = "builtin:listen"
+LISTEN_GUIDANCE = 1.0

@@ -160,10 +160,13 @@ def control_to_json(control: Control | None) -> dict[str, Any] | None:
     if control is None:
         return None
     ex = control.exemplar
-    return {
+    out: dict[str, Any] = {
         "reset": control.reset,
         "exemplar": None if ex is None else {"name": ex.name, "tokens": ex.tokens.tolist()},
     }
+    if control.guidance is not None:  # absent: the session's (what older servers know)
+        out["guidance"] = control.guidance
+    return out
 
 
 def control_from_json(data: Any) -> Control | None:
@@ -187,7 +190,10 @@ def control_from_json(data: Any) -> Control | None:
     reset = data.get("reset", False)
     if not isinstance(reset, bool):
         raise RemoteProtocolError(f"'reset' must be true or false, got {reset!r}"[:200])
-    return Control(exemplar=exemplar, reset=reset)
+    try:
+        return Control(exemplar=exemplar, reset=reset, guidance=data.get("guidance"))
+    except ValueError as err:
+        raise RemoteProtocolError(str(err)[:200]) from err
 
 
 def encode_step(seq: int, audio: FloatArray, control: Control | None) -> bytes:

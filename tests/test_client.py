@@ -8,7 +8,7 @@ import pytest
 from echoagent.audio.library import MusicLibrary, Track
 from echoagent.audio.resample import resample
 from echoagent.client import MotionClient
-from echoagent.constants import SAMPLES_PER_STEP, STEP_SECONDS, step_pts
+from echoagent.constants import LISTEN_GUIDANCE, SAMPLES_PER_STEP, STEP_SECONDS, step_pts
 from echoagent.errors import ConfigurationError, ToolError
 from echoagent.generator.base import GeneratorConfig
 from echoagent.motion.clip import MotionClip
@@ -526,6 +526,9 @@ async def test_it_listens_while_the_user_talks_over_quiet_steps_only() -> None:
     assert names[10:14] == ["listen"] * 4
     assert names[14:22] == ["raise_up_left_hand"] * 8  # the 2 s gesture
     assert names[22:] == [None] * (len(names) - 22)  # the user stopped at 22
+    controls = gen.sessions[0].controls
+    assert {c.guidance for c in controls[4:8] if c} == {LISTEN_GUIDANCE}  # unguided
+    assert {c.guidance for c in controls[14:22] if c} == {None}  # the session's, for actions
 
 
 async def test_no_listening_for_a_generator_not_trained_on_it() -> None:

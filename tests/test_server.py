@@ -13,7 +13,7 @@ from echoagent import protocol as p
 from echoagent.client import MotionClient
 from echoagent.constants import SAMPLES_PER_STEP
 from echoagent.errors import AuthenticationError, ConfigurationError, GeneratorError
-from echoagent.generator.base import Control, GeneratorConfig
+from echoagent.generator.base import Control, Exemplar, GeneratorConfig
 from echoagent.generator.remote import RemoteGenerator
 from echoagent.motion.clip import MotionClip
 from echoagent.motion.skeleton import NUM_JOINTS
@@ -528,3 +528,24 @@ async def test_the_hello_says_whether_the_generator_listens() -> None:
     older = hello(FakeGenerator().info, "0.1.0", {})
     del older["generator"]["listens"]  # a server from before the field
     assert info_from_hello(older).listens is False
+
+
+async def test_a_step_control_carries_its_guidance_to_the_generator() -> None:
+    from echoagent.errors import RemoteProtocolError
+    from echoagent.protocol import control_from_json, control_to_json
+
+    ex = Exemplar("listen", np.zeros((4, 3), np.int64))
+    assert "guidance" not in control_to_json(Control(exemplar=ex))  # what older servers read
+    back = control_from_json(control_to_json(Control(exemplar=ex, guidance=1.0)))
+    assert back is not None and back.guidance == 1.0 and back.exemplar is not None
+    for bad in (-1, "high", True):
+        with pytest.raises(RemoteProtocolError, match="guidance"):
+            control_from_json({"exemplar": None, "guidance": bad})
+    gen = FakeGenerator()
+    async with MotionServer(gen, port=0) as server, RemoteGenerator(server.url) as remote:
+        s = await remote.open()
+        await s.step(np.zeros(SAMPLES_PER_STEP, np.float32), Control(exemplar=ex, guidance=1.0))
+        await s.step(np.zeros(SAMPLES_PER_STEP, np.float32), Control(exemplar=ex))
+    got = gen.sessions[0].controls
+    assert got[0] is not None and got[0].guidance == 1.0
+    assert got[1] is not None and got[1].guidance is None

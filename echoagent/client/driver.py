@@ -68,7 +68,7 @@ from echoagent.client.timeline import (
     music_title_after,
     start_action,
 )
-from echoagent.constants import NUM_BLENDSHAPES, SAMPLE_RATE
+from echoagent.constants import LISTEN_EXEMPLAR, LISTEN_GUIDANCE, NUM_BLENDSHAPES, SAMPLE_RATE
 from echoagent.errors import ConfigurationError, EchoAgentError, GeneratorError
 from echoagent.generator.base import (
     Control,
@@ -89,8 +89,6 @@ log = logging.getLogger("echoagent.client")
 FloatArray = npt.NDArray[np.float32]
 # a barge-in this close to the next packet's pts (plus two recent steps) lets that packet play
 REGENERATE_MARGIN_SECONDS = 0.015
-# What the avatar does while the user talks (the corpus's `listen` family).
-LISTEN_EXEMPLAR = "builtin:listen"
 
 
 @dataclass
@@ -563,7 +561,7 @@ class MotionClient:
         if running is not None:
             return Control(exemplar=running.exemplar)
         if listening and state.user_speaking and self._listen is not None:
-            return Control(exemplar=self._listen)
+            return Control(exemplar=self._listen, guidance=LISTEN_GUIDANCE)
         return None
 
     # --- packets out ------------------------------------------------------------------

@@ -20,7 +20,7 @@ from typing import Any
 import numpy as np
 import numpy.typing as npt
 
-from echoagent.constants import FPS, SAMPLES_PER_STEP
+from echoagent.constants import FPS, LISTEN_EXEMPLAR, LISTEN_GUIDANCE, SAMPLES_PER_STEP
 from echoagent.generator.base import Control
 from echoagent.motion.clip import MotionClip
 
@@ -121,11 +121,12 @@ def listening_rows(engine: Any, generate: Callable[..., list[MotionClip]], spec:
     from echoagent.motion.exemplars import load_exemplar
 
     streams = listening_streams(n)
-    ex = engine.encode_exemplar("listen", load_exemplar("builtin:listen"))
+    ex = engine.encode_exemplar("listen", load_exemplar(LISTEN_EXEMPLAR))
     skip = int(round(SETTLE * FPS))
+    listen = Control(exemplar=ex, guidance=LISTEN_GUIDANCE)  # as `MotionClient` sends it
 
     def ctl(turn: tuple[int, int]) -> Callable[[int], Control | None]:
-        return lambda i: Control(exemplar=ex) if turn[0] <= i < turn[1] else None
+        return lambda i: listen if turn[0] <= i < turn[1] else None
 
     def cut(clips: list[MotionClip], lo: int, hi: int) -> list[MotionClip]:
         return [c.slice(lo * 8 + skip, hi * 8) for c in clips]
@@ -162,7 +163,8 @@ def barge_in_controls(engine: Any, metas: list[dict[str, Any]]
     (the user talks over the silence), from the first step after the cut."""
     from echoagent.motion.exemplars import load_exemplar
 
-    ex = engine.encode_exemplar("listen", load_exemplar("builtin:listen"))
+    listen = Control(exemplar=engine.encode_exemplar("listen", load_exemplar(LISTEN_EXEMPLAR)),
+                     guidance=LISTEN_GUIDANCE)
     out = []
     for meta in metas:
         spans = []
@@ -172,7 +174,7 @@ def barge_in_controls(engine: Any, metas: list[dict[str, Any]]
                 spans.append((int(np.ceil(cut * FPS / 8)), int(nxt[2] * FPS // 8)))
 
         def ctl(i: int, spans: list[tuple[int, int]] = spans) -> Control | None:
-            return Control(exemplar=ex) if any(a <= i < b for a, b in spans) else None
+            return listen if any(a <= i < b for a, b in spans) else None
 
         out.append(ctl)
     return out

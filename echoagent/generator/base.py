@@ -113,10 +113,19 @@ class Exemplar:
 @dataclass(frozen=True)
 class Control:
     """Per-step control. ``exemplar`` conditions generation on a reference clip (an
-    action); ``reset`` clears the generator's context (a hard cut)."""
+    action); ``reset`` clears the generator's context (a hard cut); ``guidance`` is the
+    exemplar guidance for this exemplar (None: the session's
+    `GeneratorConfig.exemplar_guidance`; listening is followed at 1, actions need 3)."""
 
     exemplar: Exemplar | None = None
     reset: bool = False
+    guidance: float | None = None
+
+    def __post_init__(self) -> None:
+        g = self.guidance
+        if g is not None and (isinstance(g, bool) or not isinstance(g, numbers.Real)
+                              or not math.isfinite(g) or g < 0):
+            raise ValueError(f"Control.guidance must be a finite number >= 0 or None, got {g!r}")
 
 
 @dataclass(frozen=True, eq=False)

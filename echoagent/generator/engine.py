@@ -115,6 +115,7 @@ class _Snapshot:
     steps_done: int
     shadow: KVCache | None
     shadow_length: int
+    guidance: float
 
 
 @dataclass
@@ -129,8 +130,10 @@ class SessionState:
     ik: PenetrationFix | None
     pending: torch.Tensor | None = None
     exemplar: Exemplar | None = None
-    # The unconditioned twin of `cache` while an exemplar is guided (exemplar_guidance != 1).
+    # The unconditioned twin of `cache` while an exemplar is guided (guidance != 1), and
+    # that guidance (the control's, else the config's exemplar_guidance).
     shadow: KVCache | None = None
+    guidance: float = 1.0
     steps_done: int = 0
     history: deque[_Snapshot] = field(default_factory=deque)
     # id(exemplar) -> (exemplar, its prefix K, V (L, P_cap, Hkv, D), mask (P_cap,), summary)
@@ -203,6 +206,7 @@ class StreamingEngine:
             steps_done=s.steps_done,
             shadow=s.shadow,
             shadow_length=0 if s.shadow is None else int(s.shadow.length[0]),
+            guidance=s.guidance,
         )
 
     @torch.inference_mode()
@@ -227,7 +231,7 @@ class StreamingEngine:
         s.integrator.set_state(snap.integrator)
         if s.face is not None and snap.face is not None:
             s.face.set_state(snap.face)
-        self._set_exemplar(s, snap.exemplar, fork_shadow=False)
+        self._set_exemplar(s, snap.exemplar, snap.guidance, fork_shadow=False)
         s.shadow = snap.shadow  # its ring, like the main one, only needs its length reset
         if s.shadow is not None:
             s.shadow.length[0] = snap.shadow_length
@@ -251,10 +255,11 @@ class StreamingEngine:
         s.shadow = None
 
     def _set_exemplar(self, s: SessionState, ex: Exemplar | None,
-                      fork_shadow: bool = True) -> None:
-        if ex is None:
+                      guidance: float | None = None, fork_shadow: bool = True) -> None:
+        s.guidance = s.config.exemplar_guidance if guidance is None else float(guidance)
+        if ex is None or s.guidance == 1.0:
             s.shadow = None
-        elif fork_shadow and s.shadow is None and s.config.exemplar_guidance != 1.0:
+        elif fork_shadow and s.shadow is None:
             # fork before this step's prefill: both branches then see the same new ids
             s.shadow = s.cache.unconditioned_copy()
         if ex is s.exemplar and (ex is not None or not bool(s.cache.pmask.any())):
@@ -299,7 +304,7 @@ class StreamingEngine:
 
         if ctl.reset:
             self._reset_context(s)
-        self._set_exemplar(s, ctl.exemplar)
+        self._set_exemplar(s, ctl.exemplar, ctl.guidance)
 
         # 1. audio encoder
         a = torch.from_numpy(_dithered(audio, s.steps_done)).to(self.device)
@@ -382,7 +387,7 @@ class StreamingEngine:
                 s.history.popleft()
             if ctl.reset:
                 self._reset_context(s)
-            self._set_exemplar(s, ctl.exemplar)
+            self._set_exemplar(s, ctl.exemplar, ctl.guidance)
             x = torch.from_numpy(_dithered(a, s.steps_done)).to(self.device)
             ac, s.audio_state = self.audio_tokenizer.encode_step(s.audio_state, x)
             codes_list.append(ac.cpu().numpy().astype(np.int64))
@@ -511,7 +516,7 @@ class StreamingEngine:
         for i in range(s.config.step.latents):
             block = audio_codes[i * lay.audio_frames : (i + 1) * lay.audio_frames]
             ids = torch.from_numpy(self.pattern.audio_block(block))[None].to(self.device)
-            guide = None if s.shadow is None else (s.shadow, s.config.exemplar_guidance)
+            guide = None if s.shadow is None else (s.shadow, s.guidance)
             codes, s.pending = self.lm.decode_latent(s.cache, s.pending, ids, sampler, guide,
                                                      fused=not self.reference)
             out.append(codes[0].cpu().numpy())

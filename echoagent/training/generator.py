@@ -203,7 +203,8 @@ class EpisodeSampler:
 
     def __init__(self, clips: list[TokenClip], window: int, max_exemplar: int,
                  exemplars: dict[str, list[np.ndarray]] | None = None,
-                 plain_exclude: tuple[str, ...] = ()) -> None:
+                 plain_exclude: tuple[str, ...] = (),
+                 family_weights: dict[str, float] | None = None) -> None:
         self.clips = [c for c in clips if len(c.motion) >= 4]
         if not self.clips:
             raise ConfigurationError("no tokenized clip is long enough to train on")
@@ -220,6 +221,11 @@ class EpisodeSampler:
             for name, a, b in c.actions:
                 self.occurrences.setdefault(name, []).append((i, a, b))
         self.extra = exemplars or {}  # e.g. the built-in exemplar clips, tokenized
+        weights = family_weights or {}
+        if any(w <= 0 for w in weights.values()):
+            raise ConfigurationError(f"family weights must be positive, got {weights}")
+        w = np.array([weights.get(n, 1.0) for n in self.action_names], dtype=np.float64)
+        self.family_probs = None if not weights else w / w.sum()  # None: drawn alike
 
     @property
     def action_names(self) -> list[str]:
@@ -263,7 +269,9 @@ class EpisodeSampler:
         names = self.action_names
         for b in range(batch):
             if b < n_ex:
-                name = names[int(rng.integers(0, len(names)))]
+                pick = (rng.integers(0, len(names)) if self.family_probs is None
+                        else rng.choice(len(names), p=self.family_probs))
+                name = names[int(pick)]
                 ci, a0, a1 = self.occurrences[name][
                     int(rng.integers(0, len(self.occurrences[name])))]
                 # The action starts 0.5-3 s into the window (context before it).
@@ -500,7 +508,7 @@ def train_generator(opts: TrainOptions) -> TrainResult:
         data.train, tcfg.window_latents, lm_cfg.max_exemplar_latents,
         _builtin_exemplars(data.motion_tok, sorted({a for c in data.train for a, _, _ in
                                                      c.actions})),
-        plain_exclude=tuple(tcfg.plain_exclude),
+        plain_exclude=tuple(tcfg.plain_exclude), family_weights=tcfg.family_weights,
     )
     _say(opts, f"generator: {model.num_params() / 1e6:.1f}M parameters, pattern "
                f"{lm_cfg.pattern}, corruption {tcfg.corruption}, {len(data.train)} train / "

@@ -66,6 +66,9 @@ class LMTrainConfig:
     # while the motion stays: the model also learns what it does without hearing anything,
     # the branch that guidance on the audio contrasts with (docs/results.md, round two).
     audio_dropout: float = 0.0
+    # How often each action family is drawn for an exemplar episode, relative to the
+    # others' 1 (none given: all alike). A family a fine-tune adds is otherwise 1 of ~36.
+    family_weights: dict[str, float] = field(default_factory=dict)
     overrides: dict[str, Any] = field(default_factory=dict)  # LMConfig overrides
 
 
@@ -86,6 +89,10 @@ GENERATOR_RECIPES: dict[str, Recipe[LMTrainConfig]] = {
     "tiny-audio-dropout": Recipe(
         "experiment: tiny-finetune with 15 % of plain windows hearing room tone",
         replace(FINETUNE, audio_dropout=0.15)),
+    "tiny-listen": Recipe(
+        "experiment: tiny-finetune (800 steps, lr 2e-4) with the listen family drawn 8x as "
+        "often (corpus with --include-listen)",
+        replace(FINETUNE, steps=800, lr=2e-4, family_weights={"listen": 8.0})),
     "tiny-audio-dropout-stage1": Recipe(
         "experiment: the shipped stage 1 with 15 % of plain windows hearing room tone",
         replace(CONTROL, audio_dropout=0.15)),

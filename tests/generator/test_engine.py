@@ -185,6 +185,38 @@ def test_exemplar_guidance(engine) -> None:
         engine.new_session(GeneratorConfig(exemplar_guidance=-1.0))
 
 
+def test_a_control_sets_its_own_exemplar_guidance(par_engine) -> None:
+    """``Control.guidance`` overrides the session's exemplar guidance for that exemplar
+    (listening is followed at 1 in a session that guides actions at 3), across rollback."""
+    audio = speechy(5, seed=6)
+    ex = Exemplar("listen", np.random.default_rng(1).integers(0, 512, size=(6, 3)))
+
+    def cfg(g: float) -> GeneratorConfig:
+        return GeneratorConfig(seed=0, temperature=0.0, ik=False, face=False,
+                               exemplar_guidance=g)
+
+    _, at1 = run(par_engine, audio, cfg(1.0), {i: Control(exemplar=ex) for i in range(1, 4)})
+    _, at3 = run(par_engine, audio, cfg(3.0), {i: Control(exemplar=ex) for i in range(1, 4)})
+    own = {i: Control(exemplar=ex, guidance=1.0) for i in range(1, 4)}
+    s, mine = run(par_engine, audio, cfg(3.0), own)
+    for t in range(5):
+        np.testing.assert_array_equal(mine[t].rotations, at1[t].rotations)
+    assert not np.array_equal(mine[3].rotations, at3[3].rotations)
+    s2 = par_engine.new_session(cfg(1.0))
+    up = {i: Control(exemplar=ex, guidance=3.0) for i in range(1, 4)}  # and the other way
+    steps = audio.reshape(5, SAMPLES_PER_STEP)
+    out = [par_engine.step(s2, a, up.get(i)) for i, a in enumerate(steps)]
+    for t in range(5):
+        np.testing.assert_array_equal(out[t].rotations, at3[t].rotations)
+    par_engine.rollback(s2, 3)  # back to step 2, inside the guided stretch
+    redo = [par_engine.step(s2, a, up.get(2 + i)) for i, a in enumerate(steps[2:])]
+    for t in range(3):
+        np.testing.assert_array_equal(redo[t].rotations, at3[2 + t].rotations)
+    for bad in (-1.0, float("nan"), True, "3"):
+        with pytest.raises(ValueError, match="Control.guidance"):
+            Control(exemplar=ex, guidance=bad)  # type: ignore[arg-type]
+
+
 def test_generator_config_refuses_wrong_types_and_ranges() -> None:
     assert GeneratorConfig(seed=np.int64(3), temperature=0).seed == 3  # numbers of any kind
     for bad in (dict(temperature=None), dict(temperature=float("nan")), dict(seed=1.5),
