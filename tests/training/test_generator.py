@@ -78,6 +78,28 @@ def test_episode_sampler_shows_the_exemplar_from_the_action_onset() -> None:
     assert not b.visible[2:].any()
 
 
+def test_family_weights_draw_a_family_more_often() -> None:
+    clips = [TokenClip(f"c{i}", "action", np.zeros((40, 10, 2), np.int16),
+                       np.full((40, 6, 3), i, np.int16), [(name, 20, 30)])
+             for i, name in enumerate(["sad", "wave", "listen"] * 2)]
+
+    def drawn(**kw: object) -> dict[int, int]:
+        s = EpisodeSampler(clips, window=24, max_exemplar=8, **kw)  # type: ignore[arg-type]
+        rng = np.random.default_rng(3)
+        counts: dict[int, int] = {}
+        for _ in range(100):
+            b = s.sample(rng, 4, exemplar_fraction=1.0)
+            for v in b.motion[:, 0, 0, 0]:
+                counts[int(v) % 3] = counts.get(int(v) % 3, 0) + 1  # clip i: family i % 3
+        return counts
+
+    alike, listen = drawn(), drawn(family_weights={"listen": 8.0})
+    assert all(110 <= alike[f] <= 160 for f in range(3))  # 400 episodes, a third each
+    assert listen[2] > 300 and listen[0] + listen[1] < 100  # 8 / 10 of them
+    with pytest.raises(Exception, match="family weights must be positive"):
+        EpisodeSampler(clips, window=24, max_exemplar=8, family_weights={"sad": 0.0})
+
+
 def test_episode_sampler_marks_the_action_span() -> None:
     rng = np.random.default_rng(1)
     clips = [TokenClip(f"c{i}", "action", np.zeros((40, 10, 2), np.int16),
