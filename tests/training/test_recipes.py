@@ -47,7 +47,8 @@ def test_tokenizer_recipes_build_their_configs() -> None:
 
 def test_unshipped_experiments_are_gone() -> None:
     assert set(GENERATOR_RECIPES) == {"tiny", "tiny-finetune", "tiny-nocorrupt", "paper",
-                                      "tiny-audio-dropout", "tiny-audio-dropout-stage1"}
+                                      "tiny-audio-dropout", "tiny-audio-dropout-stage1",
+                                      "tiny-listen"}
     names = {f.name for f in fields(LMTrainConfig)}
     assert not names & {"self_exemplar", "seed_exemplar_embed", "exemplar_only"}
 
@@ -66,6 +67,7 @@ def test_the_shipped_generator_was_trained_with_todays_recipe() -> None:
     settings = asdict(GENERATOR_RECIPES[meta["variant"]].settings)
     # Knobs added after these weights were trained, at their no-op values.
     assert settings.pop("audio_dropout") == 0.0
+    assert settings.pop("family_weights") == {}
     settings["steps"] = meta["steps"]
     settings["plain_exclude"] = list(settings["plain_exclude"])
     assert settings == recorded
