@@ -58,18 +58,22 @@ class ExemplarCache:
             if cached is not None:
                 return cached
             action = self.action(name)
-            loader = self._loader
-            if loader is None:
-                from echoagent.motion.exemplars import load_exemplar
-
-                loader = load_exemplar
             try:
-                clip = await anyio.to_thread.run_sync(loader, action.exemplar)
+                clip = await self._load(action.exemplar)
             except Exception as err:
                 raise ToolError(f"action {name!r}: cannot load its exemplar clip: {err}") from err
             exemplar = await self.generator.encode_exemplar(name, clip)
             self._cache[name] = exemplar
             return exemplar
+
+    async def _load(self, ref: str) -> Any:
+        """The clip of ``ref``, loaded off the event loop."""
+        loader = self._loader
+        if loader is None:
+            from echoagent.motion.exemplars import load_exemplar
+
+            loader = load_exemplar
+        return await anyio.to_thread.run_sync(loader, ref)
 
     async def load_ref(self, name: str, ref: str) -> Exemplar | None:
         """The exemplar of a clip reference that is not an action (the listening clip),
@@ -77,14 +81,8 @@ class ExemplarCache:
         cached = self._refs.get(ref)
         if cached is not None:
             return cached
-        loader = self._loader
-        if loader is None:
-            from echoagent.motion.exemplars import load_exemplar
-
-            loader = load_exemplar
         try:
-            clip = await anyio.to_thread.run_sync(loader, ref)
-            exemplar = await self.generator.encode_exemplar(name, clip)
+            exemplar = await self.generator.encode_exemplar(name, await self._load(ref))
         except Exception as err:  # the stream goes on without it
             log.warning("cannot load the %s exemplar %r: %s", name, ref, err)
             return None

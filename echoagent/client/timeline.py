@@ -3,7 +3,8 @@
 `send_action`, `play_music`, `stop_music`, a barge-in's end of the running gesture and the
 user starting or stopping to talk are typed requests; `apply_requests(state, requests, seq,
 player)` applies the requests queued before step ``seq`` to the state of the previous step
-and returns the step's state and the packet events that say what changed. No clock, no generator, no I/O: the client snapshots
+and returns the step's state and the packet events that say what changed. No clock, no
+generator, no I/O: the client snapshots
 the state per step, so a rollback rewinds it exactly.
 """
 

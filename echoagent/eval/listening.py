@@ -15,7 +15,7 @@ the ground truth's idle, speech and listening clips.
 from __future__ import annotations
 
 from collections.abc import Callable
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 import numpy.typing as npt
@@ -23,6 +23,9 @@ import numpy.typing as npt
 from echoagent.constants import FPS, LISTEN_EXEMPLAR, LISTEN_GUIDANCE, SAMPLES_PER_STEP
 from echoagent.generator.base import Control
 from echoagent.motion.clip import MotionClip
+
+if TYPE_CHECKING:
+    from echoagent.eval.actions import Pose
 
 F64 = npt.NDArray[np.float64]
 
@@ -34,12 +37,17 @@ NOD_SECONDS = 0.8  # ... within this long (at half its depth)
 SEED_BASE = 9_700_000  # held out: corpus seeds are drawn far from here
 
 
-def head_pitch(clip: MotionClip) -> F64:
-    """The head's world pitch per frame, degrees (negative = looking down)."""
+def _pose(clip: MotionClip) -> Pose:
+    """What the action detectors read: FK once, positions in the heading frame."""
     from echoagent.eval.actions import _make_pose, _prepare
 
     pos, glob, rate = _prepare(clip, None, None)
-    return np.degrees(_make_pose(pos, rate, glob).head_pitch)
+    return _make_pose(pos, rate, glob)
+
+
+def head_pitch(clip: MotionClip) -> F64:
+    """The head's world pitch per frame, degrees (negative = looking down)."""
+    return np.degrees(_pose(clip).head_pitch)
 
 
 def count_nods(pitch_deg: npt.ArrayLike, fps: float = FPS, degrees: float = NOD_DEGREES,
@@ -78,24 +86,24 @@ def count_nods(pitch_deg: npt.ArrayLike, fps: float = FPS, degrees: float = NOD_
     return nods
 
 
+def _wrist_speed(pose: Pose) -> float:
+    if pose.n < 2:
+        return 0.0
+    w = np.stack([pose.j("leftHand"), pose.j("rightHand")], axis=1)
+    return float(np.linalg.norm(np.diff(w, axis=0), axis=-1).mean() * pose.fps * 100.0)
+
+
 def wrist_speed(clip: MotionClip) -> float:
     """Mean speed of the two wrists (hand joints), cm/s, in the body's heading frame."""
-    from echoagent.eval.actions import _prepare
-    from echoagent.eval.geometry import to_heading_frame
-    from echoagent.motion.skeleton import JOINT_INDEX
-
-    pos, _glob, rate = _prepare(clip, None, None)
-    if pos.shape[0] < 2:
-        return 0.0
-    w = to_heading_frame(pos)[:, [JOINT_INDEX["leftHand"], JOINT_INDEX["rightHand"]]]
-    return float(np.linalg.norm(np.diff(w, axis=0), axis=-1).mean() * rate * 100.0)
+    return _wrist_speed(_pose(clip))
 
 
 def stretch_stats(clips: list[MotionClip]) -> dict[str, float]:
     """Nods per 4 s and wrist speed (cm/s), averaged over clips."""
-    nods = [count_nods(head_pitch(c)) / (c.num_frames / FPS) * 4.0 for c in clips]
-    return {"nods_per_4s": float(np.mean(nods)), "wrist_cm_s": float(np.mean(
-        [wrist_speed(c) for c in clips]))}
+    poses = [_pose(c) for c in clips]
+    nods = [count_nods(np.degrees(p.head_pitch), p.fps) / (p.n / p.fps) * 4.0 for p in poses]
+    return {"nods_per_4s": float(np.mean(nods)),
+            "wrist_cm_s": float(np.mean([_wrist_speed(p) for p in poses]))}
 
 
 def listening_streams(n: int) -> list[tuple[np.ndarray, tuple[int, int]]]:
@@ -180,5 +188,5 @@ def barge_in_controls(engine: Any, metas: list[dict[str, Any]]
     return out
 
 
-__all__ = ["barge_in_controls", "count_nods", "head_pitch", "listening_rows", "listening_streams", "stretch_stats",
-           "wrist_speed"]
+__all__ = ["barge_in_controls", "count_nods", "head_pitch", "listening_rows",
+           "listening_streams", "stretch_stats", "wrist_speed"]

@@ -51,6 +51,19 @@ def load_lm(directory: Path | str | None = None, name: str = GENERATOR_WEIGHTS) 
     return model.eval()
 
 
+def _trained_on(family: str, weights: Path | str | None) -> bool:
+    """Whether the generator's manifest lists ``family`` among its trained actions (an
+    unreadable manifest: no; `load` reports it)."""
+    from echoagent.generator.weights import read_manifest
+
+    try:
+        files = read_manifest(weights)["files"]
+    except WeightsError:
+        return False
+    meta = files.get(f"{GENERATOR_WEIGHTS}.pt", {}).get("meta", {})
+    return family in meta.get("actions", ())
+
+
 def build_engine(
     weights: Path | str | None = None,
     *,
@@ -290,16 +303,8 @@ class LocalGenerator:
     def _listens(self) -> bool:
         """Whether the weights were trained on the `listen` family (their manifest says)."""
         if self._listening is None:
-            self._listening = False  # an engine handed in (tests, random init): unknown
-            if self._engine is None or self._weights is not None:
-                from echoagent.generator.weights import read_manifest
-
-                try:
-                    files = read_manifest(self._weights)["files"]
-                except WeightsError:  # `load` reports it
-                    return False
-                meta = files.get(f"{GENERATOR_WEIGHTS}.pt", {}).get("meta", {})
-                self._listening = "listen" in meta.get("actions", ())
+            self._listening = (self._engine is None or self._weights is not None) \
+                and _trained_on("listen", self._weights)  # an engine handed in: unknown
         return self._listening
 
     def load(self) -> StreamingEngine:
