@@ -167,15 +167,29 @@ def corpus_build(
         float, typer.Option("--music-bed", help="Share of speech clips with quiet music "
                             "under the voice (16-26 dB down; the motion stays co-speech).")
     ] = 0.0,
+    include: Annotated[
+        list[str] | None,
+        typer.Option("--include", help="A held-out family to include, repeatable (held out "
+                     "by default: wave, listen, hand_to_ear, rolling_hands)."),
+    ] = None,
+    procedural: Annotated[
+        float, typer.Option("--procedural", help="Share of action clips performing a random "
+                            "procedural gesture family (proc:<k>), each family in two clips.")
+    ] = 0.0,
 ) -> None:
     """Generate shards + manifest.json of seeded speech, music, idle and action clips."""
     from rich.progress import BarColumn, Progress, TextColumn, TimeRemainingColumn
 
-    from echoagent.corpus import DEFAULT_MIX, build_corpus
+    from echoagent.corpus import DEFAULT_EXCLUDE, DEFAULT_MIX, build_corpus
     from echoagent.errors import EchoAgentError
 
-    exclude = tuple(name for name, included in (("wave", include_wave),
-                                                 ("listen", include_listen)) if not included)
+    included = set(include or ()) | {n for n, on in (("wave", include_wave),
+                                                     ("listen", include_listen)) if on}
+    unknown = included - set(DEFAULT_EXCLUDE)
+    if unknown:
+        raise _fail(f"--include takes a held-out family ({', '.join(DEFAULT_EXCLUDE)}), "
+                    f"got {', '.join(sorted(unknown))}")
+    exclude = tuple(name for name in DEFAULT_EXCLUDE if name not in included)
     shares = dict(DEFAULT_MIX)
     for item in mix or ():
         kind, sep, value = item.partition("=")
@@ -195,7 +209,8 @@ def corpus_build(
         try:
             manifest = build_corpus(out, hours, seed=seed, exclude_actions=exclude,
                                     mix=shares if mix else None, workers=workers,
-                                    progress=report, music_bed=music_bed)
+                                    progress=report, music_bed=music_bed,
+                                    procedural=procedural)
         except EchoAgentError as err:
             raise _fail(str(err)) from err
     typer.echo(f"wrote {manifest}")

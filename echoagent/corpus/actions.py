@@ -132,6 +132,7 @@ MOUTH = (0.0, 0.225, 0.11)
 FOREHEAD = (0.04, 0.33, 0.10)
 HEAD_TOP = (0.03, 0.42, 0.0)
 HEART = (0.08, 0.0, 0.13)
+EAR = (0.10, 0.24, -0.03)
 CHEST_FRONT = (0.0, 0.0, 0.25)
 KNUCKLES = (0.09, 0.0, 0.0)  # middle knuckles, hand frame (left)
 
@@ -656,6 +657,49 @@ def _listen(ch: Channels, rng: np.random.Generator, t0: float, t1: float) -> Non
     ch.add("head_pitch", w * rng.uniform(2, 4) * D)
 
 
+def _hand_to_ear(ch: Channels, rng: np.random.Generator, t0: float, t1: float) -> None:
+    """Cup the right hand behind the right ear, head turned and tilted toward the
+    speaker: "I can't hear you". Held out of training by default (a gesture to test
+    exemplars of unseen families with)."""
+    w = _gesture_env(ch, rng, t0, t1, (0.35, 0.5), (0.4, 0.55))
+    tgt = np.array(EAR) + np.array([rng.uniform(0.0, 0.02), rng.uniform(-0.01, 0.02),
+                                    rng.uniform(-0.03, -0.01)])
+    pose = solve_arm(tgt, {"arm_flex": 20 * D, "arm_abd": -10 * D, "arm_twist": 30 * D,
+                           "elbow": 140 * D, "pron": 10 * D, "wrist_flex": 10 * D},
+                     end=KNUCKLES)
+    # The elbow bends ahead of the shoulder: blending all angles at one pace would swing
+    # the hand up over the head on its way to the ear.
+    early = np.sqrt(w)
+    _blend_pose(ch, early, "r", {k: v for k, v in pose.items() if k in ("elbow", "pron")})
+    _blend_pose(ch, w, "r", {k: v for k, v in pose.items() if k not in ("elbow", "pron")})
+    hand_shape(ch, w, "r", "cup")
+    _own_head(ch, w)
+    ch.add("head_roll", w * rng.uniform(6, 12) * D)  # the ear toward the speaker
+    ch.add("head_yaw", w * rng.uniform(8, 16) * D)
+    ch.add("upper_pitch", w * rng.uniform(2, 6) * D)  # leaning in to hear
+
+
+def _rolling_hands(ch: Channels, rng: np.random.Generator, t0: float, t1: float) -> None:
+    """Both forearms rolling around each other in front of the belly, in antiphase:
+    "keep going". Held out of training by default, like `_hand_to_ear`."""
+    w = _gesture_env(ch, rng, t0, t1, (0.3, 0.45), (0.35, 0.5))
+    f = rng.uniform(1.4, 2.2)
+    r = rng.uniform(0.05, 0.07)
+    y0, z0 = rng.uniform(-0.2, -0.12), rng.uniform(0.26, 0.32)
+    n = 9  # the loop sampled at 9 phases; the arm angles are interpolated between them
+    phases = np.linspace(0.0, 2 * np.pi, n)
+    for s, lag in (("l", 0.0), ("r", np.pi)):
+        sols = [solve_arm((0.06, y0 + r * np.sin(p + lag), z0 + r * np.cos(p + lag)),
+                          {"arm_flex": 40 * D, "arm_abd": -60 * D, "elbow": 95 * D,
+                           "pron": 40 * D}) for p in phases]
+        ph = np.mod(2 * np.pi * f * (ch.t - t0), 2 * np.pi)
+        for k in sols[0]:
+            curve = np.interp(ph, phases, [sol[k] for sol in sols])
+            ch.blend(f"{s}_{k}", curve, w)
+        hand_shape(ch, w, s, "relaxed")
+    ch.add("head_pitch", w * rng.uniform(-2, 4) * D)
+
+
 _G: Literal["gesture"] = "gesture"
 _P: Literal["posture"] = "posture"
 
@@ -714,6 +758,12 @@ ACTION_FAMILIES: dict[str, ActionFamily] = {f.name: f for f in [
     # like `wave`, so corpora built before it existed build the same).
     ActionFamily("listen", _G, False, "listen: small nods and head tilts, calm hands",
                  (4.0, 8.0), _listen, episode_audio="idle"),
+    # Held out of training by default with `wave`: gestures of families a model never saw,
+    # for the exemplar-following measure (docs/results.md, issue 18 item 4).
+    ActionFamily("hand_to_ear", _G, False, "cup the right hand behind the ear: I can't hear you",
+                 (2.0, 2.8), _hand_to_ear),
+    ActionFamily("rolling_hands", _G, False, "roll the forearms around each other: keep going",
+                 (2.2, 3.0), _rolling_hands),
 ]}
 
 BUILTIN_ACTIONS: tuple[str, ...] = tuple(n for n, f in ACTION_FAMILIES.items() if f.builtin)

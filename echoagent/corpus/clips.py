@@ -34,13 +34,15 @@ from echoagent.motion.clip import MotionClip
 from ._layers import SpeechTiming, add_cospeech, add_dance, add_idle, smoothstep
 from ._pose import Channels, to_motion
 from .actions import ACTION_FAMILIES
+from .procedural import PROCEDURAL_PREFIX, action_family, is_procedural
 
 F32 = npt.NDArray[np.float32]
 
 KINDS: tuple[str, ...] = ("speech", "music", "idle", "action_episode", "exemplar", "turns")
-# Held out unless asked for: the example plugin's action, and listening (added later: a
-# corpus command from before it builds the same clips).
-DEFAULT_EXCLUDE: tuple[str, ...] = ("wave", "listen")
+# Families held out of a corpus unless asked for: the plugin example's wave and two more
+# gestures (unseen-family exemplar tests), and listening (trained only on request).
+HELD_OUT_GESTURES: tuple[str, ...] = ("wave", "hand_to_ear", "rolling_hands")
+DEFAULT_EXCLUDE: tuple[str, ...] = ("wave", "listen", "hand_to_ear", "rolling_hands")
 DEFAULT_ESPEAK_SHARE = 0.3  # of speech audio spoken by espeak-ng (when it is installed)
 _KIND_CODE = {k: i + 1 for i, k in enumerate(KINDS)}
 # Moods a `neutral` episode starts in before letting go of them.
@@ -307,9 +309,7 @@ def _pick_action(rng: np.random.Generator, exclude: tuple[str, ...],
 def exemplar_clip(action: str, seed: int) -> MotionClip:
     """One seeded variation of an action family member, performed alone: 2-3 s for a
     gesture; for a posture ~2 s of holding it (already in the posture at frame 0)."""
-    fam = ACTION_FAMILIES.get(action)
-    if fam is None:
-        raise KeyError(f"unknown action {action!r}; known: {sorted(ACTION_FAMILIES)}")
+    fam = action_family(action)
     rng = np.random.default_rng(np.random.SeedSequence([int(seed), 0xE4E, _action_code(action)]))
     if fam.kind == "posture":
         T = int(round(2.0 * FPS))
@@ -329,6 +329,8 @@ def exemplar_clip(action: str, seed: int) -> MotionClip:
 
 
 def _action_code(action: str) -> int:
+    if is_procedural(action):  # "proc:<k>": the number, not the name's first 8 bytes
+        return (0x50524F43 + int(action[len(PROCEDURAL_PREFIX):])) % (2**31)
     return int.from_bytes(action.encode()[:8].ljust(8, b"\0"), "little") % (2**31)
 
 
@@ -356,7 +358,7 @@ def generate_clip(kind: str, seed: int, seconds: float | None = None, **opts: An
         action = opts.get("action") or _pick_action(rng, exclude, 0.5)
         motion = exemplar_clip(action, seed)
         audio = room_tone(motion.num_frames * SAMPLES_PER_FRAME, rng)
-        fam = ACTION_FAMILIES[action]
+        fam = action_family(action)
         meta.update(action=action, action_kind=fam.kind, action_start_frame=0,
                     action_end_frame=motion.num_frames)
         return CorpusClip(kind, audio, motion, meta)
@@ -383,9 +385,7 @@ def generate_clip(kind: str, seed: int, seconds: float | None = None, **opts: An
         else:
             raise ValueError(f"unknown episode audio {source!r}")
         action = opts.get("action") or _pick_action(rng, exclude)
-        if action not in ACTION_FAMILIES:
-            raise KeyError(f"unknown action {action!r}; known: {sorted(ACTION_FAMILIES)}")
-        fam = ACTION_FAMILIES[action]
+        fam = action_family(action)
         dur_s = T / FPS
         length = float(rng.uniform(*fam.seconds))
         if fam.kind == "posture":

@@ -33,6 +33,7 @@ from echoagent.motion.clip import MotionClip
 
 from .actions import ACTION_FAMILIES
 from .clips import DEFAULT_EXCLUDE, KINDS, CorpusClip, generate_clip
+from .procedural import procedural_name
 
 MANIFEST = "manifest.json"
 FORMAT_VERSION = 1
@@ -113,14 +114,19 @@ def clip_seed(seed: int, index: int) -> int:
 
 def plan_corpus(hours: float, seed: int = 0, mix: Mapping[str, float] | None = None,
                 exclude_actions: tuple[str, ...] = DEFAULT_EXCLUDE, music_bed: float = 0.0,
-                ) -> list[tuple[str, int, dict[str, Any]]]:
+                procedural: float = 0.0) -> list[tuple[str, int, dict[str, Any]]]:
     """The (kind, seed, options) of every clip, before generating any. Kinds are picked
     so the seconds follow `mix`; action episodes and exemplars cycle through all actions
     (built-ins and extras alternating) so even a small corpus covers many of them.
     ``music_bed``: the share of speech and episode clips with quiet music under the
-    voice (`generate_clip`'s option; 0 leaves the plan as it was)."""
+    voice (`generate_clip`'s option; 0 leaves the plan as it was). ``procedural``: the
+    share of action clips that perform a procedural family (``proc:<k>``,
+    `echoagent.corpus.procedural`) instead of a named one; each such family is performed
+    in exactly two clips, so training can take one as the other's exemplar."""
     if not 0.0 <= music_bed <= 1.0:
         raise ConfigurationError(f"music_bed must be a share in [0, 1], got {music_bed}")
+    if not 0.0 <= procedural <= 1.0:
+        raise ConfigurationError(f"procedural must be a share in [0, 1], got {procedural}")
     mix = dict(DEFAULT_MIX if mix is None else mix)
     bad = set(mix) - set(KINDS)
     if bad:
@@ -148,12 +154,20 @@ def plan_corpus(hours: float, seed: int = 0, mix: Mapping[str, float] | None = N
     plan: list[tuple[str, int, dict[str, Any]]] = []
     elapsed = 0.0
     n_action = 0
+    # Own stream, so that a plan without procedural families is the plan it always was.
+    proc_rng = np.random.default_rng(np.random.SeedSequence([int(seed), 0x5EED9]))
+    proc_base = (int(seed) % 10_000) * 100_000  # another corpus seed, other families
+    n_proc = 0
     while elapsed < target:
         # The kind furthest behind its share of the seconds so far.
         kind = max(share, key=lambda k: share[k] * (elapsed + 14.0) - done[k])
         s = clip_seed(seed, len(plan))
         opts: dict[str, Any] = {"exclude_actions": tuple(exclude_actions)}
-        if kind in ("action_episode", "exemplar"):
+        if kind in ("action_episode", "exemplar") and procedural > 0 \
+                and proc_rng.random() < procedural:
+            opts["action"] = procedural_name(proc_base + n_proc // 2)
+            n_proc += 1
+        elif kind in ("action_episode", "exemplar"):
             opts["action"] = cycle[n_action % len(cycle)]
             n_action += 1
             heard = ACTION_FAMILIES[opts["action"]].episode_audio
@@ -186,15 +200,15 @@ def build_corpus(out_dir: str | Path, hours: float, seed: int = 0,
                  exclude_actions: tuple[str, ...] = DEFAULT_EXCLUDE,
                  workers: int = 1, shard_seconds: float = SHARD_SECONDS,
                  progress: Callable[[float, float], None] | None = None,
-                 music_bed: float = 0.0) -> Path:
+                 music_bed: float = 0.0, procedural: float = 0.0) -> Path:
     """Generate `hours` of corpus into `out_dir` (shards + manifest); returns the
     manifest path. `exclude_actions` are held out of every clip (default: ``wave``, the
     example plugin's action, so exemplar control can be tested on an unseen action).
-    `progress(seconds_done, seconds_total)` is called after each clip; ``music_bed``: see
-    `plan_corpus`."""
+    `progress(seconds_done, seconds_total)` is called after each clip; ``music_bed`` and
+    ``procedural``: see `plan_corpus`."""
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
-    plan = plan_corpus(hours, seed, mix, tuple(exclude_actions), music_bed)
+    plan = plan_corpus(hours, seed, mix, tuple(exclude_actions), music_bed, procedural)
     total = hours * 3600.0
     shards: list[dict[str, Any]] = []
     shares = DEFAULT_MIX if mix is None else mix
@@ -243,6 +257,7 @@ def build_corpus(out_dir: str | Path, hours: float, seed: int = 0,
         "mix": dict(DEFAULT_MIX if mix is None else mix),
         "exclude_actions": list(exclude_actions),
         "music_bed": float(music_bed),
+        "procedural": float(procedural),
         "espeak_ng": _espeak_version(),
         "sample_rate": SAMPLE_RATE,
         "fps": FPS,

@@ -1,6 +1,7 @@
 """Action-adherence detectors: did the avatar do the action it was asked for?
 
-One detector per built-in action (and the example plugin's ``wave``). Each reads world
+One detector per built-in action, the example plugin's ``wave`` and the two other
+families held out of training (``hand_to_ear``, ``rolling_hands``). Each reads world
 joint positions (T, J, 3) — plus global joint rotations where the cue is a head turn,
 which positions cannot show — in the character's heading frame (+X = the character's
 left, +Z = forward), so a turned or walking character still counts. A detector returns a
@@ -12,8 +13,9 @@ pointing = one arm straight and far out to that side (the other not out the othe
 so a T-pose is not pointing); look_around = the head turns past ~20 degrees both ways;
 disagree = the head shakes (three or more alternating turns); thinking = a hand at the chin
 or head; give_up = both hands out low with palms up or the shoulders shrugged; wave = a
-hand above the shoulder swinging to and fro about the elbow; sad = head down with slumped shoulders or
-a forward slouch; angry = forward lean with fists or tense bent arms; neutral = upright,
+hand above the shoulder swinging to and fro about the elbow; hand_to_ear = a hand held
+beside the head; rolling_hands = both hands in front circling in antiphase; sad = head
+down with slumped shoulders or a forward slouch; angry = forward lean with fists or tense bent arms; neutral = upright,
 head level, shoulders at rest, no fists, calm.
 """
 
@@ -227,6 +229,43 @@ def _wave(pose: Pose) -> float:
     return max(_wave_score(pose, "left"), _wave_score(pose, "right"))
 
 
+def _hand_to_ear(pose: Pose) -> float:
+    """A hand held beside its own side of the head (wrist 10-30 cm out, level with the
+    head, neither in front of the face nor behind it) for half a second."""
+    head = pose.j("head")
+    near = np.zeros(pose.n, dtype=bool)
+    for side, sign in (("left", 1.0), ("right", -1.0)):
+        d = pose.j(f"{side}Hand") - head
+        out = (sign * d[:, 0] > 0.10) & (sign * d[:, 0] < 0.30)
+        near |= out & (np.abs(d[:, 1]) < 0.10) & (np.abs(d[:, 2]) < 0.12)
+    return _sustained(near, 0.5, pose.fps)
+
+
+def _rolling_hands(pose: Pose) -> float:
+    """Both hands in front of the body below the shoulders, each circling up and down
+    (three or more swings) while the other goes the opposite way."""
+    hips = pose.j("hips")
+    front = np.ones(pose.n, dtype=bool)
+    for side in ("left", "right"):
+        hand = pose.j(f"{side}Hand")
+        front &= (hand[:, 2] - hips[:, 2] > 0.15) & (hand[:, 1] < pose.j(f"{side}UpperArm")[:, 1])
+    if front.sum() < max(3, int(0.6 * pose.fps)):
+        return 0.0
+    # Heights less their half-second moving average: the loops, not the rise and fall
+    # of the gesture as a whole (which both hands share).
+    k = max(3, int(round(0.5 * pose.fps)))
+    kernel = np.ones(k) / k
+    ys = []
+    for side in ("left", "right"):
+        y = pose.j(f"{side}Hand")[:, 1]
+        ys.append((y - np.convolve(np.pad(y, k // 2, mode="edge"), kernel, "valid")[: len(y)])[front])
+    swings = min(_alternations(y, 0.02) for y in ys)
+    if np.std(ys[0]) < 1e-6 or np.std(ys[1]) < 1e-6:
+        return 0.0
+    opposed = float(np.corrcoef(ys[0], ys[1])[0, 1]) < -0.3
+    return min(1.0, swings / 3.0) * min(1.0, float(front.mean()) * 2.0) * float(opposed)
+
+
 def _head_down(pose: Pose) -> B:
     return pose.head_pitch < -np.radians(25.0)
 
@@ -282,6 +321,8 @@ ACTION_DETECTORS: dict[str, Callable[[Pose], float]] = {
     "sad": _sad,
     "neutral": _neutral,
     "wave": _wave,
+    "hand_to_ear": _hand_to_ear,
+    "rolling_hands": _rolling_hands,
 }
 
 # how long after the request the action must show (seconds)
@@ -299,6 +340,8 @@ DEFAULT_WINDOWS: dict[str, float] = {
     "sad": 2.5,
     "neutral": 2.5,
     "wave": 3.0,
+    "hand_to_ear": 2.5,
+    "rolling_hands": 3.0,
 }
 
 

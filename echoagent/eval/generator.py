@@ -11,7 +11,8 @@ ground-truth motion of the same clips with `echoagent.eval`:
   silence stream) divided by the speed over the speaking frames (target < 0.3);
 * dance beat alignment against the real beats and against beats shifted by half a beat
   period (alignment must clearly beat the shifted control);
-* `send_action` adherence: every built-in action (and the example plugin's ``wave``) injected as
+* `send_action` adherence: every built-in action and the gesture families held out of
+  training (the example plugin's ``wave``, ``hand_to_ear``, ``rolling_hands``) injected as
   an exemplar into a speech stream, 20 seeds each, scored with the action detectors of
   `echoagent.eval.actions`, next to the detection rate of the same streams without it.
 
@@ -52,11 +53,14 @@ class EvalSpec:
     n_turns: int = 12  # clips with cuts (speech / music, then silence) for the stop measures
     confusion_seeds: int = 6  # clips of each confusing kind of speech (the dance detector)
     listening_seeds: int = 8  # streams with a user turn (`echoagent.eval.listening`)
+    # Pure-silence streams: one 12 s draw ranged 0.45-1.67 across fine-tunes and seeds,
+    # too noisy to compare models on (docs/results.md, round four).
+    silence_seeds: int = 8
     turns_seconds: float = 20.0
     seconds: float = 12.0
     action_seeds: int = 20
     action_lead_steps: int = 4  # speech before the action is sent (~1.07 s)
-    actions: tuple[str, ...] | None = None  # None: the 12 built-ins + "wave"
+    actions: tuple[str, ...] | None = None  # None: the 12 built-ins + the held-out gestures
     temperature: float = 0.8
     top_k: int = 0
     # Shifts every generation seed (not the clips): another draw of the same report, for
@@ -64,6 +68,9 @@ class EvalSpec:
     sampling_seed: int = 0
     exemplar_strength: float = GeneratorConfig.exemplar_strength
     exemplar_guidance: float = GeneratorConfig.exemplar_guidance
+    # The temperature quiet stretches fall to (GeneratorConfig.quiet_temperature); set it
+    # to `temperature` for the report of before round four (the same draw everywhere).
+    quiet_temperature: float = GeneratorConfig.quiet_temperature
     workers: int = 2
 
 
@@ -113,7 +120,7 @@ def generate_many(
             seed=seeds[i] + spec.sampling_seed * 1_000_003, temperature=spec.temperature,
             top_k=spec.top_k, face=False,
             exemplar_strength=spec.exemplar_strength,
-            exemplar_guidance=spec.exemplar_guidance))
+            exemplar_guidance=spec.exemplar_guidance, quiet_temperature=spec.quiet_temperature))
             for i in idx]
         steps = [audios[i].reshape(-1, SAMPLES_PER_STEP) for i in idx]
         chunks: list[list[MotionClip]] = [[] for _ in idx]
@@ -212,12 +219,15 @@ def score_row(gen: list[MotionClip], held: list[HeldOut], gt_pos: list[np.ndarra
 
 
 def silence_ratio(engine: Any, spec: EvalSpec, speech_speed: float) -> float:
-    """Mean joint speed on a pure-silence stream over the speed while speaking."""
+    """Mean joint speed on pure-silence streams (``spec.silence_seeds`` sampling seeds)
+    over the speed while speaking."""
     from echoagent.eval import idleness
 
     silent = np.zeros(int(spec.seconds / 0.2666667) * SAMPLES_PER_STEP, dtype=np.float32)
-    clip = generate(engine, silent, 1, spec)
-    return idleness(_positions(clip)) / max(speech_speed, 1e-9)
+    seeds = list(range(1, spec.silence_seeds + 1))  # seed 1 alone was the old measure
+    clips = generate_many(engine, [silent] * len(seeds), seeds, spec)
+    speed = float(np.mean([idleness(_positions(c)) for c in clips]))
+    return speed / max(speech_speed, 1e-9)
 
 
 # --- actions --------------------------------------------------------------------------
@@ -227,8 +237,9 @@ def action_names(spec: EvalSpec) -> tuple[str, ...]:
     if spec.actions is not None:
         return spec.actions
     from echoagent.corpus import BUILTIN_ACTIONS
+    from echoagent.corpus.clips import HELD_OUT_GESTURES
 
-    return (*BUILTIN_ACTIONS, "wave")
+    return (*BUILTIN_ACTIONS, *HELD_OUT_GESTURES)
 
 
 def action_adherence(engine: Any, spec: EvalSpec) -> dict[str, dict[str, float]]:
@@ -325,7 +336,8 @@ class QualityReport:
                 f"| {f(r['ba_g'])} | {f(r['ba_d'])} | {f(r['ba_d_shifted'])} "
                 f"| {f(r['idle_speech_ratio'], 2)} | {f(r['pause_speech_ratio'], 2)} |")
         if self.silence_stream_ratio:
-            lines += ["", "Pure-silence stream (10+ s of zeros) mean joint speed / speed while "
+            lines += ["", f"Pure-silence streams ({self.spec.silence_seeds} of "
+                      f"{self.spec.seconds:g} s of zeros) mean joint speed / speed while "
                       "speaking: " + ", ".join(f"{k}: {v:.2f}" for k, v in
                                                 self.silence_stream_ratio.items()) + "."]
         for model, per_kind in self.domains.items():
@@ -379,7 +391,10 @@ class QualityReport:
                       "with the exemplar vs. the same streams without it):", "",
                       "| action | with exemplar | without |", "|---|---|---|"]
             for a, v in acts.items():
-                tag = " (the example plugin's action)" if a == "wave" else ""
+                tag = {"wave": " (the example plugin's action; held out of training unless "
+                              "the corpus includes it)",
+                       "hand_to_ear": " (held out of training)",
+                       "rolling_hands": " (held out of training)"}.get(a, "")
                 lines.append(f"| {a}{tag} | {v['with']:.0%} | {v['without']:.0%} |")
         if self.notes:
             lines += ["", *[f"- {n}" for n in self.notes]]
@@ -512,6 +527,10 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--temperature", type=float, default=EvalSpec.temperature)
     ap.add_argument("--exemplar-strength", type=float, default=EvalSpec.exemplar_strength)
     ap.add_argument("--exemplar-guidance", type=float, default=EvalSpec.exemplar_guidance)
+    ap.add_argument("--quiet-temperature", type=float, default=None,
+                    help="the temperature of quiet stretches (default: the config's, "
+                         f"{GeneratorConfig.quiet_temperature:g}; --temperature's value "
+                         "turns it off, as before round four)")
     ap.add_argument("--confusion-clips", type=int, default=None,
                     help="clips of each confusing kind of speech for the dance detector "
                          f"(default {EvalSpec.confusion_seeds}; 20 or more resolve 5 %%)")
@@ -525,11 +544,14 @@ def main(argv: list[str] | None = None) -> int:
     torch.set_num_threads(args.threads)
     spec = EvalSpec() if not args.quick else EvalSpec(n_speech=2, n_music=2, n_idle=1,
                                                        n_turns=2, confusion_seeds=2, seconds=8.0,
-                                                       listening_seeds=2,
+                                                       listening_seeds=2, silence_seeds=2,
                                                        action_seeds=4)
     spec = replace(spec, temperature=args.temperature, sampling_seed=args.sampling_seed,
                    exemplar_strength=args.exemplar_strength,
-                   exemplar_guidance=args.exemplar_guidance)
+                   exemplar_guidance=args.exemplar_guidance,
+                   quiet_temperature=(GeneratorConfig.quiet_temperature
+                                      if args.quiet_temperature is None
+                                      else args.quiet_temperature))
     for flag, value, name in (("--confusion-clips", args.confusion_clips, "confusion_seeds"),
                               ("--turns-clips", args.turns_clips, "n_turns"),
                               ("--listening-clips", args.listening_clips, "listening_seeds")):

@@ -51,6 +51,15 @@ class GeneratorConfig:
     # u from a shadow context that never saw the exemplar (1 = off; costs a second LM pass
     # per step during an action only). 3 suits the shipped weights (docs/results.md).
     exemplar_guidance: float = 3.0
+    # Calm in silence: on quiet stretches (a latent's audio under `quiet_dbfs` RMS, no
+    # exemplar running) the temperature falls from `temperature` toward
+    # `quiet_temperature`, with time constant `quiet_settle_s` (0: at once). The model
+    # reads calm or expressive from its own motion context more than from what it hears,
+    # so at the speech temperature it keeps moving through silence; a cooler draw lets it
+    # settle (docs/results.md, round four). quiet_temperature = temperature turns it off.
+    quiet_temperature: float = 0.0
+    quiet_dbfs: float = -38.0
+    quiet_settle_s: float = 0.4
     context_seconds: float = 4.0  # sliding context of the autoregressive model
     max_rollback_steps: int = 8  # how many recent steps `rollback` can undo
     ik: bool = True  # run the hand/torso penetration fix
@@ -77,7 +86,7 @@ class GeneratorConfig:
             if not ok:
                 raise TypeError(f"GeneratorConfig.{f.name} must be {what}, got {value!r}")
         for name in ("temperature", "top_k", "exemplar_strength", "exemplar_guidance",
-                     "max_rollback_steps"):
+                     "max_rollback_steps", "quiet_temperature", "quiet_settle_s"):
             if getattr(self, name) < 0:
                 raise ValueError(f"GeneratorConfig.{name} must be >= 0, got {getattr(self, name)!r}")
         # Upper bounds too: a huge seed does not fit the samplers' 64-bit state, and the

@@ -22,6 +22,7 @@ pointer suffices; everything else small is snapshotted per step.
 
 from __future__ import annotations
 
+import math
 import time
 from collections import deque
 from collections.abc import Callable
@@ -79,12 +80,37 @@ def _dithered(audio: npt.NDArray[np.float32], steps_done: int) -> npt.NDArray[np
 class _MixedSampler:
     """Rows of one batch with different temperature / top-k settings."""
 
-    def __init__(self, states: list[SessionState]) -> None:
-        self.samplers = [Sampler([s.generator], s.config.temperature, s.config.top_k)
-                         for s in states]
+    def __init__(self, states: list[SessionState], temperatures: list[float]) -> None:
+        self.samplers = [Sampler([s.generator], t, s.config.top_k)
+                         for s, t in zip(states, temperatures, strict=True)]
 
     def __call__(self, logits: torch.Tensor) -> torch.Tensor:
         return torch.cat([f(logits[i : i + 1]) for i, f in enumerate(self.samplers)])
+
+
+def quiet_temperatures(config: GeneratorConfig, audio: npt.NDArray[np.float32], quiet_run: int,
+                       acting: bool) -> tuple[list[float], int]:
+    """The sampling temperature of each latent of a step, and the quiet run after it.
+
+    A latent is quiet when its share of ``audio`` is under ``config.quiet_dbfs`` RMS and
+    no exemplar is running (``acting``: an action or listening keeps its temperature);
+    ``quiet_run`` counts quiet latents in a row, across steps, so 4- and 8-frame steps
+    sample alike. Over a quiet run the temperature falls from ``temperature`` toward
+    ``quiet_temperature`` with time constant ``quiet_settle_s``."""
+    base, low = config.temperature, config.quiet_temperature
+    temps = []
+    for chunk in np.array_split(np.asarray(audio, dtype=np.float64), config.step.latents):
+        power = float(np.mean(np.square(chunk))) if chunk.size else 0.0
+        quiet = not acting and 10.0 * np.log10(power + 1e-20) < config.quiet_dbfs
+        quiet_run = quiet_run + 1 if quiet else 0
+        if quiet_run == 0 or low == base:
+            temps.append(base)
+        elif config.quiet_settle_s <= 0:
+            temps.append(low)
+        else:
+            fall = math.exp(-quiet_run / (LATENT_HZ * config.quiet_settle_s))
+            temps.append(low + (base - low) * fall)
+    return temps, quiet_run
 
 
 def _load_ik() -> PenetrationFix | None:
@@ -116,6 +142,7 @@ class _Snapshot:
     shadow: KVCache | None
     shadow_length: int
     guidance: float
+    quiet_run: int
 
 
 @dataclass
@@ -135,6 +162,7 @@ class SessionState:
     shadow: KVCache | None = None
     guidance: float = 1.0
     steps_done: int = 0
+    quiet_run: int = 0  # quiet latents in a row (`quiet_temperatures`)
     history: deque[_Snapshot] = field(default_factory=deque)
     # id(exemplar) -> (exemplar, its prefix K, V (L, P_cap, Hkv, D), mask (P_cap,), summary)
     prefix_cache: dict[int, tuple[Exemplar, PrefixKV]] = field(
@@ -207,6 +235,7 @@ class StreamingEngine:
             shadow=s.shadow,
             shadow_length=0 if s.shadow is None else int(s.shadow.length[0]),
             guidance=s.guidance,
+            quiet_run=s.quiet_run,
         )
 
     @torch.inference_mode()
@@ -236,6 +265,7 @@ class StreamingEngine:
         if s.shadow is not None:
             s.shadow.length[0] = snap.shadow_length
         s.steps_done = snap.steps_done
+        s.quiet_run = snap.quiet_run
 
     def _fresh_decode_state(self) -> DecodeState:
         st = self.motion_tokenizer.init_decode_state()
@@ -305,6 +335,8 @@ class StreamingEngine:
         if ctl.reset:
             self._reset_context(s)
         self._set_exemplar(s, ctl.exemplar, ctl.guidance)
+        temps, s.quiet_run = quiet_temperatures(s.config, audio, s.quiet_run,
+                                                s.exemplar is not None)
 
         # 1. audio encoder
         a = torch.from_numpy(_dithered(audio, s.steps_done)).to(self.device)
@@ -317,7 +349,7 @@ class StreamingEngine:
             hook("model")
 
         # 2. audio-to-motion model
-        motion = self.generate_codes(s, audio_codes)  # (latents, Q, P)
+        motion = self.generate_codes(s, audio_codes, temps)  # (latents, Q, P)
         self._sync()
         t2 = time.perf_counter()
         timings["model"] = (t2 - t1) * 1e3
@@ -380,6 +412,7 @@ class StreamingEngine:
         ctls = controls or [None] * n
         t0 = time.perf_counter()
         codes_list = []
+        temps_list = []
         for s, a, c in zip(states, audios, ctls, strict=True):
             ctl = c or Control()
             s.history.append(self._snapshot(s))
@@ -388,6 +421,9 @@ class StreamingEngine:
             if ctl.reset:
                 self._reset_context(s)
             self._set_exemplar(s, ctl.exemplar, ctl.guidance)
+            temps, s.quiet_run = quiet_temperatures(s.config, a, s.quiet_run,
+                                                    s.exemplar is not None)
+            temps_list.append(temps)
             x = torch.from_numpy(_dithered(a, s.steps_done)).to(self.device)
             ac, s.audio_state = self.audio_tokenizer.encode_step(s.audio_state, x)
             codes_list.append(ac.cpu().numpy().astype(np.int64))
@@ -403,7 +439,8 @@ class StreamingEngine:
                 key = ("guided", i)
             groups.setdefault(key, []).append(i)
         for idx in groups.values():
-            out = self._generate_group([states[i] for i in idx], [codes_list[i] for i in idx])
+            out = self._generate_group([states[i] for i in idx], [codes_list[i] for i in idx],
+                                       [temps_list[i] for i in idx])
             for j, i in enumerate(idx):
                 motion[i] = out[j]
         self._sync()
@@ -441,11 +478,11 @@ class StreamingEngine:
                 face=face, timings=dict(timings)))
         return chunks
 
-    def _generate_group(self, states: list[SessionState], audio_codes: list[np.ndarray]
-                        ) -> list[np.ndarray]:
+    def _generate_group(self, states: list[SessionState], audio_codes: list[np.ndarray],
+                        temps: list[list[float]]) -> list[np.ndarray]:
         """LM for sessions with stackable caches: gather rows, decode, scatter back."""
         if len(states) == 1:
-            return [self.generate_codes(states[0], audio_codes[0])]
+            return [self.generate_codes(states[0], audio_codes[0], temps[0])]
         lay = self.lm.cfg.layout
         caches = [s.cache for s in states]
         batch = KVCache(
@@ -458,7 +495,6 @@ class StreamingEngine:
         pendings = [s.pending for s in states if s.pending is not None]
         assert len(pendings) in (0, len(states)), "a batch's sessions are at the same phase"
         pending = torch.cat(pendings) if pendings else None
-        temps = {(s.config.temperature, s.config.top_k) for s in states}
         latents = states[0].config.step.latents  # a group shares its step size
         out = np.zeros((len(states), latents, lay.motion_layers, lay.motion_parts),
                        dtype=np.int64)
@@ -467,11 +503,12 @@ class StreamingEngine:
                                                   lay.audio_frames]) for ac in audio_codes]
             ids = torch.from_numpy(np.stack(blocks)).to(self.device)
             sampler: Callable[[torch.Tensor], torch.Tensor]
-            if len(temps) == 1:
-                t, k = next(iter(temps))
+            settings = {(t[li], s.config.top_k) for s, t in zip(states, temps, strict=True)}
+            if len(settings) == 1:
+                t, k = next(iter(settings))
                 sampler = Sampler([s.generator for s in states], t, k)
             else:
-                sampler = _MixedSampler(states)
+                sampler = _MixedSampler(states, [t[li] for t in temps])
             codes, pending = self.lm.decode_latent(batch, pending, ids, sampler,
                                                    fused=not self.reference)
             out[:, li] = codes.cpu().numpy()
@@ -507,13 +544,16 @@ class StreamingEngine:
                 states[i].decode_state = type(st)(tail, st.frames_out + n_frames)
         return [o for o in out if o is not None]
 
-    def generate_codes(self, s: SessionState, audio_codes: np.ndarray) -> np.ndarray:
+    def generate_codes(self, s: SessionState, audio_codes: np.ndarray,
+                       temperatures: list[float] | None = None) -> np.ndarray:
         """LM only: audio codes (10 per latent, 2) of one step -> motion codes (latents, Q,
-        P): two latents for an 8-frame step, one for a 4-frame step."""
+        P): two latents for an 8-frame step, one for a 4-frame step; ``temperatures`` per
+        latent (default: the config's)."""
         lay = self.lm.cfg.layout
-        sampler = Sampler([s.generator], s.config.temperature, s.config.top_k)
+        temps = temperatures or [s.config.temperature] * s.config.step.latents
         out = []
         for i in range(s.config.step.latents):
+            sampler = Sampler([s.generator], temps[i], s.config.top_k)
             block = audio_codes[i * lay.audio_frames : (i + 1) * lay.audio_frames]
             ids = torch.from_numpy(self.pattern.audio_block(block))[None].to(self.device)
             guide = None if s.shadow is None else (s.shadow, s.guidance)

@@ -30,6 +30,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from echoagent.constants import FRAMES_PER_LATENT, LATENT_HZ, SAMPLES_PER_FRAME
+from echoagent.corpus.procedural import PROCEDURAL_PREFIX, is_procedural
 from echoagent.errors import ConfigurationError
 from echoagent.training.corruption import hierarchical_corrupt, uniform_corrupt
 from echoagent.training.loop import (
@@ -198,6 +199,9 @@ class LMInputs:
     visible: torch.Tensor | None = None  # (B, T) bool
 
 
+PROCEDURAL_GROUP = PROCEDURAL_PREFIX + "*"  # `family_weights` key of all procedural families
+
+
 class EpisodeSampler:
     """Training windows and exemplar episodes from tokenized clips (numpy only)."""
 
@@ -224,12 +228,23 @@ class EpisodeSampler:
         weights = family_weights or {}
         if any(w <= 0 for w in weights.values()):
             raise ConfigurationError(f"family weights must be positive, got {weights}")
-        w = np.array([weights.get(n, 1.0) for n in self.action_names], dtype=np.float64)
+        # Procedural families (hundreds, two performances each) are drawn as one group,
+        # `PROCEDURAL_GROUP` in `family_weights`, then one of them alike.
+        self.procedural = [n for n in self.action_names if is_procedural(n)]
+        self._drawn = [n for n in self.action_names if not is_procedural(n)]
+        if self.procedural:
+            self._drawn.append(PROCEDURAL_GROUP)
+        w = np.array([weights.get(n, 1.0) for n in self._drawn], dtype=np.float64)
         self.family_probs = None if not weights else w / w.sum()  # None: drawn alike
 
     @property
     def action_names(self) -> list[str]:
         return sorted(self.occurrences)
+
+    @property
+    def named_actions(self) -> list[str]:
+        """The families with names (what a client can send), without procedural ones."""
+        return [n for n in self.action_names if not is_procedural(n)]
 
     def _window(self, rng: np.random.Generator, ci: int,
                 start: int | None = None) -> tuple[TokenClip, int, int]:
@@ -266,12 +281,14 @@ class EpisodeSampler:
             span=np.zeros((batch, w), dtype=bool),
         )
         n_ex = int(round(batch * exemplar_fraction)) if self.occurrences else 0
-        names = self.action_names
+        names = self._drawn
         for b in range(batch):
             if b < n_ex:
                 pick = (rng.integers(0, len(names)) if self.family_probs is None
                         else rng.choice(len(names), p=self.family_probs))
                 name = names[int(pick)]
+                if name == PROCEDURAL_GROUP:
+                    name = self.procedural[int(rng.integers(0, len(self.procedural)))]
                 ci, a0, a1 = self.occurrences[name][
                     int(rng.integers(0, len(self.occurrences[name])))]
                 # The action starts 0.5-3 s into the window (context before it).
@@ -512,7 +529,8 @@ def train_generator(opts: TrainOptions) -> TrainResult:
     )
     _say(opts, f"generator: {model.num_params() / 1e6:.1f}M parameters, pattern "
                f"{lm_cfg.pattern}, corruption {tcfg.corruption}, {len(data.train)} train / "
-               f"{len(data.val)} val clips, actions {sampler.action_names}")
+               f"{len(data.val)} val clips, actions {sampler.named_actions}"
+               f"{f' and {len(sampler.procedural)} procedural families' if sampler.procedural else ''}")
     decay, no_decay = [], []
     for n, p in model.named_parameters():
         if not p.requires_grad:
@@ -566,12 +584,13 @@ def train_generator(opts: TrainOptions) -> TrainResult:
         meta = {"variant": opts.variant or "tiny", "train": asdict(tcfg), "steps": loop.step,
                 "seconds": round(loop.seconds, 1), "eval": result_eval, "seed": opts.seed,
                 # the exemplar families it was trained to follow (`GeneratorInfo.listens`)
-                "actions": sampler.action_names}
+                "actions": sampler.named_actions,
+                "procedural_families": len(sampler.procedural)}
         weights.append(save_weights(
             tcfg.weights_name, {k: v for k, v in model.state_dict().items()}, lm_cfg.to_dict(),
             opts.out,
             command=recreate_command(opts.corpus, opts.variant or "tiny", tcfg.steps, opts.seed,
-                                     opts.out),
+                                     opts.out, lr=opts.lr),
             meta=meta,
         ))
     result = TrainResult(STAGE, loop.step, loop.seconds, losses, result_eval, weights)
@@ -580,27 +599,46 @@ def train_generator(opts: TrainOptions) -> TrainResult:
 
 
 def recreate_command(corpus: Path | str | None, variant: str, steps: int, seed: int,
-                     out: Path | str | None = None) -> str:
-    """The commands that rebuild the corpus (from its manifest) and retrain this LM."""
+                     out: Path | str | None = None, lr: float | None = None) -> str:
+    """The commands that rebuild the corpus (from its manifest) and retrain this LM
+    (``lr``: given when it differs from the recipe's)."""
     build = "echoagent corpus build --hours H --out CORPUS --seed S"
     if corpus is not None:
         try:
             import json
 
             m = json.loads((Path(corpus) / "manifest.json").read_text())
-            build = f"echoagent corpus build --hours {m['hours']} --out {corpus} --seed {m['seed']}"
-            if not m.get("exclude_actions", ["wave"]):
-                build += " --include-wave"
-            from echoagent.corpus import DEFAULT_MIX
-
-            for kind, share in sorted((m.get("mix") or {}).items()):
-                if DEFAULT_MIX.get(kind) != share:  # a kind whose share was changed
-                    build += f" --mix {kind}={share:g}"
+            build = corpus_build_command(m, corpus)
         except (OSError, ValueError, KeyError):
             pass
     train = (f"echoagent train generator --corpus {corpus or 'CORPUS'} --variant {variant} "
              f"--steps {steps} --seed {seed} --threads 1")
+    if lr is not None:
+        train += f" --lr {lr:g}"
     if out is not None:
         train += f" --out {out}"
     return f"{build} && {train}"
 
+
+
+def corpus_build_command(manifest: dict[str, Any], corpus: Path | str) -> str:
+    """The `echoagent corpus build` command that rebuilt the corpus of ``manifest``."""
+    from echoagent.corpus import DEFAULT_EXCLUDE, DEFAULT_MIX
+
+    m = manifest
+    build = f"echoagent corpus build --hours {m['hours']} --out {corpus} --seed {m['seed']}"
+    # A manifest from before a family existed does not list it as held out: a missing
+    # name was included only if its build knew the family (listen came with the
+    # ``music_bed`` key, hand_to_ear and rolling_hands with ``procedural``).
+    knew = {"wave": True, "listen": "music_bed" in m}
+    excluded = set(m.get("exclude_actions", ["wave"]))
+    for name in DEFAULT_EXCLUDE:
+        if name not in excluded and knew.get(name, "procedural" in m):
+            build += f" --include {name}"
+    for kind, share in sorted((m.get("mix") or {}).items()):
+        if DEFAULT_MIX.get(kind) != share:  # a kind whose share was changed
+            build += f" --mix {kind}={share:g}"
+    for key, flag in (("music_bed", "--music-bed"), ("procedural", "--procedural")):
+        if float(m.get(key, 0.0)) > 0:
+            build += f" {flag} {float(m[key]):g}"
+    return build

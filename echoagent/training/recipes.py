@@ -93,6 +93,10 @@ GENERATOR_RECIPES: dict[str, Recipe[LMTrainConfig]] = {
         "experiment: tiny-finetune (800 steps, lr 2e-4) with the listen family drawn 8x as "
         "often (corpus with --include-listen)",
         replace(FINETUNE, steps=800, lr=2e-4, family_weights={"listen": 8.0})),
+    "tiny-procedural": Recipe(
+        "experiment: tiny-finetune with procedural gesture families drawn for a third of "
+        "the exemplar episodes (corpus with --procedural)",
+        replace(FINETUNE, family_weights={"proc:*": 16.0})),
     "tiny-audio-dropout-stage1": Recipe(
         "experiment: the shipped stage 1 with 15 % of plain windows hearing room tone",
         replace(CONTROL, audio_dropout=0.15)),

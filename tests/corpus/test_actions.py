@@ -1,5 +1,5 @@
 """Action families: every built-in reads as itself to the action detectors, episodes
-contain their action where the meta says, postures persist, wave is held out."""
+contain their action where the meta says, postures persist, the held-out gestures are held out."""
 
 from __future__ import annotations
 
@@ -97,18 +97,21 @@ def test_posture_persists_to_the_end_of_the_episode() -> None:
     assert detect_action("sad", clip.motion, start_frame=tail, window_s=2.0)
 
 
-def test_wave_is_held_out_by_default() -> None:
+def test_the_held_out_gestures_are_held_out_by_default() -> None:
+    from echoagent.corpus.clips import HELD_OUT_GESTURES
+
+    assert HELD_OUT_GESTURES == ("wave", "hand_to_ear", "rolling_hands")
     picked = {generate_clip("action_episode", seed=s, seconds=6.0).meta["action"]
               for s in range(40)}
-    assert "wave" not in picked
+    assert not picked & set(HELD_OUT_GESTURES)
     assert len(picked) > 10
     assert picked & set(BUILTIN_ACTIONS) and picked & set(EXTRA_ACTIONS)
     plan = plan_corpus(0.5, seed=0)
     actions = {o.get("action") for _, _, o in plan}
-    assert "wave" not in actions
-    assert set(BUILTIN_ACTIONS) - {"wave"} <= actions  # half an hour covers all built-ins
+    assert not actions & set(HELD_OUT_GESTURES)
+    assert set(BUILTIN_ACTIONS) <= actions  # half an hour covers all built-ins
     included = {o.get("action") for _, _, o in plan_corpus(1.0, seed=0, exclude_actions=())}
-    assert "wave" in included
+    assert set(HELD_OUT_GESTURES) <= included
 
 
 def test_example_plugin_wave_bvh_is_the_current_wave_exemplar() -> None:

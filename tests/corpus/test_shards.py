@@ -92,7 +92,13 @@ def test_cli_build_show_export_round_trip(tmp_path: Path) -> None:
                               "--seed", "3"], capture_output=True, text=True, timeout=120)
     assert r.returncode == 0, r.stderr
     manifest = read_manifest(out)
-    assert manifest["seed"] == 3 and manifest["exclude_actions"] == ["wave", "listen"]
+    assert manifest["seed"] == 3 and manifest["exclude_actions"] == [
+        "wave", "listen", "hand_to_ear", "rolling_hands"]
+    r = subprocess.run(exe + ["corpus", "build", "--hours", "0.001", "--out", str(tmp_path / "b"),
+                              "--include", "hand_to_ear", "--include-wave", "--include", "bow"],
+                       capture_output=True, text=True, timeout=120)
+    assert r.returncode == 2 and "--include takes a held-out family" in r.stderr + r.stdout
+    assert not (tmp_path / "b").exists()  # refused before anything was written
     r = subprocess.run(exe + ["corpus", "show", str(out)], capture_output=True, text=True,
                        timeout=60)
     assert r.returncode == 0 and "total" in r.stdout

@@ -113,8 +113,10 @@ POSES = {
 }
 
 
-def test_every_builtin_action_and_wave_has_a_detector() -> None:
-    assert set(ACTION_DETECTORS) == set(BUILTIN) | {"wave"}
+def test_every_builtin_action_and_held_out_gesture_has_a_detector() -> None:
+    from echoagent.corpus.clips import HELD_OUT_GESTURES
+
+    assert set(ACTION_DETECTORS) == set(BUILTIN) | set(HELD_OUT_GESTURES)
 
 
 @pytest.mark.parametrize("action", sorted(POSES))

@@ -344,3 +344,49 @@ def test_four_frame_steps_roll_back_and_refuse_eight_frame_audio(par_engine) -> 
         anyio.run(wrong_size)
     with pytest.raises(ValueError, match="step_frames"):
         GeneratorConfig(step_frames=6)
+
+
+# --- calm in silence (GeneratorConfig.quiet_temperature) ------------------------------
+
+
+def test_quiet_temperatures_fall_over_a_quiet_run_and_spare_actions() -> None:
+    from echoagent.generator.engine import quiet_temperatures
+
+    cfg = GeneratorConfig(temperature=0.5, quiet_temperature=0.1, quiet_settle_s=0.4)
+    silent = np.zeros(SAMPLES_PER_STEP, np.float32)
+    loud = speechy(1, seed=1)
+    run_len, seen = 0, []
+    for _ in range(4):
+        temps, run_len = quiet_temperatures(cfg, silent, run_len, acting=False)
+        seen += temps
+    assert run_len == 8
+    assert all(a > b for a, b in zip(seen, seen[1:], strict=False))  # falls, latent by latent
+    assert 0.1 < seen[-1] < 0.15 and seen[0] < 0.5  # toward the quiet temperature
+    # a loud latent ends the run; an exemplar (action, listening) keeps the temperature
+    temps, after = quiet_temperatures(cfg, np.concatenate([silent[:3200], loud[3200:]]), 8,
+                                      acting=False)
+    assert temps[0] < 0.15 and temps[1] == 0.5 and after == 0
+    assert quiet_temperatures(cfg, silent, 5, acting=True) == ([0.5, 0.5], 0)
+    # off (quiet = speech temperature), and at once (no settling time)
+    assert quiet_temperatures(replace(cfg, quiet_temperature=0.5), silent, 0, False)[0] == [0.5] * 2
+    assert quiet_temperatures(replace(cfg, quiet_settle_s=0.0), silent, 0, False)[0] == [0.1] * 2
+    # a 4-frame step is one latent: two of them draw what one 8-frame step draws
+    four = replace(cfg, step_frames=4)
+    a, r = quiet_temperatures(four, silent[:3200], 3, False)
+    b, r = quiet_temperatures(four, silent[3200:], r, False)
+    assert a + b == quiet_temperatures(cfg, silent, 3, False)[0] and r == 5
+    with pytest.raises(ValueError, match="quiet_temperature"):
+        GeneratorConfig(quiet_temperature=-0.1)
+
+
+def test_quiet_run_rolls_back_with_the_session(par_engine) -> None:
+    """A rollback restores how long the session has been quiet, so a re-run of the same
+    audio samples the same codes."""
+    cfg = GeneratorConfig(seed=5, temperature=0.9, quiet_temperature=0.2, ik=False)
+    audio = np.concatenate([speechy(2, seed=3), np.zeros(4 * SAMPLES_PER_STEP, np.float32)])
+    s, ref = run(par_engine, audio, cfg)
+    assert s.quiet_run >= 8
+    par_engine.rollback(s, 3)
+    redo = [par_engine.step(s, a) for a in audio.reshape(-1, SAMPLES_PER_STEP)[3:]]
+    for x, y in zip(ref[3:], redo, strict=True):
+        np.testing.assert_array_equal(x.rotations, y.rotations)

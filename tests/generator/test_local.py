@@ -172,3 +172,31 @@ def test_info_says_it_listens_when_the_weights_were_trained_on_listen(tmp_path: 
     assert LocalGenerator(weights(["angry", "wave"])).info.listens is False
     assert LocalGenerator(weights(None)).info.listens is False  # trained before the field
     assert LocalGenerator(tmp_path / "nowhere").info.listens is False
+
+
+def test_the_shipped_generator_settles_in_silence_with_the_quiet_temperature() -> None:
+    """The default config cools the draw on quiet stretches: a silent stream then moves
+    well under half as fast as at the speech temperature (docs/results.md, round four:
+    pure silence / speech 0.71 -> under 0.3 on the held-out measure)."""
+    from dataclasses import replace
+
+    from echoagent.constants import SAMPLES_PER_STEP
+    from echoagent.generator.base import GeneratorConfig
+    from echoagent.generator.local import build_engine
+    from echoagent.motion.fk import forward_kinematics
+
+    engine = build_engine()
+    silent = np.zeros(SAMPLES_PER_STEP, np.float32)
+
+    def speed(cfg: GeneratorConfig) -> float:
+        s = engine.new_session(cfg)
+        chunks = [engine.step(s, silent) for _ in range(30)]  # 8 s
+        root = np.concatenate([c.root_pos for c in chunks])[60:]  # after the first 2 s
+        rot = np.concatenate([c.rotations for c in chunks])[60:]
+        pos = forward_kinematics(root, rot)
+        return float(np.linalg.norm(np.diff(pos, axis=0), axis=-1).mean())
+
+    calm = [speed(GeneratorConfig(seed=k, ik=False, face=False)) for k in range(3)]
+    warm = [speed(replace(GeneratorConfig(seed=k, ik=False, face=False), quiet_temperature=0.5))
+            for k in range(3)]
+    assert np.mean(calm) < 0.5 * np.mean(warm), (calm, warm)

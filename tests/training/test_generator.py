@@ -61,6 +61,34 @@ def test_clip_actions_formats() -> None:
     assert clip_actions(corpus_meta, 40) == [("sad", 7, 23)]
 
 
+def test_procedural_families_are_drawn_as_one_group_with_their_partner_as_exemplar() -> None:
+    """Hundreds of procedural families would swamp the named ones if each were drawn
+    like a named family: they share one draw ("proc:*"), and the exemplar of one is its
+    other performance."""
+    named = [TokenClip(f"n{i}", "action", np.zeros((40, 10, 2), np.int16),
+                       np.full((40, 6, 3), 1000 + i, np.int16), [(name, 20, 30)])
+             for i, name in enumerate(["sad", "angry"] * 2)]
+    procs = [TokenClip(f"p{i}", "action", np.zeros((40, 10, 2), np.int16),
+                       np.full((40, 6, 3), i, np.int16), [(f"proc:{i // 2}", 20, 30)])
+             for i in range(200)]  # 100 families, two performances each
+    s = EpisodeSampler(named + procs, window=24, max_exemplar=8)
+    assert s.named_actions == ["angry", "sad"] and len(s.procedural) == 100
+    rng = np.random.default_rng(0)
+    n_proc = 0
+    for _ in range(150):
+        b = s.sample(rng, 4, exemplar_fraction=1.0)
+        for r in range(4):
+            own = int(b.motion[r, 0, 0, 0])
+            if own < 1000:  # a procedural performance: its partner is the exemplar
+                n_proc += 1
+                assert int(b.prefix[r, 0, 0]) == own ^ 1
+    assert 150 < n_proc < 250  # one draw in three (sad, angry, the group), 600 episodes
+    weighted = EpisodeSampler(named + procs, window=24, max_exemplar=8,
+                              family_weights={"proc:*": 8.0})
+    b = weighted.sample(np.random.default_rng(1), 400, exemplar_fraction=1.0)
+    assert (b.motion[:, 0, 0, 0] < 1000).mean() > 0.7  # 8 / 10
+
+
 def test_episode_sampler_shows_the_exemplar_from_the_action_onset() -> None:
     rng = np.random.default_rng(0)
     clips = [TokenClip(f"c{i}", "action", np.zeros((40, 10, 2), np.int16),
@@ -223,14 +251,33 @@ def test_span_corruption_only_touches_the_action_context() -> None:
 
 def test_recreate_command_rebuilds_the_corpus_as_it_was(tmp_path) -> None:
     """The manifest's command must rebuild the same corpus: a corpus with every action
-    (nothing held out) needs --include-wave."""
+    (nothing held out) needs --include wave."""
     for held_out, flag in ((["wave"], False), ([], True)):
         (tmp_path / "manifest.json").write_text(json.dumps(
             {"hours": 2.0, "seed": 5, "exclude_actions": held_out}))
         cmd = recreate_command(tmp_path, "tiny-finetune", 1600, 0, out="W")
         assert cmd.startswith(f"echoagent corpus build --hours 2.0 --out {tmp_path} --seed 5")
-        assert ("--include-wave" in cmd) is flag
+        assert ("--include wave" in cmd) is flag
+        # an old manifest (no music_bed key) was built before listen existed
+        assert "listen" not in cmd
         assert cmd.endswith("--variant tiny-finetune --steps 1600 --seed 0 --threads 1 --out W")
+
+
+def test_recreate_command_keeps_every_corpus_option_and_the_learning_rate(tmp_path) -> None:
+    """Held-out families included, the music bed, the procedural share and a changed
+    learning rate all reach the command (runs of docs/results.md used each)."""
+    (tmp_path / "manifest.json").write_text(json.dumps(
+        {"hours": 12.0, "seed": 4, "exclude_actions": ["hand_to_ear", "rolling_hands"],
+         "music_bed": 0.25, "procedural": 0.5}))
+    cmd = recreate_command(tmp_path, "tiny-finetune", 1200, 0, out="W", lr=1e-4)
+    build, train = cmd.split(" && ")
+    assert build.split(" --seed 4")[1].split() == [
+        "--include", "wave", "--include", "listen", "--music-bed", "0.25", "--procedural", "0.5"]
+    assert train.endswith("--threads 1 --lr 0.0001 --out W")
+    (tmp_path / "manifest.json").write_text(json.dumps(
+        {"hours": 1.0, "seed": 1, "exclude_actions": ["wave", "listen"], "music_bed": 0.0}))
+    assert "--include" not in recreate_command(tmp_path, "tiny", 10, 0)
+    assert "--music-bed" not in recreate_command(tmp_path, "tiny", 10, 0)
 
 
 def test_recreate_command_keeps_a_changed_mix(tmp_path) -> None:
