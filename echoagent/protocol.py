@@ -135,7 +135,11 @@ def info_from_hello(msg: dict[str, Any]) -> GeneratorInfo:
 
 
 def config_to_json(config: GeneratorConfig) -> dict[str, Any]:
-    return asdict(config)
+    """The fields that differ from their defaults: a server from before a field existed
+    refuses unknown fields, so a config that leaves a newer field alone still opens
+    there (absent means the default on both sides)."""
+    defaults = asdict(GeneratorConfig())
+    return {k: v for k, v in asdict(config).items() if v != defaults[k]}
 
 
 def config_from_json(data: Any) -> GeneratorConfig:

@@ -549,3 +549,19 @@ async def test_a_step_control_carries_its_guidance_to_the_generator() -> None:
     got = gen.sessions[0].controls
     assert got[0] is not None and got[0].guidance == 1.0
     assert got[1] is not None and got[1].guidance is None
+
+
+def test_a_config_travels_as_its_changed_fields_and_comes_back_whole() -> None:
+    """A client sends only the fields that differ from their defaults, so a config that
+    leaves a newer field (`quiet_temperature`, ...) alone opens on a server from before
+    that field existed, which refuses unknown fields."""
+    cfg = GeneratorConfig(seed=5, temperature=0.7, step_frames=4)
+    wire = p.config_to_json(cfg)
+    assert wire == {"seed": 5, "temperature": 0.7, "step_frames": 4}
+    assert p.config_from_json(wire) == cfg
+    assert p.config_to_json(GeneratorConfig()) == {}
+    assert p.config_from_json({}) == GeneratorConfig()
+    calm = GeneratorConfig(quiet_temperature=0.5)
+    assert p.config_from_json(json.loads(json.dumps(p.config_to_json(calm)))) == calm
+    with pytest.raises(p.RemoteProtocolError, match="unknown config fields: quiet"):
+        p.config_from_json({"quiet": 1})
