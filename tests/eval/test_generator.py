@@ -18,7 +18,7 @@ SMALL = dict(dim=32, n_layers=1, n_heads=2, n_kv_heads=1, mlp_hidden=48, depth_h
 def report():
     engine = random_engine("tiny", **SMALL)
     spec = EvalSpec(n_speech=2, n_music=2, n_idle=1, seconds=4.0, action_seeds=2,
-                    actions=("wave", "sad"))
+                    actions=("wave", "sad"), silence_seeds=2)
     return run_quality({"random": engine}, spec, "cmd", action_models=("random",))
 
 
@@ -35,7 +35,7 @@ def test_rows_and_targets(report) -> None:
     for v in report.actions["random"].values():
         assert 0.0 <= v["with"] <= 1.0 and 0.0 <= v["without"] <= 1.0
     md = report.markdown()
-    assert "| ground truth |" in md and "wave (the example plugin's action)" in md
+    assert "| ground truth |" in md and "wave (the example plugin's action;" in md
 
 
 def test_write_section_replaces_only_its_block(tmp_path: Path) -> None:
