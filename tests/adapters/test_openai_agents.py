@@ -45,7 +45,10 @@ def _script() -> Script:
 async def test_realtime_session_drives_the_avatar(tmp_path: Path) -> None:
     avatar = AgentsAvatar(FakeGenerator(), sinks=[Recorder(tmp_path)])
     kinds: list[str] = []
-    async with FakeOpenAIRealtimeServer(_script(), speed=2.0) as fake:
+    # The fake at real time: at twice that, on a loaded machine the barge-in could come
+    # before the avatar had begun to play the story, and the SDK then (rightly) finds
+    # only the fully heard greeting playing and sends no truncate.
+    async with FakeOpenAIRealtimeServer(_script(), speed=1.0) as fake:
         agent = RealtimeAgent(name="guide", instructions="Be brief.",
                               tools=avatar.function_tools())
         url = f"ws://127.0.0.1:{fake.port}/v1/realtime?model=gpt-realtime"
