@@ -527,10 +527,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--temperature", type=float, default=EvalSpec.temperature)
     ap.add_argument("--exemplar-strength", type=float, default=EvalSpec.exemplar_strength)
     ap.add_argument("--exemplar-guidance", type=float, default=EvalSpec.exemplar_guidance)
-    ap.add_argument("--quiet-temperature", type=float, default=None,
-                    help="the temperature of quiet stretches (default: the config's, "
-                         f"{GeneratorConfig.quiet_temperature:g}; --temperature's value "
-                         "turns it off, as before round four)")
+    ap.add_argument("--quiet-temperature", type=float, default=EvalSpec.quiet_temperature,
+                    help="the temperature of quiet stretches (default: the config's; "
+                         "--temperature's value turns it off, as before round four)")
     ap.add_argument("--confusion-clips", type=int, default=None,
                     help="clips of each confusing kind of speech for the dance detector "
                          f"(default {EvalSpec.confusion_seeds}; 20 or more resolve 5 %%)")
@@ -549,9 +548,7 @@ def main(argv: list[str] | None = None) -> int:
     spec = replace(spec, temperature=args.temperature, sampling_seed=args.sampling_seed,
                    exemplar_strength=args.exemplar_strength,
                    exemplar_guidance=args.exemplar_guidance,
-                   quiet_temperature=(GeneratorConfig.quiet_temperature
-                                      if args.quiet_temperature is None
-                                      else args.quiet_temperature))
+                   quiet_temperature=args.quiet_temperature)
     for flag, value, name in (("--confusion-clips", args.confusion_clips, "confusion_seeds"),
                               ("--turns-clips", args.turns_clips, "n_turns"),
                               ("--listening-clips", args.listening_clips, "listening_seeds")):
