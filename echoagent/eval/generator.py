@@ -385,16 +385,17 @@ class QualityReport:
                       "| stretch | nods per 4 s | wrist speed cm/s |", "|---|---|---|"]
             for name, r in rows.items():
                 lines.append(f"| {name} | {r['nods_per_4s']:.2f} | {r['wrist_cm_s']:.1f} |")
+        from echoagent.corpus.clips import HELD_OUT_GESTURES
+
         for model, acts in self.actions.items():
             lines += ["", f"`send_action` adherence, {model} ({self.spec.action_seeds} seeds; "
                       "detector hit rate in the action's window from the moment it is sent, "
                       "with the exemplar vs. the same streams without it):", "",
                       "| action | with exemplar | without |", "|---|---|---|"]
             for a, v in acts.items():
-                tag = {"wave": " (the example plugin's action; held out of training unless "
-                              "the corpus includes it)",
-                       "hand_to_ear": " (held out of training)",
-                       "rolling_hands": " (held out of training)"}.get(a, "")
+                tag = (" (the example plugin's action; held out of training unless the "
+                       "corpus includes it)" if a == "wave" else
+                       " (held out of training)" if a in HELD_OUT_GESTURES else "")
                 lines.append(f"| {a}{tag} | {v['with']:.0%} | {v['without']:.0%} |")
         if self.notes:
             lines += ["", *[f"- {n}" for n in self.notes]]
