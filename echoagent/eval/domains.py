@@ -3,7 +3,9 @@
 * `domain_rows`: FID_k / FID_g against the ground truth of the same domain, and the body's
   joint speed, gesture space (wrist height above the hips, wrist distance in front of the
   chest) and hip bounce per domain, so a model that is right on average but wrong in every
-  domain shows.
+  domain shows; and its jolts: the share of frames whose largest body-joint acceleration
+  exceeds the same domain's ground-truth 99th percentile (the ground truth's own share is
+  1 % by construction), which counts the pops a viewer sees.
 * `stop_rows`: held-out ``turns`` clips (speech and music cut abruptly, then silence). For
   every cut followed by at least ``after_s`` of silence: the largest joint acceleration in
   the second after the cut (against the ground truth's 99th percentile over the same
@@ -34,6 +36,7 @@ class DomainStats:
     wrist_height_cm: float
     wrist_forward_cm: float
     hip_bounce_cm: float  # std of the hips' height
+    jolt_share: float  # frames over the domain's ground-truth p99 acceleration
 
 
 def _body(pos: F64) -> F64:
@@ -59,6 +62,7 @@ def domain_rows(gen: Sequence[F64], gt: Sequence[F64], kinds: Sequence[str]
     out: dict[str, dict[str, DomainStats]] = {}
     for kind in sorted(set(kinds)):
         idx = [i for i, k in enumerate(kinds) if k == kind]
+        p99 = float(np.percentile(np.concatenate([_acceleration(gt[i]) for i in idx]), 99))
         rows = {}
         for name, clips in (("model", gen), ("ground truth", gt)):
             sel = [clips[i] for i in idx]
@@ -68,7 +72,8 @@ def domain_rows(gen: Sequence[F64], gt: Sequence[F64], kinds: Sequence[str]
                 fid_g=fid_g(sel, [gt[i] for i in idx], norm=list(gt)),
                 speed_cm_s=100.0 * float(np.mean([idleness(p) for p in sel])),
                 wrist_height_cm=float(space[0]), wrist_forward_cm=float(space[1]),
-                hip_bounce_cm=float(space[2]))
+                hip_bounce_cm=float(space[2]),
+                jolt_share=float(np.mean(np.concatenate([_acceleration(p) for p in sel]) > p99)))
         out[kind] = rows
     return out
 

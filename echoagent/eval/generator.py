@@ -71,6 +71,9 @@ class EvalSpec:
     # The temperature quiet stretches fall to (GeneratorConfig.quiet_temperature); set it
     # to `temperature` for the report of before round four (the same draw everywhere).
     quiet_temperature: float = GeneratorConfig.quiet_temperature
+    # The pose low-pass (GeneratorConfig.smoothing_hz, off by default); 6.5 is round five's
+    # measured setting.
+    smoothing_hz: float = GeneratorConfig.smoothing_hz
     workers: int = 2
 
 
@@ -120,7 +123,8 @@ def generate_many(
             seed=seeds[i] + spec.sampling_seed * 1_000_003, temperature=spec.temperature,
             top_k=spec.top_k, face=False,
             exemplar_strength=spec.exemplar_strength,
-            exemplar_guidance=spec.exemplar_guidance, quiet_temperature=spec.quiet_temperature))
+            exemplar_guidance=spec.exemplar_guidance, quiet_temperature=spec.quiet_temperature,
+            smoothing_hz=spec.smoothing_hz))
             for i in idx]
         steps = [audios[i].reshape(-1, SAMPLES_PER_STEP) for i in idx]
         chunks: list[list[MotionClip]] = [[] for _ in idx]
@@ -343,17 +347,19 @@ class QualityReport:
         for model, per_kind in self.domains.items():
             lines += ["", f"Per domain, {model} against the ground truth of the same clips "
                       "(joint speed of the body joints; wrist height above the hips and in "
-                      "front of the chest; hip bounce = std of the hips' height):", "",
+                      "front of the chest; hip bounce = std of the hips' height; jolts = "
+                      "frames over the domain's ground-truth p99 acceleration):", "",
                       "| domain | FID_k ↓ | FID_g ↓ | joint speed cm/s (GT) | wrist height cm "
-                      "(GT) | wrist forward cm (GT) | hip bounce cm (GT) |",
-                      "|---|---|---|---|---|---|---|"]
+                      "(GT) | wrist forward cm (GT) | hip bounce cm (GT) | jolts (GT) |",
+                      "|---|---|---|---|---|---|---|---|"]
             for kind, rows in per_kind.items():
                 m, g = rows["model"], rows["ground truth"]
                 lines.append(
                     f"| {kind} | {f(m.fid_k, 2)} | {f(m.fid_g, 2)} | {f(m.speed_cm_s, 1)} "
                     f"({f(g.speed_cm_s, 1)}) | {f(m.wrist_height_cm, 1)} ({f(g.wrist_height_cm, 1)}) "
                     f"| {f(m.wrist_forward_cm, 1)} ({f(g.wrist_forward_cm, 1)}) "
-                    f"| {f(m.hip_bounce_cm, 2)} ({f(g.hip_bounce_cm, 2)}) |")
+                    f"| {f(m.hip_bounce_cm, 2)} ({f(g.hip_bounce_cm, 2)}) "
+                    f"| {m.jolt_share:.1%} ({g.jolt_share:.1%}) |")
         for model, stops in self.stops.items():
             lines += ["", f"Clean stops, {model}: held-out `turns` clips ({self.spec.n_turns} "
                       f"x {self.spec.turns_seconds:g} s), every cut followed by >= 1 s of "
@@ -531,6 +537,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--quiet-temperature", type=float, default=EvalSpec.quiet_temperature,
                     help="the temperature of quiet stretches (default: the config's; "
                          "--temperature's value turns it off, as before round four)")
+    ap.add_argument("--smoothing-hz", type=float, default=EvalSpec.smoothing_hz,
+                    help="cutoff of the pose low-pass (default: the config's, off; "
+                         "round five measured 6.5)")
     ap.add_argument("--confusion-clips", type=int, default=None,
                     help="clips of each confusing kind of speech for the dance detector "
                          f"(default {EvalSpec.confusion_seeds}; 20 or more resolve 5 %%)")
@@ -549,7 +558,7 @@ def main(argv: list[str] | None = None) -> int:
     spec = replace(spec, temperature=args.temperature, sampling_seed=args.sampling_seed,
                    exemplar_strength=args.exemplar_strength,
                    exemplar_guidance=args.exemplar_guidance,
-                   quiet_temperature=args.quiet_temperature)
+                   quiet_temperature=args.quiet_temperature, smoothing_hz=args.smoothing_hz)
     for flag, value, name in (("--confusion-clips", args.confusion_clips, "confusion_seeds"),
                               ("--turns-clips", args.turns_clips, "n_turns"),
                               ("--listening-clips", args.listening_clips, "listening_seeds")):

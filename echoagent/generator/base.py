@@ -60,6 +60,13 @@ class GeneratorConfig:
     quiet_temperature: float = 0.0
     quiet_dbfs: float = -38.0
     quiet_settle_s: float = 0.4
+    # Cutoff (Hz) of each of the two one-pole stages of a causal low-pass on the decoded
+    # pose; 0 = off. Neighbouring latents' sampled codes can meet with a jolt the decoder
+    # does not smooth (a dancing hand pops at the 133 ms seams). 6.5 Hz (0.7 frames of
+    # delay) lifted beat alignment over its control from 0.09 to 0.15 and made the dance
+    # jolt less, but cost FID_k +2 and slowed speech, so it is opt-in
+    # (docs/results.md, round five).
+    smoothing_hz: float = 0.0
     context_seconds: float = 4.0  # sliding context of the autoregressive model
     max_rollback_steps: int = 8  # how many recent steps `rollback` can undo
     ik: bool = True  # run the hand/torso penetration fix
@@ -86,7 +93,8 @@ class GeneratorConfig:
             if not ok:
                 raise TypeError(f"GeneratorConfig.{f.name} must be {what}, got {value!r}")
         for name in ("temperature", "top_k", "exemplar_strength", "exemplar_guidance",
-                     "max_rollback_steps", "quiet_temperature", "quiet_settle_s"):
+                     "max_rollback_steps", "quiet_temperature", "quiet_settle_s",
+                     "smoothing_hz"):
             if getattr(self, name) < 0:
                 raise ValueError(f"GeneratorConfig.{name} must be >= 0, got {getattr(self, name)!r}")
         # Upper bounds too: a huge seed does not fit the samplers' 64-bit state, and the

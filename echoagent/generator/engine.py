@@ -52,6 +52,7 @@ if TYPE_CHECKING:
     from echoagent.motion.face import FaceAnimator, FaceState
     from echoagent.motion.features import FeatureIntegrator, IntegratorState
     from echoagent.motion.ik import PenetrationFix
+    from echoagent.motion.smoothing import FeatureLowpass, LowpassState
 
 STAGES = ("audio_encoder", "model", "decoder", "ik", "face")
 
@@ -136,6 +137,7 @@ class _Snapshot:
     audio_state: torch.Tensor
     decode_state: DecodeState
     integrator: IntegratorState
+    lowpass: LowpassState
     face: FaceState | None
     exemplar: Exemplar | None
     steps_done: int
@@ -153,6 +155,7 @@ class SessionState:
     audio_state: torch.Tensor
     decode_state: DecodeState
     integrator: FeatureIntegrator
+    lowpass: FeatureLowpass
     face: FaceAnimator | None
     ik: PenetrationFix | None
     pending: torch.Tensor | None = None
@@ -205,6 +208,7 @@ class StreamingEngine:
     def new_session(self, config: GeneratorConfig | None = None) -> SessionState:
         from echoagent.motion.face import FaceAnimator
         from echoagent.motion.features import FeatureIntegrator
+        from echoagent.motion.smoothing import FeatureLowpass
 
         cfg = config or GeneratorConfig()  # GeneratorConfig validates its own fields
         # The trained window is the most a session can use; a shorter one is allowed.
@@ -217,6 +221,7 @@ class StreamingEngine:
             audio_state=self.audio_tokenizer.init_state().to(self.device),
             decode_state=self._fresh_decode_state(),
             integrator=FeatureIntegrator(),
+            lowpass=FeatureLowpass(cfg.smoothing_hz),
             face=FaceAnimator(seed=cfg.seed) if cfg.face else None,
             ik=_load_ik() if cfg.ik else None,
         )
@@ -229,6 +234,7 @@ class StreamingEngine:
             audio_state=s.audio_state,
             decode_state=s.decode_state,
             integrator=s.integrator.state(),
+            lowpass=s.lowpass.state(),
             face=s.face.state() if s.face is not None else None,
             exemplar=s.exemplar,
             steps_done=s.steps_done,
@@ -258,6 +264,7 @@ class StreamingEngine:
         s.audio_state = snap.audio_state
         s.decode_state = snap.decode_state
         s.integrator.set_state(snap.integrator)
+        s.lowpass.set_state(snap.lowpass)
         if s.face is not None and snap.face is not None:
             s.face.set_state(snap.face)
         self._set_exemplar(s, snap.exemplar, snap.guidance, fork_shadow=False)
@@ -360,7 +367,7 @@ class StreamingEngine:
         codes_pq = torch.from_numpy(motion.transpose(0, 2, 1).copy()).to(self.device)  # (L, P, Q)
         feats, s.decode_state = self.motion_tokenizer.decode_step(
             s.decode_state, codes_pq, full=self.reference)
-        root_pos, rotations = s.integrator.push(feats.cpu().numpy())
+        root_pos, rotations = s.integrator.push(s.lowpass.push(feats.cpu().numpy()))
         t3 = time.perf_counter()
         timings["decoder"] = (t3 - t2) * 1e3
         if hook is not None:
@@ -447,7 +454,7 @@ class StreamingEngine:
         t2 = time.perf_counter()
 
         feats = self._decode_group(states, [m for m in motion if m is not None])
-        poses = [s.integrator.push(f) for s, f in zip(states, feats, strict=True)]
+        poses = [s.integrator.push(s.lowpass.push(f)) for s, f in zip(states, feats, strict=True)]
         t3 = time.perf_counter()
         rots = [rot for _, rot in poses]
         with_ik = [i for i, s in enumerate(states) if s.ik is not None]

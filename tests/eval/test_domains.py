@@ -80,3 +80,16 @@ def test_domain_rows_compare_each_domain_with_its_own_ground_truth() -> None:
     frozen = domain_rows(still, gt, kinds)
     assert frozen["music"]["model"].speed_cm_s == 0.0
     assert frozen["music"]["model"].fid_k > 1.0 and frozen["speech"]["model"].fid_k > 1.0
+
+
+def test_jolts_count_frames_over_the_domains_ground_truth_p99() -> None:
+    clips = [generate_clip("music", 4100 + i, seconds=6.0) for i in range(2)]
+    gt = [_pos(c.motion) for c in clips]
+    same = domain_rows(gt, gt, ["music", "music"])["music"]
+    assert 0.005 < same["ground truth"].jolt_share < 0.015  # 1 % by construction
+    # A pop every 4 frames (the latent seams): a 15 cm jump of the right hand for one frame
+    popped = [p.copy() for p in gt]
+    for p in popped:
+        p[3::4, 13] += np.array([0.15, 0.0, 0.0])
+    jolts = domain_rows(popped, gt, ["music", "music"])["music"]["model"].jolt_share
+    assert jolts > 0.4

@@ -390,3 +390,22 @@ def test_quiet_run_rolls_back_with_the_session(par_engine) -> None:
     redo = [par_engine.step(s, a) for a in audio.reshape(-1, SAMPLES_PER_STEP)[3:]]
     for x, y in zip(ref[3:], redo, strict=True):
         np.testing.assert_array_equal(x.rotations, y.rotations)
+
+
+def test_the_pose_lowpass_smooths_the_pose_and_leaves_the_draw_alone(par_engine) -> None:
+    audio = speechy(8, seed=3)
+    raw_s, raw = run(par_engine, audio, GeneratorConfig(seed=4, ik=False, face=False, smoothing_hz=0.0))
+    lp_s, lp = run(par_engine, audio, GeneratorConfig(seed=4, ik=False, face=False, smoothing_hz=6.5))
+    # the filter follows the decoder: the LM drew the same codes into its context
+    assert torch.equal(raw_s.cache.k, lp_s.cache.k)
+    r = np.concatenate([c.rotations for c in raw])
+    f = np.concatenate([c.rotations for c in lp])
+    np.testing.assert_allclose(np.linalg.norm(f, axis=-1), 1.0, atol=1e-4)
+    np.testing.assert_allclose(f[0], r[0], atol=1e-5)  # starts at rest on the first frame
+    assert not np.allclose(f, r, atol=1e-3)
+    def jerk(x: np.ndarray) -> float:
+        return float(np.abs(np.diff(x, n=2, axis=0)).mean())
+
+    assert jerk(f) < 0.8 * jerk(r)
+    with pytest.raises(ValueError, match="smoothing_hz"):
+        GeneratorConfig(smoothing_hz=-1.0)
