@@ -62,7 +62,9 @@ def domain_rows(gen: Sequence[F64], gt: Sequence[F64], kinds: Sequence[str]
     out: dict[str, dict[str, DomainStats]] = {}
     for kind in sorted(set(kinds)):
         idx = [i for i, k in enumerate(kinds) if k == kind]
-        p99 = float(np.percentile(np.concatenate([_acceleration(gt[i]) for i in idx]), 99))
+        acc = {name: np.concatenate([_acceleration(clips[i]) for i in idx])
+               for name, clips in (("model", gen), ("ground truth", gt))}
+        p99 = float(np.percentile(acc["ground truth"], 99))
         rows = {}
         for name, clips in (("model", gen), ("ground truth", gt)):
             sel = [clips[i] for i in idx]
@@ -73,7 +75,7 @@ def domain_rows(gen: Sequence[F64], gt: Sequence[F64], kinds: Sequence[str]
                 speed_cm_s=100.0 * float(np.mean([idleness(p) for p in sel])),
                 wrist_height_cm=float(space[0]), wrist_forward_cm=float(space[1]),
                 hip_bounce_cm=float(space[2]),
-                jolt_share=float(np.mean(np.concatenate([_acceleration(p) for p in sel]) > p99)))
+                jolt_share=float(np.mean(acc[name] > p99)))
         out[kind] = rows
     return out
 

@@ -49,12 +49,15 @@ class FeatureLowpass:
         self.coefficient = stage_coefficient(cutoff_hz, fps)
         self._state = LowpassState()
 
-    def push(self, features: npt.ArrayLike) -> npt.NDArray[np.float32]:
-        f = np.asarray(features, dtype=np.float64)
-        if f.ndim != 2:
-            raise ValueError(f"features must be (n, D), got {f.shape}")
-        if self.coefficient >= 1.0 or f.shape[0] == 0:
-            return f.astype(np.float32)
+    def push(self, features: npt.ArrayLike) -> npt.NDArray[np.floating]:
+        """Filtered frames (float32); with the filter off, ``features`` as given (no copy:
+        this is every step's path by default)."""
+        raw = np.asarray(features)
+        if raw.ndim != 2:
+            raise ValueError(f"features must be (n, D), got {raw.shape}")
+        if self.coefficient >= 1.0 or raw.shape[0] == 0:
+            return raw
+        f = raw.astype(np.float64)
         a = self.coefficient
         stages = list(self._state.stages) or [f[0].copy() for _ in range(STAGES)]
         out = np.empty_like(f)
