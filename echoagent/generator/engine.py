@@ -81,8 +81,9 @@ def _dithered(audio: npt.NDArray[np.float32], steps_done: int) -> npt.NDArray[np
 class _MixedSampler:
     """Rows of one batch with different temperature / top-k settings."""
 
-    def __init__(self, states: list[SessionState], temperatures: list[float]) -> None:
-        self.samplers = [Sampler([s.generator], t, s.config.top_k)
+    def __init__(self, states: list[SessionState], temperatures: list[float],
+                 fast: bool) -> None:
+        self.samplers = [Sampler([s.generator], t, s.config.top_k, fast)
                          for s, t in zip(states, temperatures, strict=True)]
 
     def __call__(self, logits: torch.Tensor) -> torch.Tensor:
@@ -513,9 +514,9 @@ class StreamingEngine:
             settings = {(t[li], s.config.top_k) for s, t in zip(states, temps, strict=True)}
             if len(settings) == 1:
                 t, k = next(iter(settings))
-                sampler = Sampler([s.generator for s in states], t, k)
+                sampler = Sampler([s.generator for s in states], t, k, not self.reference)
             else:
-                sampler = _MixedSampler(states, [t[li] for t in temps])
+                sampler = _MixedSampler(states, [t[li] for t in temps], not self.reference)
             codes, pending = self.lm.decode_latent(batch, pending, ids, sampler,
                                                    fused=not self.reference)
             out[:, li] = codes.cpu().numpy()
@@ -560,7 +561,7 @@ class StreamingEngine:
         temps = temperatures or [s.config.temperature] * s.config.step.latents
         out = []
         for i in range(s.config.step.latents):
-            sampler = Sampler([s.generator], temps[i], s.config.top_k)
+            sampler = Sampler([s.generator], temps[i], s.config.top_k, not self.reference)
             block = audio_codes[i * lay.audio_frames : (i + 1) * lay.audio_frames]
             ids = torch.from_numpy(self.pattern.audio_block(block))[None].to(self.device)
             guide = None if s.shadow is None else (s.shadow, s.guidance)

@@ -359,9 +359,8 @@ class DepthHead(nn.Module):
         """One depth step: h, before (B, dim) -> features (B, dim) for layer q."""
         return self._out(h + self.layer_emb[q] + before)
 
-    def layer_fast(self, h: torch.Tensor, before: torch.Tensor, q: int) -> torch.Tensor:
-        """`layer` for inference (no dropout, the `fast` kernels)."""
-        z = h + self.layer_emb[q] + before
+    def out_fast(self, z: torch.Tensor) -> torch.Tensor:
+        """`layer`'s output for a given z, for inference (no dropout, the `fast` kernels)."""
         return self.norm_out.fast(z + self.mlp.fast(self.norm_in.fast(z)))
 
     def embed_layer(self, codes: torch.Tensor, q: int) -> torch.Tensor:
@@ -413,12 +412,19 @@ class KVCache:
 
 
 class Sampler:
-    """Seeded temperature / top-k sampling, one `torch.Generator` per row."""
+    """Seeded temperature / top-k sampling, one `torch.Generator` per row.
 
-    def __init__(self, generators: list[torch.Generator], temperature: float, top_k: int) -> None:
+    ``fast``: on the CPU, `torch.multinomial`'s own draw written out (the argmax of the
+    probabilities over Exp(1) noise from the row's generator): the same codes and the same
+    generator state bit for bit (tested), in 4 kernels instead of its ~10 and 2 syncs; one
+    finiteness check on the logits keeps multinomial's clear error for diverged weights."""
+
+    def __init__(self, generators: list[torch.Generator], temperature: float, top_k: int,
+                 fast: bool = False) -> None:
         self.generators = generators
         self.temperature = temperature
         self.top_k = top_k
+        self.fast = fast
 
     def __call__(self, logits: torch.Tensor) -> torch.Tensor:
         """logits (B, N, K) -> codes (B, N) int64."""
@@ -428,6 +434,8 @@ class Sampler:
         if 0 < self.top_k < x.shape[-1]:
             kth = torch.topk(x, self.top_k, dim=-1).values[..., -1:]
             x = x.masked_fill(x < kth, float("-inf"))
+        if self.fast and x.device.type == "cpu":
+            return self._draw(x)
         # Generators live on the CPU (seeded streams that do not depend on the device).
         probs = torch.softmax(x, dim=-1).cpu()
         rows = [
@@ -435,6 +443,18 @@ class Sampler:
             for b, g in enumerate(self.generators)
         ]
         return torch.stack(rows).to(logits.device)
+
+    def _draw(self, x: torch.Tensor) -> torch.Tensor:
+        if not math.isfinite(float(x.amax())):  # NaN propagates through amax; -inf is a masked code
+            raise ValueError("the generator's logits are not finite (diverged weights?)")
+        probs = torch.softmax(x, dim=-1)
+        gens = self.generators
+        if len(gens) == 1:
+            noise = torch.empty_like(probs).exponential_(generator=gens[0])
+        else:
+            noise = torch.stack([torch.empty_like(probs[0]).exponential_(generator=g)
+                                 for g in gens])
+        return (probs / noise).argmax(-1)
 
 
 # --- the model ------------------------------------------------------------------------
@@ -683,17 +703,23 @@ class MotionLM(nn.Module):
         b, c, _ = ids.shape
         ring = cache.ring
         qpos = cache.length[:, None] + torch.arange(c, device=ids.device)  # (B, C)
-        slots = qpos % ring
-        rows = torch.arange(b, device=ids.device)[:, None]
-        cache.kpos[rows, slots] = qpos  # written before attention: new keys see each other
+        where: tuple[torch.Tensor, torch.Tensor] | slice
+        first = int(cache.length[0]) % ring if fused and b == 1 else ring
+        if first + c <= ring:  # one row, no wrap: plain slice copies, not scatters
+            where = slice(first, first + c)
+            cache.kpos[0, where] = qpos[0]
+        else:
+            where = (torch.arange(b, device=ids.device)[:, None], qpos % ring)
+            cache.kpos[where] = qpos  # written before attention: new keys see each other
         has_prefix = bool(cache.pmask.any())
         rope_q = self.rope.angles(qpos)
         ctx = AttnContext(
             rope_q=rope_q,
-            rope_pre=self.rope.angles(torch.full((b, 1), self.prefix_capacity)),
+            rope_pre=(self.rope.angles(torch.full((b, 1), self.prefix_capacity))
+                      if has_prefix else rope_q),
             ctx_mask=self._ctx_mask(qpos, cache.kpos, cache.window),
             pre_mask=cache.pmask if has_prefix else None,
-            update=lambda layer, k, v: self._write(cache, layer, rows, slots, k, v),
+            update=lambda layer, k, v: self._write(cache, layer, where, k, v),
             prefix_kv=lambda layer: (cache.pk[layer], cache.pv[layer]) if has_prefix else None,
             rope_q_wide=Rope.widen(rope_q) if fused else None,
             fused=fused,
@@ -710,14 +736,18 @@ class MotionLM(nn.Module):
     def _write(
         cache: KVCache,
         layer: int,
-        rows: torch.Tensor,
-        slots: torch.Tensor,
+        where: tuple[torch.Tensor, torch.Tensor] | slice,  # (rows, slots), or row 0's slots
         k: torch.Tensor,
         v: torch.Tensor,
     ) -> tuple[torch.Tensor, torch.Tensor]:
-        cache.k[layer][rows, slots] = k  # in place: no cache copies
-        cache.v[layer][rows, slots] = v
-        return cache.k[layer], cache.v[layer]
+        keys, values = cache.k[layer], cache.v[layer]
+        if isinstance(where, slice):
+            keys[0, where] = k[0]
+            values[0, where] = v[0]
+        else:
+            keys[where] = k  # in place: no cache copies
+            values[where] = v
+        return keys, values
 
     @torch.no_grad()
     def decode_latent(
@@ -759,20 +789,24 @@ class MotionLM(nn.Module):
                     return (feat @ heads_t[q]).view(-1, lay.motion_parts, lay.motion_codebook)
                 return torch.einsum("bd,pkd->bpk", feat, self.heads[q])
 
+            if fused:  # conditioned and unconditioned rows read the weights once
+                rows = h if hu is None else torch.cat([h, hu])
+                layered = rows[:, None] + depth.layer_emb  # (R, Q, dim): h + e_q, once
             for q in range(lay.motion_layers):
                 if not fused:
                     logits = head(depth.layer(h, before, q), q)  # (B, P, K)
                     if hu is not None:
                         logits = mix(logits, head(depth.layer(hu, before, q), q))
-                elif hu is None:
-                    logits = head(depth.layer_fast(h, before, q), q)
-                else:  # conditioned and unconditioned rows read the weights once
-                    both = head(depth.layer_fast(torch.cat([h, hu]), before.repeat(2, 1), q), q)
-                    logits = mix(both[:b], both[b:])
+                else:
+                    feat = depth.out_fast(layered[:, q] + (before if hu is None
+                                                          else before.repeat(2, 1)))
+                    logits = head(feat, q)
+                    if hu is not None:
+                        logits = mix(logits[:b], logits[b:])
                 codes_q = sample(logits)  # (B, P)
                 layers.append(codes_q)
                 if q + 1 < lay.motion_layers:
-                    before = before + self.depth.embed_layer(codes_q, q)
+                    before = before + depth.embed_layer(codes_q, q)
             codes = torch.stack(layers, dim=1)  # (B, Q, P)
             new_pending = torch.from_numpy(
                 self.pattern.motion_block(codes.cpu().numpy())

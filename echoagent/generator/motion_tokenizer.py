@@ -130,6 +130,25 @@ def _rope(x: torch.Tensor) -> torch.Tensor:
 
 
 @functools.lru_cache(maxsize=64)
+def _rope_pair_table(t: int, dh: int, device: torch.device, dtype: torch.dtype
+                     ) -> tuple[torch.Tensor, torch.Tensor]:
+    """[cos, cos] and [-sin, sin] (T, 1, 1, Dh) for `_rope_pair` (cached like `_rope_table`)."""
+    cos, sin = _rope_table(t, dh // 2, device, dtype)
+    with torch.inference_mode(False):
+        return (torch.cat([cos, cos], -1)[:, None, None],
+                torch.cat([-sin, sin], -1)[:, None, None])
+
+
+def _rope_pair(x: torch.Tensor) -> torch.Tensor:
+    """`_rope` of queries and keys together, x (N, T, 2, H, Dh) with Dh even, in a third of
+    its kernels and bit for bit the same: x1 cos + x2 (-sin) is x1 cos - x2 sin exactly,
+    and the second half's sum only swaps its terms."""
+    cos2, sin2 = _rope_pair_table(x.shape[1], x.shape[-1], x.device, x.dtype)
+    x1, x2 = x.chunk(2, dim=-1)
+    return x * cos2 + torch.cat([x2, x1], dim=-1) * sin2
+
+
+@functools.lru_cache(maxsize=64)
 def _band_mask(t: int, window: int, device: torch.device | None) -> torch.Tensor:
     with torch.inference_mode(False):  # shared with training, like `_rope_table`
         i = torch.arange(t, device=device)[:, None]
@@ -314,7 +333,10 @@ class _StackedDecoder:
 
     def __init__(self, codecs: list[PartCodec]) -> None:
         self.codecs = codecs
-        self.key = self._key(codecs)
+        # Walking the module tree for `parameters()` cost 0.5 ms a call (a tenth of the
+        # decoder); the modules are listed once and their parameter slots read directly.
+        self.modules = [m for c in codecs for m in c.modules()]
+        self.key = self.current_key()
 
         def lin(mods: list[nn.Module]) -> tuple[torch.Tensor, torch.Tensor]:
             lins = [m for m in mods if isinstance(m, nn.Linear) and m.bias is not None]
@@ -352,16 +374,39 @@ class _StackedDecoder:
         self.exp2 = lin([expand(u, 2) for u in up])
         self.frame_blocks = [block([c.dec_frames[i] for c in codecs])
                              for i in range(len(codecs[0].dec_frames))]
+        # Every part's RVQ codebooks as one table: one embedding lookup for all codes.
+        books = torch.stack([torch.stack([q.embed.detach() for q in c.rvq.quantizers])
+                             for c in codecs])  # (P, Q, K, L)
+        n_parts, n_layers, size, _ = books.shape
+        self.codebook = books.reshape(n_parts * n_layers * size, -1)
+        self.code_offsets = (torch.arange(n_parts * n_layers, device=books.device)
+                             * size).view(n_parts, n_layers)
 
-    @staticmethod
-    def _key(codecs: list[PartCodec]) -> tuple[tuple[int, int], ...]:
-        return tuple((p.data_ptr(), p._version) for c in codecs for p in c.parameters())
+    def current_key(self) -> tuple[tuple[int, int], ...]:
+        """Changes when any parameter is updated in place (`_version`) or replaced."""
+        return tuple((id(t), t._version) for m in self.modules
+                     for t in (*m._parameters.values(), *m._buffers.values()) if t is not None)
+
+    def quantized(self, codes: torch.Tensor) -> torch.Tensor:
+        """codes (B, T', P, q), q <= Q -> every part's summed RVQ vectors (P, B, T', L):
+        `ResidualVQ.decode` per part, bit for bit (the layers add up in the same order)."""
+        q = codes.shape[-1]
+        assert 1 <= q <= self.code_offsets.shape[1], f"got {q} code layers"
+        z = F.embedding(codes + self.code_offsets[:, :q], self.codebook).sum(-2)
+        return z.permute(2, 0, 1, 3)
+
+    def serves(self, codecs: list[PartCodec]) -> bool:
+        """Built from these codecs, and none of their weights has changed since."""
+        return (len(codecs) == len(self.codecs)
+                and all(a is b for a, b in zip(codecs, self.codecs, strict=True))
+                and self.current_key() == self.key)
 
     @staticmethod
     def eligible(codecs: list[PartCodec]) -> bool:
         return len(codecs) > 1 and all(
             c.up.expand_mlp is not None
-            and all(isinstance(b, AttentionBlock) for b in (*c.dec_latents, *c.dec_frames))
+            and all(isinstance(b, AttentionBlock) and (b.qkv.in_features // b.heads) % 2 == 0
+                    for b in (*c.dec_latents, *c.dec_frames))  # `_rope_pair`: even heads
             for c in codecs)
 
     @staticmethod
@@ -379,10 +424,10 @@ class _StackedDecoder:
         p, b, t, c = x.shape
         n = min(n, t)
         h = blk["heads"]
-        qkv = self._linear(self._norm(x, blk["norm1"]), blk["qkv"])
-        q, k, v = qkv.view(p * b, t, 3, h, c // h).unbind(2)
-        q, k, v = (z.transpose(1, 2) for z in (q, k, v))  # (P B, H, T, Dh)
-        q, k = _rope(q)[:, :, t - n :], _rope(k)
+        qkv = self._linear(self._norm(x, blk["norm1"]), blk["qkv"]).view(p * b, t, 3, h, c // h)
+        qk = _rope_pair(qkv[:, :, :2])  # (P B, T, 2, H, Dh)
+        q = qk[:, t - n :, 0].transpose(1, 2)  # (P B, H, n, Dh)
+        k, v = qk[:, :, 1].transpose(1, 2), qkv[:, :, 2].transpose(1, 2)
         mask = band_mask(t, blk["window"], x.device)[t - n :]
         y = F.scaled_dot_product_attention(q, k, v, attn_mask=mask)  # (P B, H, n, Dh)
         xt = x[:, :, t - n :] + self._linear(y.transpose(1, 2).reshape(p, b, n, c), blk["out"])
@@ -522,11 +567,11 @@ class MotionTokenizer(nn.Module):
         n_frames = min(n_frames, codes.shape[1] * self.config.downsample)
         out = self.feat_mean.new_zeros(codes.shape[0], n_frames, self.config.feature_dim)
         codecs = [self.codec(p) for p in self.config.parts]
-        zs = [c.rvq.decode(codes[:, :, i]) for i, c in enumerate(codecs)]
         stacked = self._stacked_decoder(codecs)
         if stacked is not None:
-            parts = stacked.decode_last(torch.stack(zs), n_frames)
+            parts = stacked.decode_last(stacked.quantized(codes), n_frames)
         else:
+            zs = [c.rvq.decode(codes[:, :, i]) for i, c in enumerate(codecs)]
             parts = [c.decode_last(z, n_frames) for c, z in zip(codecs, zs, strict=True)]
         for p, y in zip(self.config.parts, parts, strict=True):
             out[..., self.part_index(p)] = y
@@ -535,12 +580,13 @@ class MotionTokenizer(nn.Module):
     def _stacked_decoder(self, codecs: list[PartCodec]) -> _StackedDecoder | None:
         """The parts' decoders stacked (built once, rebuilt when a weight changed), or None
         when they cannot be (one part, conv blocks, no dual path)."""
+        cached: _StackedDecoder | None = self.__dict__.get("_stacked")
+        if cached is not None and cached.serves(codecs):
+            return cached
         if not _StackedDecoder.eligible(codecs):
             return None
-        cached: _StackedDecoder | None = self.__dict__.get("_stacked")
-        if cached is None or cached.key != _StackedDecoder._key(codecs):
-            cached = _StackedDecoder(codecs)
-            self.__dict__["_stacked"] = cached
+        cached = _StackedDecoder(codecs)
+        self.__dict__["_stacked"] = cached
         return cached
 
     def forward(self, features: torch.Tensor) -> dict[str, torch.Tensor]:

@@ -91,6 +91,19 @@ class PenetrationFix:
         self.back = float(back) * self.depth
         self.iterations = int(iterations)
         self.side = np.array([1.0, -1.0])  # hands[0] is on the character's left (+l)
+        # The fix reads only the trunk and the arms. Parents precede children, so the
+        # joints up to the last one it reads form a skeleton of their own: FK stops there
+        # (on the echoagent skeleton 14 of 52 joints, the same values bit for bit).
+        used = (*self.hands, *self.upper_arms, *self.arm_parents, self.hips, self.neck,
+                self.chest)
+        n = int(max(used)) + 1
+        self.fk_skeleton = Skeleton(skeleton.joint_names[:n], skeleton.parents[:n],
+                                    skeleton.offsets[:n])
+
+    def _fk(self, root: np.ndarray, rot: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Positions and global rotations of the joints the fix reads (``fk_skeleton``)."""
+        n = self.fk_skeleton.num_joints
+        return forward_kinematics_with_rotations(root, rot[..., :n, :], self.fk_skeleton)
 
     # ------------------------------------------------------------------ geometry
 
@@ -156,8 +169,7 @@ class PenetrationFix:
     def normalised_radius(self, root_pos: npt.ArrayLike, rotations: npt.ArrayLike
                           ) -> tuple[np.ndarray, np.ndarray]:
         """``(rho (T, 2), weight (T, 2))`` of both hands: rho < 1 with weight 1 is inside."""
-        pos, glob = forward_kinematics_with_rotations(
-            np.asarray(root_pos, np.float64), np.asarray(rotations, np.float64), self.skeleton)
+        pos, glob = self._fk(np.asarray(root_pos, np.float64), np.asarray(rotations, np.float64))
         _, _, rho, weight = self._coords(pos[:, self.hands], self._trunk(pos, glob))
         return rho, weight
 
@@ -168,7 +180,7 @@ class PenetrationFix:
         rot_in = np.asarray(rotations)
         root = np.asarray(root_pos, dtype=np.float64)
         rot = rot_in.astype(np.float64)
-        pos, glob = forward_kinematics_with_rotations(root, rot, self.skeleton)
+        pos, glob = self._fk(root, rot)
         frame = self._trunk(pos, glob)
         shoulder = pos[:, self.upper_arms]  # (T, 2, 3)
         hand = pos[:, self.hands]
