@@ -34,6 +34,7 @@ import torch.nn.functional as F
 from torch import nn
 
 from echoagent.generator.patterns import CodeLayout, Pattern, get_pattern
+from echoagent.generator.weight_version import WeightsVersion
 
 
 @dataclass(frozen=True)
@@ -103,42 +104,12 @@ class RMSNorm(nn.Module):
     def forward(self, x: torch.Tensor) -> torch.Tensor:
         return x * torch.rsqrt(x.pow(2).mean(-1, keepdim=True) + self.eps) * self.weight
 
-    def fast(self, x: torch.Tensor) -> torch.Tensor:
-        """`forward` as one call into ATen (the same ops inside, bit for bit; tested)."""
-        return F.rms_norm(x, self.weight.shape, self.weight, self.eps)
-
-
-class Transposed:
-    """A contiguous transposed copy of a weight, rebuilt whenever the weight changes.
-
-    One session multiplies one or two rows by each weight, so a step is bound by reading
-    the weights from memory; MKL streams an (in, out) matrix faster there than it reads
-    the (out, in) one `nn.Linear` keeps (docs/benchmarks.md, issue 19 item 2). The copy
-    is inference-only state: not a parameter, not in the state dict."""
-
-    def __init__(self) -> None:
-        self._key: tuple[int, int, torch.device, torch.dtype] | None = None
-        self._copy: torch.Tensor | None = None
-
-    def of(self, w: torch.Tensor, shape: tuple[int, ...] | None = None) -> torch.Tensor:
-        """``w`` viewed as ``shape`` (default: as it is), its last two axes swapped."""
-        key = (w.data_ptr(), w._version, w.device, w.dtype)  # in-place updates bump _version
-        if self._copy is None or key != self._key:
-            view = w.detach() if shape is None else w.detach().view(shape)
-            self._copy = view.transpose(-1, -2).contiguous()
-            self._key = key
-        return self._copy
-
 
 class Linear(nn.Linear):
-    """`nn.Linear` (no bias here) with `fast`: the same product from a transposed copy."""
+    """`nn.Linear` without a bias."""
 
     def __init__(self, in_features: int, out_features: int) -> None:
         super().__init__(in_features, out_features, bias=False)
-        self._t = Transposed()
-
-    def fast(self, x: torch.Tensor) -> torch.Tensor:
-        return x @ self._t.of(self.weight)
 
 
 class Rope:
@@ -187,10 +158,6 @@ class SwiGLU(nn.Module):
         result: torch.Tensor = self.down(F.silu(gate) * up)
         return result
 
-    def fast(self, x: torch.Tensor) -> torch.Tensor:
-        gate, up = self.gate_up.fast(x).chunk(2, dim=-1)
-        return self.down.fast(F.silu(gate) * up)
-
 
 @dataclass
 class AttnContext:
@@ -203,10 +170,6 @@ class AttnContext:
     # Per layer: write new K/V, return all context K/V (B, R, Hkv, D).
     update: Callable[[int, torch.Tensor, torch.Tensor], tuple[torch.Tensor, torch.Tensor]]
     prefix_kv: Callable[[int], tuple[torch.Tensor, torch.Tensor] | None]
-    # Inference fast path (`MotionLM.prefill(fused=True)`): `Rope.widen(rope_q)` and one
-    # fused attention kernel when there is a single key set.
-    rope_q_wide: tuple[torch.Tensor, torch.Tensor] | None = None
-    fused: bool = False
 
 
 class Attention(nn.Module):
@@ -230,20 +193,18 @@ class Attention(nn.Module):
         self,
         q: torch.Tensor,  # (B, C, H, D)
         keys: list[tuple[torch.Tensor, torch.Tensor, torch.Tensor, torch.Tensor]],
-        fused: bool = False,
     ) -> torch.Tensor:
-        """Softmax over the union of key sets [(q_rotated, K, V, mask (B, C|1, R))].
+        """Softmax over the union of key sets [(q_rotated, K, V, mask (B, C|1, R))]."""
+        result: torch.Tensor = self.o(self.mix(q, keys))
+        return result
 
-        ``fused``: one scaled-dot-product-attention kernel (grouped-query) when there is
-        a single key set; the same function up to float rounding."""
+    def mix(
+        self,
+        q: torch.Tensor,
+        keys: list[tuple[torch.Tensor, torch.Tensor, torch.Tensor, torch.Tensor]],
+    ) -> torch.Tensor:
+        """`attend` before the output projection: the heads (B, C, H D)."""
         b, c = q.shape[:2]
-        if fused and len(keys) == 1:
-            qr, k, v, mask = keys[0]
-            y = F.scaled_dot_product_attention(
-                qr.transpose(1, 2), k.transpose(1, 2), v.transpose(1, 2),
-                attn_mask=mask[:, None], enable_gqa=self.h != self.hkv)  # (B, H, C, D)
-            out_fused = self.o.fast(y.transpose(1, 2).reshape(b, c, self.h * self.d))
-            return out_fused
         g = self.h // self.hkv
         scale = 1.0 / math.sqrt(self.d)
         scores, values = [], []
@@ -257,9 +218,7 @@ class Attention(nn.Module):
         out = q.new_zeros(b, self.hkv, g, c, self.d)
         for pi, v in zip(torch.split(p, sizes, dim=-1), values, strict=True):
             out = out + torch.einsum("bkgcr,brkd->bkgcd", pi, v)
-        heads = out.permute(0, 3, 1, 2, 4).reshape(b, c, self.h * self.d)
-        result: torch.Tensor = self.o.fast(heads) if fused else self.o(heads)
-        return result
+        return out.permute(0, 3, 1, 2, 4).reshape(b, c, self.h * self.d)
 
 
 class Block(nn.Module):
@@ -273,8 +232,6 @@ class Block(nn.Module):
 
     def forward(self, x: torch.Tensor, layer: int, ctx: AttnContext) -> torch.Tensor:
         """Context positions x (B, C, dim): attend to the prefix and the sliding window."""
-        if ctx.fused:
-            return self._forward_fast(x, layer, ctx)
         q, k, v = self.attn.project(self.attn_norm(x))
         k_all, v_all = ctx.update(layer, Rope.apply(k, ctx.rope_q), v)
         keys = [(Rope.apply(q, ctx.rope_q), k_all, v_all, ctx.ctx_mask)]
@@ -282,20 +239,6 @@ class Block(nn.Module):
         x = x + self.drop(self.attn.attend(q, keys))
         result: torch.Tensor = x + self.drop(self.mlp(self.mlp_norm(x)))
         return result
-
-    def _forward_fast(self, x: torch.Tensor, layer: int, ctx: AttnContext) -> torch.Tensor:
-        """`forward` for inference, in fewer kernels: no dropout, queries and keys rotated
-        in one pass (`Rope.apply_wide`, bit for bit `Rope.apply`), the `fast` products."""
-        a = self.attn
-        assert ctx.rope_q_wide is not None
-        b, c, _ = x.shape
-        qkv = a.qkv.fast(self.attn_norm.fast(x)).view(b, c, a.h + 2 * a.hkv, a.d)
-        qk = Rope.apply_wide(qkv[:, :, : a.h + a.hkv], ctx.rope_q_wide)
-        k_all, v_all = ctx.update(layer, qk[:, :, a.h :], qkv[:, :, a.h + a.hkv :])
-        keys = [(qk[:, :, : a.h], k_all, v_all, ctx.ctx_mask)]
-        keys += self._prefix_keys(qkv[:, :, : a.h], layer, ctx)
-        x = x + a.attend(qkv[:, :, : a.h], keys, fused=True)
-        return x + self.mlp.fast(self.mlp_norm.fast(x))
 
     @staticmethod
     def _prefix_keys(
@@ -358,10 +301,6 @@ class DepthHead(nn.Module):
     def layer(self, h: torch.Tensor, before: torch.Tensor, q: int) -> torch.Tensor:
         """One depth step: h, before (B, dim) -> features (B, dim) for layer q."""
         return self._out(h + self.layer_emb[q] + before)
-
-    def out_fast(self, z: torch.Tensor) -> torch.Tensor:
-        """`layer`'s output for a given z, for inference (no dropout, the `fast` kernels)."""
-        return self.norm_out.fast(z + self.mlp.fast(self.norm_in.fast(z)))
 
     def embed_layer(self, codes: torch.Tensor, q: int) -> torch.Tensor:
         """codes (B, P) of layer q -> summed embedding (B, dim)."""
@@ -457,6 +396,160 @@ class Sampler:
         return (probs / noise).argmax(-1)
 
 
+# --- the inference fast path ---------------------------------------------------------
+
+
+def write_kv(
+    keys: torch.Tensor,  # one layer's ring (B, R, Hkv, D)
+    values: torch.Tensor,
+    where: tuple[torch.Tensor, torch.Tensor] | slice,  # (rows, slots), or row 0's slots
+    k: torch.Tensor,
+    v: torch.Tensor,
+) -> tuple[torch.Tensor, torch.Tensor]:
+    """New keys and values into the ring, in place (no cache copies)."""
+    if isinstance(where, slice):
+        keys[0, where] = k[0]
+        values[0, where] = v[0]
+    else:
+        keys[where] = k
+        values[where] = v
+    return keys, values
+
+
+def _in_out(w: torch.Tensor) -> torch.Tensor:
+    """An (out, in) weight as a contiguous (in, out) copy. One session multiplies one or
+    two rows by each weight, so a step is bound by reading the weights; MKL streams the
+    (in, out) layout faster there (docs/benchmarks.md, issue 19 item 2)."""
+    return w.detach().t().contiguous()
+
+
+class _FastBlock:
+    """One `Block` for inference: no dropout, its weights gathered once, queries and keys
+    rotated in one pass (`Rope.apply_wide`, bit for bit `Rope.apply`), one fused
+    attention kernel when there is no exemplar prefix."""
+
+    def __init__(self, blk: Block) -> None:
+        a = blk.attn
+        self.h, self.hkv, self.d = a.h, a.hkv, a.d
+        self.mix = a.mix
+        self.norm_shape, self.eps = blk.attn_norm.weight.shape, blk.attn_norm.eps
+        self.attn_norm = blk.attn_norm.weight.detach()
+        self.mlp_norm = blk.mlp_norm.weight.detach()
+        self.qkv, self.o = _in_out(a.qkv.weight), _in_out(a.o.weight)
+        self.gate_up, self.down = _in_out(blk.mlp.gate_up.weight), _in_out(blk.mlp.down.weight)
+
+    def __call__(
+        self,
+        x: torch.Tensor,  # (B, C, dim)
+        keys: torch.Tensor,  # this layer's ring (B, R, Hkv, D), written in place
+        values: torch.Tensor,
+        where: tuple[torch.Tensor, torch.Tensor] | slice,
+        mask: torch.Tensor,  # (B, C, R)
+        rope: tuple[torch.Tensor, torch.Tensor],  # `Rope.widen` tables of the queries
+        prefix: tuple[torch.Tensor, torch.Tensor, tuple[torch.Tensor, torch.Tensor],
+                      torch.Tensor] | None,  # (K, V, rope, mask (B, 1, P)) of the exemplar
+    ) -> torch.Tensor:
+        b, c, _ = x.shape
+        h, hkv = self.h, self.hkv
+        xn = F.rms_norm(x, self.norm_shape, self.attn_norm, self.eps)
+        qkv = (xn @ self.qkv).view(b, c, h + 2 * hkv, self.d)
+        qk = Rope.apply_wide(qkv[:, :, : h + hkv], rope)
+        keys, values = write_kv(keys, values, where, qk[:, :, h:], qkv[:, :, h + hkv :])
+        if prefix is None:
+            y = F.scaled_dot_product_attention(
+                qk[:, :, :h].transpose(1, 2), keys.transpose(1, 2), values.transpose(1, 2),
+                attn_mask=mask[:, None], enable_gqa=h != hkv)  # (B, H, C, D)
+            heads = y.transpose(1, 2).reshape(b, c, h * self.d)
+        else:
+            pk, pv, rope_pre, pre_mask = prefix
+            q = qkv[:, :, :h]
+            heads = self.mix(q, [(qk[:, :, :h], keys, values, mask),
+                                 (Rope.apply(q, rope_pre), pk, pv, pre_mask)])
+        x = x + heads @ self.o
+        gate, up = (F.rms_norm(x, self.norm_shape, self.mlp_norm, self.eps)
+                    @ self.gate_up).chunk(2, dim=-1)
+        result: torch.Tensor = x + (F.silu(gate) * up) @ self.down
+        return result
+
+
+class FastPlan:
+    """`MotionLM`'s inference path: the same function as its modules up to float
+    rounding (tested), as a straight run of kernels over weights gathered once.
+
+    A one-session step is a thousand small kernels, and the Python around them (module
+    calls, attribute lookups, per-call weight checks) cost as much as the kernels
+    (docs/benchmarks.md). The plan is rebuilt when any weight changes (`WeightsVersion`),
+    as alignment training does between its fused rollouts."""
+
+    def __init__(self, lm: MotionLM) -> None:
+        self.version = WeightsVersion(lm)
+        self.blocks = [_FastBlock(b) for b in lm._blocks()]
+        self.embed = lm.embed.weight.detach()
+        self.norm_shape, self.eps = lm.norm.weight.shape, lm.norm.eps
+        self.norm = lm.norm.weight.detach()
+        lay = lm.cfg.layout
+        self.parts, self.codebook = lay.motion_parts, lay.motion_codebook
+        self.depth = lm.depth
+        if lm.depth is not None:
+            d = lm.depth
+            self.layer_emb = d.layer_emb.detach()
+            self.code_emb = d.code_emb.weight.detach()
+            self.offsets = d.offsets
+            self.norm_in, self.norm_out = d.norm_in.weight.detach(), d.norm_out.weight.detach()
+            self.depth_gate_up = _in_out(d.mlp.gate_up.weight)
+            self.depth_down = _in_out(d.mlp.down.weight)
+            self.heads = lm.heads.detach().view(lay.motion_layers, -1, lm.cfg.dim
+                                                ).transpose(1, 2).contiguous()  # (Q, dim, P K)
+
+    def current(self) -> bool:
+        return self.version.current()
+
+    def prefill(
+        self,
+        cache: KVCache,
+        ids: torch.Tensor,
+        where: tuple[torch.Tensor, torch.Tensor] | slice,
+        mask: torch.Tensor,
+        rope: tuple[torch.Tensor, torch.Tensor],
+        prefix: tuple[tuple[torch.Tensor, torch.Tensor], torch.Tensor] | None,
+    ) -> torch.Tensor:
+        """`MotionLM.prefill`'s blocks (its positions, slots and masks already made)."""
+        x = F.embedding(ids, self.embed).sum(-2)
+        if prefix is not None:
+            x = x + cache.pcond[:, None, :]  # zero for rows without an exemplar
+        for i, blk in enumerate(self.blocks):
+            pre = None if prefix is None else (cache.pk[i], cache.pv[i], *prefix)
+            x = blk(x, cache.k[i], cache.v[i], where, mask, rope, pre)
+        cache.length += ids.shape[1]
+        return F.rms_norm(x, self.norm_shape, self.norm, self.eps)
+
+    def depth_codes(self, h: torch.Tensor, hu: torch.Tensor | None, scale: float,
+                    sample: Callable[[torch.Tensor], torch.Tensor]) -> torch.Tensor:
+        """The depth head: hidden h (B, dim) -> codes (B, Q, P); ``hu`` the unconditioned
+        rows of guidance (they read the weights in the same products as ``h``)."""
+        b = h.shape[0]
+        rows = h if hu is None else torch.cat([h, hu])
+        layered = rows[:, None] + self.layer_emb  # (R, Q, dim): h + e_q, once
+        before = torch.zeros_like(h)
+        shape, eps = self.norm_shape, self.eps
+        layers = []
+        n = self.heads.shape[0]
+        for q in range(n):
+            z = layered[:, q] + (before if hu is None else before.repeat(2, 1))
+            gate, up = (F.rms_norm(z, shape, self.norm_in, eps) @ self.depth_gate_up
+                        ).chunk(2, dim=-1)
+            feat = F.rms_norm(z + (F.silu(gate) * up) @ self.depth_down, shape, self.norm_out,
+                              eps)
+            logits = (feat @ self.heads[q]).view(-1, self.parts, self.codebook)
+            if hu is not None:
+                logits = logits[b:] + scale * (logits[:b] - logits[b:])
+            codes_q = sample(logits)  # (B, P)
+            layers.append(codes_q)
+            if q + 1 < n:
+                before = before + F.embedding(codes_q + self.offsets[q], self.code_emb).sum(-2)
+        return torch.stack(layers, dim=1)
+
+
 # --- the model ------------------------------------------------------------------------
 
 
@@ -479,7 +572,6 @@ class MotionLM(nn.Module):
             torch.empty(lay.motion_layers, lay.motion_parts, lay.motion_codebook, cfg.dim)
         )
         self.depth = DepthHead(cfg) if cfg.pattern == "parallel" else None
-        self._heads_t = Transposed()  # the heads as (Q, dim, P K) for `decode_latent(fused)`
         self.rope = Rope(cfg.head_dim, cfg.rope_theta)
         w = torch.tensor([cfg.loss_decay**q for q in range(lay.motion_layers)])
         self.register_buffer("layer_weights", w / w.sum() * lay.motion_layers, persistent=False)
@@ -698,8 +790,8 @@ class MotionLM(nn.Module):
     def prefill(self, cache: KVCache, ids: torch.Tensor, fused: bool = False) -> torch.Tensor:
         """Append ids (B, C, W) to every row's stream; returns normed hidden (B, C, dim).
 
-        ``fused``: the inference fast path (wide rotary tables, fused attention without a
-        prefix); equal to the reference ops up to float rounding (tested)."""
+        ``fused``: the inference fast path (`FastPlan`); equal to the reference ops up to
+        float rounding (tested)."""
         b, c, _ = ids.shape
         ring = cache.ring
         qpos = cache.length[:, None] + torch.arange(c, device=ids.device)  # (B, C)
@@ -713,16 +805,22 @@ class MotionLM(nn.Module):
             cache.kpos[where] = qpos  # written before attention: new keys see each other
         has_prefix = bool(cache.pmask.any())
         rope_q = self.rope.angles(qpos)
+        rope_pre = (self.rope.angles(torch.full((b, 1), self.prefix_capacity))
+                    if has_prefix else rope_q)
+        ctx_mask = self._ctx_mask(qpos, cache.kpos, cache.window)
+        pre_mask = None
+        if has_prefix:
+            pre_mask = cache.pmask[:, None, :]
+        if fused:
+            return self.fast_plan().prefill(cache, ids, where, ctx_mask, Rope.widen(rope_q),
+                                            (rope_pre, pre_mask) if pre_mask is not None else None)
         ctx = AttnContext(
             rope_q=rope_q,
-            rope_pre=(self.rope.angles(torch.full((b, 1), self.prefix_capacity))
-                      if has_prefix else rope_q),
-            ctx_mask=self._ctx_mask(qpos, cache.kpos, cache.window),
+            rope_pre=rope_pre,
+            ctx_mask=ctx_mask,
             pre_mask=cache.pmask if has_prefix else None,
             update=lambda layer, k, v: self._write(cache, layer, where, k, v),
             prefix_kv=lambda layer: (cache.pk[layer], cache.pv[layer]) if has_prefix else None,
-            rope_q_wide=Rope.widen(rope_q) if fused else None,
-            fused=fused,
         )
         x = self.embed_ids(ids)
         if has_prefix:
@@ -730,7 +828,16 @@ class MotionLM(nn.Module):
         for i, blk in enumerate(self._blocks()):
             x = blk(x, i, ctx)
         cache.length += c
-        return self.norm.fast(x) if fused else self.norm(x)
+        result: torch.Tensor = self.norm(x)
+        return result
+
+    def fast_plan(self) -> FastPlan:
+        """The inference plan of these weights (built once, rebuilt when one changes)."""
+        plan: FastPlan | None = self.__dict__.get("_fast_plan")
+        if plan is None or not plan.current():
+            plan = FastPlan(self)
+            self.__dict__["_fast_plan"] = plan  # not a submodule, not in the state dict
+        return plan
 
     @staticmethod
     def _write(
@@ -740,14 +847,26 @@ class MotionLM(nn.Module):
         k: torch.Tensor,
         v: torch.Tensor,
     ) -> tuple[torch.Tensor, torch.Tensor]:
-        keys, values = cache.k[layer], cache.v[layer]
-        if isinstance(where, slice):
-            keys[0, where] = k[0]
-            values[0, where] = v[0]
-        else:
-            keys[where] = k  # in place: no cache copies
-            values[where] = v
-        return keys, values
+        return write_kv(cache.k[layer], cache.v[layer], where, k, v)
+
+    def _depth_codes(self, h: torch.Tensor, hu: torch.Tensor | None,
+                     mix: Callable[[torch.Tensor, torch.Tensor | None], torch.Tensor],
+                     sample: Callable[[torch.Tensor], torch.Tensor]) -> torch.Tensor:
+        """The parallel pattern's depth head, reference ops: codes (B, Q, P)."""
+        assert self.depth is not None
+        depth, lay = self.depth, self.cfg.layout
+        before = torch.zeros_like(h)
+        layers = []
+        for q in range(lay.motion_layers):
+            logits = torch.einsum("bd,pkd->bpk", depth.layer(h, before, q), self.heads[q])
+            if hu is not None:
+                logits = mix(logits, torch.einsum("bd,pkd->bpk", depth.layer(hu, before, q),
+                                                  self.heads[q]))
+            codes_q = sample(logits)  # (B, P)
+            layers.append(codes_q)
+            if q + 1 < lay.motion_layers:
+                before = before + depth.embed_layer(codes_q, q)
+        return torch.stack(layers, dim=1)
 
     @torch.no_grad()
     def decode_latent(
@@ -763,9 +882,8 @@ class MotionLM(nn.Module):
 
         ``guide = (uncond_cache, scale)`` turns on classifier-free guidance: the same ids
         also go through ``uncond_cache`` (the context without the exemplar) and the logits
-        become ``u + scale * (c - u)``; both caches advance with the sampled codes. ``fused``: the inference fast
-        path of `prefill`, and the heads as one matrix product per layer (equal up to
-        float rounding)."""
+        become ``u + scale * (c - u)``; both caches advance with the sampled codes.
+        ``fused``: the inference fast path (`FastPlan`; equal up to float rounding)."""
         lay = self.cfg.layout
         chunk = audio_ids if pending is None else torch.cat([pending, audio_ids], dim=1)
         h = self.prefill(cache, chunk, fused)[:, -1]  # (B, dim) at the last audio position
@@ -778,36 +896,10 @@ class MotionLM(nn.Module):
         b = h.shape[0]
         vocab = self.pattern.vocab
         if self.depth is not None:
-            before = torch.zeros_like(h)
-            layers = []
-            depth = self.depth
-            heads_t = self._heads_t.of(self.heads, (lay.motion_layers, -1, self.cfg.dim)
-                                       ) if fused else None  # (Q, dim, P K)
-
-            def head(feat: torch.Tensor, q: int) -> torch.Tensor:  # (B, dim) -> (B, P, K)
-                if heads_t is not None:
-                    return (feat @ heads_t[q]).view(-1, lay.motion_parts, lay.motion_codebook)
-                return torch.einsum("bd,pkd->bpk", feat, self.heads[q])
-
-            if fused:  # conditioned and unconditioned rows read the weights once
-                rows = h if hu is None else torch.cat([h, hu])
-                layered = rows[:, None] + depth.layer_emb  # (R, Q, dim): h + e_q, once
-            for q in range(lay.motion_layers):
-                if not fused:
-                    logits = head(depth.layer(h, before, q), q)  # (B, P, K)
-                    if hu is not None:
-                        logits = mix(logits, head(depth.layer(hu, before, q), q))
-                else:
-                    feat = depth.out_fast(layered[:, q] + (before if hu is None
-                                                          else before.repeat(2, 1)))
-                    logits = head(feat, q)
-                    if hu is not None:
-                        logits = mix(logits[:b], logits[b:])
-                codes_q = sample(logits)  # (B, P)
-                layers.append(codes_q)
-                if q + 1 < lay.motion_layers:
-                    before = before + depth.embed_layer(codes_q, q)
-            codes = torch.stack(layers, dim=1)  # (B, Q, P)
+            if fused:
+                codes = self.fast_plan().depth_codes(h, hu, scale, sample)
+            else:
+                codes = self._depth_codes(h, hu, mix, sample)
             new_pending = torch.from_numpy(
                 self.pattern.motion_block(codes.cpu().numpy())
             ).to(h.device)

@@ -35,6 +35,7 @@ import torch.nn.functional as F
 from torch import nn
 
 from echoagent.generator.rvq import ResidualVQ
+from echoagent.generator.weight_version import WeightsVersion
 
 if TYPE_CHECKING:
     from echoagent.motion.clip import MotionClip
@@ -333,10 +334,7 @@ class _StackedDecoder:
 
     def __init__(self, codecs: list[PartCodec]) -> None:
         self.codecs = codecs
-        # Walking the module tree for `parameters()` cost 0.5 ms a call (a tenth of the
-        # decoder); the modules are listed once and their parameter slots read directly.
-        self.modules = [m for c in codecs for m in c.modules()]
-        self.key = self.current_key()
+        self.version = WeightsVersion(*codecs)
 
         def lin(mods: list[nn.Module]) -> tuple[torch.Tensor, torch.Tensor]:
             lins = [m for m in mods if isinstance(m, nn.Linear) and m.bias is not None]
@@ -382,11 +380,6 @@ class _StackedDecoder:
         self.code_offsets = (torch.arange(n_parts * n_layers, device=books.device)
                              * size).view(n_parts, n_layers)
 
-    def current_key(self) -> tuple[tuple[int, int], ...]:
-        """Changes when any parameter is updated in place (`_version`) or replaced."""
-        return tuple((id(t), t._version) for m in self.modules
-                     for t in (*m._parameters.values(), *m._buffers.values()) if t is not None)
-
     def quantized(self, codes: torch.Tensor) -> torch.Tensor:
         """codes (B, T', P, q), q <= Q -> every part's summed RVQ vectors (P, B, T', L):
         `ResidualVQ.decode` per part, bit for bit (the layers add up in the same order)."""
@@ -399,7 +392,7 @@ class _StackedDecoder:
         """Built from these codecs, and none of their weights has changed since."""
         return (len(codecs) == len(self.codecs)
                 and all(a is b for a, b in zip(codecs, self.codecs, strict=True))
-                and self.current_key() == self.key)
+                and self.version.current())
 
     @staticmethod
     def eligible(codecs: list[PartCodec]) -> bool:

@@ -156,27 +156,32 @@ def test_sampler_temperature_zero_is_argmax_and_seeded() -> None:
     assert bool((draw(4)[..., None] == top5).any(-1).all())
 
 
-def test_fast_kernels_equal_the_module_and_follow_weight_updates() -> None:
-    """`RMSNorm.fast` is bit for bit `forward`; `Linear.fast` equals `forward` and reads a
-    transposed copy that is rebuilt when the weight changes in place (an optimizer step,
-    `load_state_dict`), as alignment training does between fused rollouts."""
-    from echoagent.generator.lm import Linear, RMSNorm
+def test_fast_plan_follows_weight_updates() -> None:
+    """The fused path runs on weights gathered once (`FastPlan`); an optimizer step or
+    `load_state_dict` between fused decodes (as alignment training does between its
+    rollouts) rebuilds them, so the fused path never reads stale weights."""
+    model = small("parallel")
+    audio, motion = random_codes(4, seed=3)
 
-    x = torch.randn(2, 3, 16, generator=torch.Generator().manual_seed(0))
-    norm = RMSNorm(16, 1e-5)
-    with torch.no_grad():
-        norm.weight.mul_(torch.linspace(0.5, 1.5, 16))
-    assert torch.equal(norm.fast(x), norm(x))
-    lin = Linear(16, 8)
-    torch.testing.assert_close(lin.fast(x), lin(x))
-    before = lin.fast(x)
-    opt = torch.optim.SGD(lin.parameters(), lr=0.5)
-    lin(x).square().sum().backward()
+    def both() -> tuple[torch.Tensor, torch.Tensor]:
+        return (stream_logits(model, audio, motion, fused=True),
+                stream_logits(model, audio, motion, fused=False))
+
+    fused, ref = both()
+    torch.testing.assert_close(fused, ref, atol=2e-5, rtol=1e-4)
+    opt = torch.optim.SGD(model.parameters(), lr=0.5)
+    ids = torch.from_numpy(model.pattern.build(audio, motion))[None]
+    loss, _ = model.loss(model(ids, torch.from_numpy(motion)[None]), torch.from_numpy(motion)[None])
+    loss.backward()
     opt.step()
-    assert not torch.allclose(lin.fast(x), before)
-    torch.testing.assert_close(lin.fast(x), lin(x))
-    lin.load_state_dict({"weight": torch.zeros(8, 16)})
-    assert torch.equal(lin.fast(x), torch.zeros(2, 3, 8))
+    stepped, ref = both()
+    assert not torch.allclose(stepped, fused)
+    torch.testing.assert_close(stepped, ref, atol=2e-5, rtol=1e-4)
+    state = {k: torch.zeros_like(v) if k.endswith("heads") else v
+             for k, v in model.state_dict().items()}
+    model.load_state_dict(state)
+    zeroed, _ = both()
+    assert torch.equal(zeroed, torch.zeros_like(zeroed))  # zero heads: zero logits
 
 
 def test_presets() -> None:
