@@ -792,6 +792,10 @@ class MotionLM(nn.Module):
 
         ``fused``: the inference fast path (`FastPlan`); equal to the reference ops up to
         float rounding (tested)."""
+        return self._prefill(cache, ids, self.fast_plan() if fused else None)
+
+    def _prefill(self, cache: KVCache, ids: torch.Tensor, plan: FastPlan | None) -> torch.Tensor:
+        fused = plan is not None
         b, c, _ = ids.shape
         ring = cache.ring
         qpos = cache.length[:, None] + torch.arange(c, device=ids.device)  # (B, C)
@@ -811,9 +815,9 @@ class MotionLM(nn.Module):
         pre_mask = None
         if has_prefix:
             pre_mask = cache.pmask[:, None, :]
-        if fused:
-            return self.fast_plan().prefill(cache, ids, where, ctx_mask, Rope.widen(rope_q),
-                                            (rope_pre, pre_mask) if pre_mask is not None else None)
+        if plan is not None:
+            return plan.prefill(cache, ids, where, ctx_mask, Rope.widen(rope_q),
+                                (rope_pre, pre_mask) if pre_mask is not None else None)
         ctx = AttnContext(
             rope_q=rope_q,
             rope_pre=rope_pre,
@@ -886,8 +890,9 @@ class MotionLM(nn.Module):
         ``fused``: the inference fast path (`FastPlan`; equal up to float rounding)."""
         lay = self.cfg.layout
         chunk = audio_ids if pending is None else torch.cat([pending, audio_ids], dim=1)
-        h = self.prefill(cache, chunk, fused)[:, -1]  # (B, dim) at the last audio position
-        hu = None if guide is None else self.prefill(guide[0], chunk, fused)[:, -1]
+        plan = self.fast_plan() if fused else None
+        h = self._prefill(cache, chunk, plan)[:, -1]  # (B, dim) at the last audio position
+        hu = None if guide is None else self._prefill(guide[0], chunk, plan)[:, -1]
         scale = 1.0 if guide is None else guide[1]
 
         def mix(cond: torch.Tensor, uncond: torch.Tensor | None) -> torch.Tensor:
@@ -896,8 +901,8 @@ class MotionLM(nn.Module):
         b = h.shape[0]
         vocab = self.pattern.vocab
         if self.depth is not None:
-            if fused:
-                codes = self.fast_plan().depth_codes(h, hu, scale, sample)
+            if plan is not None:
+                codes = plan.depth_codes(h, hu, scale, sample)
             else:
                 codes = self._depth_codes(h, hu, mix, sample)
             new_pending = torch.from_numpy(
@@ -914,9 +919,9 @@ class MotionLM(nn.Module):
             out[:, i] = sample(logits)[:, 0]  # logits (B, 1, K)
             tok = (out[:, i] + offsets[i]).view(b, 1, 1)
             if i + 1 < n:
-                h = self.prefill(cache, tok, fused)[:, -1]
+                h = self._prefill(cache, tok, plan)[:, -1]
                 if guide is not None:
-                    hu = self.prefill(guide[0], tok, fused)[:, -1]
+                    hu = self._prefill(guide[0], tok, plan)[:, -1]
             else:
                 new_pending = tok
         return out.view(b, lay.motion_layers, lay.motion_parts), new_pending

@@ -334,7 +334,10 @@ class _StackedDecoder:
 
     def __init__(self, codecs: list[PartCodec]) -> None:
         self.codecs = codecs
-        self.version = WeightsVersion(*codecs)
+        # What decoding reads: not the encoders, nor the codebooks' running statistics.
+        self.version = WeightsVersion(*(mod for c in codecs for mod in (
+            c.dec_in, c.dec_latents, c.up, c.dec_frames, c.dec_out)),
+            *(q for c in codecs for q in c.rvq.quantizers), buffers=("embed",))
 
         def lin(mods: list[nn.Module]) -> tuple[torch.Tensor, torch.Tensor]:
             lins = [m for m in mods if isinstance(m, nn.Linear) and m.bias is not None]

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import torch
 from torch import nn
 
 
@@ -11,13 +12,18 @@ class WeightsVersion:
     modules are listed once: walking the tree for `parameters()` on every call cost the
     streaming decoder a tenth of its time."""
 
-    def __init__(self, *roots: nn.Module) -> None:
-        self.modules = [m for r in roots for m in r.modules()]
+    def __init__(self, *roots: nn.Module, buffers: tuple[str, ...] | None = None) -> None:
+        """``buffers``: the names of the buffers to watch (default: all of them)."""
+        self.slots: list[tuple[dict[str, torch.Tensor | None], str]] = []
+        for m in (m for r in roots for m in r.modules()):
+            self.slots += [(m._parameters, name) for name in m._parameters]  # type: ignore[misc]
+            self.slots += [(m._buffers, name) for name in m._buffers
+                           if buffers is None or name in buffers]
         self.key = self.current_key()
 
-    def current_key(self) -> tuple[tuple[int, int, int], ...]:
-        return tuple((id(t), t.data_ptr(), t._version) for m in self.modules
-                     for t in (*m._parameters.values(), *m._buffers.values()) if t is not None)
+    def current_key(self) -> list[tuple[int, int, int] | None]:
+        return [None if t is None else (id(t), t.data_ptr(), t._version)
+                for t in (d.get(name) for d, name in self.slots)]
 
     def current(self) -> bool:
         return self.current_key() == self.key
