@@ -532,25 +532,12 @@ class StreamingEngine:
     def _decode_group(self, states: list[SessionState], motion: list[np.ndarray]
                       ) -> list[np.ndarray]:
         """Streaming motion decoder for several sessions (stacked when histories align)."""
-        mt = self.motion_tokenizer
-        bufs = [torch.cat([s.decode_state.codes,
-                           torch.from_numpy(m.transpose(0, 2, 1).copy()).to(self.device)])
-                for s, m in zip(states, motion, strict=True)]
-        out: list[np.ndarray | None] = [None] * len(states)
-        by_len: dict[tuple[int, int], list[int]] = {}  # (history, new latents) -> rows
-        for i, b in enumerate(bufs):
-            by_len.setdefault((int(b.shape[0]), motion[i].shape[0]), []).append(i)
-        keep = mt.config.decoder_history_latents
-        for idx in by_len.values():
-            n_frames = motion[idx[0]].shape[0] * mt.config.downsample
-            stacked = torch.stack([bufs[i] for i in idx])
-            feats = mt.decode(stacked) if self.reference else mt.decode_last(stacked, n_frames)
-            for j, i in enumerate(idx):
-                out[i] = feats[j, -n_frames:].cpu().numpy()
-                st = states[i].decode_state
-                tail = bufs[i][max(0, bufs[i].shape[0] - keep):].clone()
-                states[i].decode_state = type(st)(tail, st.frames_out + n_frames)
-        return [o for o in out if o is not None]
+        codes = [torch.from_numpy(m.transpose(0, 2, 1).copy()).to(self.device) for m in motion]
+        feats, new = self.motion_tokenizer.decode_steps(
+            [s.decode_state for s in states], codes, full=self.reference)
+        for s, st in zip(states, new, strict=True):
+            s.decode_state = st
+        return [f.cpu().numpy() for f in feats]
 
     def generate_codes(self, s: SessionState, audio_codes: np.ndarray,
                        temperatures: list[float] | None = None) -> np.ndarray:

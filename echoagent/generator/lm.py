@@ -483,6 +483,8 @@ class FastPlan:
 
     def __init__(self, lm: MotionLM) -> None:
         self.version = WeightsVersion(lm)
+        empty = lm.heads.new_zeros(1, 0, 1, lm.cfg.head_dim)
+        self._rope: tuple[int, tuple[torch.Tensor, torch.Tensor]] = (0, (empty, empty))
         self.blocks = [_FastBlock(b) for b in lm._blocks()]
         self.embed = lm.embed.weight.detach()
         self.norm_shape, self.eps = lm.norm.weight.shape, lm.norm.eps
@@ -503,6 +505,18 @@ class FastPlan:
 
     def current(self) -> bool:
         return self.version.current()
+
+    def rope_wide(self, rope: Rope, start: int, c: int) -> tuple[torch.Tensor, torch.Tensor]:
+        """`Rope.widen` tables of one row's positions start..start + c - 1 (1, C, 1, D),
+        sliced from a block of the next 256 positions made at once: the same values (the
+        angles are element-wise), a dozen kernels fewer per prefill."""
+        first, (cos, sin) = self._rope
+        if not first <= start <= start + c <= first + cos.shape[1]:
+            first = start
+            cos, sin = Rope.widen(rope.angles(
+                torch.arange(start, start + max(256, c), device=cos.device)[None]))
+            self._rope = first, (cos, sin)
+        return cos[:, start - first : start - first + c], sin[:, start - first : start - first + c]
 
     def prefill(
         self,
@@ -800,27 +814,25 @@ class MotionLM(nn.Module):
         ring = cache.ring
         qpos = cache.length[:, None] + torch.arange(c, device=ids.device)  # (B, C)
         where: tuple[torch.Tensor, torch.Tensor] | slice
-        first = int(cache.length[0]) % ring if fused and b == 1 else ring
-        if first + c <= ring:  # one row, no wrap: plain slice copies, not scatters
-            where = slice(first, first + c)
+        start = int(cache.length[0]) if fused and b == 1 else -1
+        if 0 <= start and start % ring + c <= ring:  # one row, no wrap: slices, not scatters
+            where = slice(start % ring, start % ring + c)
             cache.kpos[0, where] = qpos[0]
         else:
             where = (torch.arange(b, device=ids.device)[:, None], qpos % ring)
             cache.kpos[where] = qpos  # written before attention: new keys see each other
         has_prefix = bool(cache.pmask.any())
-        rope_q = self.rope.angles(qpos)
-        rope_pre = (self.rope.angles(torch.full((b, 1), self.prefix_capacity))
-                    if has_prefix else rope_q)
+        rope_pre = self.rope.angles(torch.full((b, 1), self.prefix_capacity)) if has_prefix else None
         ctx_mask = self._ctx_mask(qpos, cache.kpos, cache.window)
-        pre_mask = None
-        if has_prefix:
-            pre_mask = cache.pmask[:, None, :]
         if plan is not None:
-            return plan.prefill(cache, ids, where, ctx_mask, Rope.widen(rope_q),
-                                (rope_pre, pre_mask) if pre_mask is not None else None)
+            rope = (plan.rope_wide(self.rope, start, c) if start >= 0
+                    else Rope.widen(self.rope.angles(qpos)))
+            prefix = None if rope_pre is None else (rope_pre, cache.pmask[:, None, :])
+            return plan.prefill(cache, ids, where, ctx_mask, rope, prefix)
+        rope_q = self.rope.angles(qpos)
         ctx = AttnContext(
             rope_q=rope_q,
-            rope_pre=rope_pre,
+            rope_pre=rope_q if rope_pre is None else rope_pre,
             ctx_mask=ctx_mask,
             pre_mask=cache.pmask if has_prefix else None,
             update=lambda layer, k, v: self._write(cache, layer, where, k, v),

@@ -431,15 +431,44 @@ class _StackedDecoder:
                          blk["fc2"])
         return xt + m
 
+    def _upsample(self, x: torch.Tensor) -> torch.Tensor:
+        """`DualPathUp` for all parts: latents (P, B, T', C) -> frames (P, B, T' f, C)."""
+        p, b, t, c = x.shape
+        rep = self._linear(x, self.rep).repeat_interleave(self.factor, dim=2)
+        exp = self._linear(F.gelu(self._linear(x, self.exp1)), self.exp2)
+        return rep + exp.reshape(p, b, t * self.factor, c)
+
+    def step(self, z: torch.Tensor, inputs: tuple[torch.Tensor, ...] | None
+             ) -> tuple[list[torch.Tensor], tuple[torch.Tensor, ...]]:
+        """The new latents' frames from every block's cached input rows: quantized new
+        latents (P, B, n, L) and the last ``window - 1`` input rows of each block (latent
+        blocks, then frame blocks; None at the start) -> per part (B, 4 n, D_p) and the
+        blocks' inputs after this step.
+
+        Each block's output row depends only on its last ``window`` input rows, so the
+        history is kept where each block reads it and no history row is computed again
+        (`decode_last` recomputes the rows the blocks after it read: twice the rows). The
+        same function up to float rounding (tested); nothing here feeds back into the LM."""
+        blocks = [*self.latent_blocks, *self.frame_blocks]
+        if inputs is None:
+            inputs = tuple(z.new_zeros(*z.shape[:2], 0, blk["qkv"][0].shape[1])
+                           for blk in blocks)
+        kept = []
+        x = self._linear(z, self.dec_in)
+        for i, blk in enumerate(blocks):
+            if i == len(self.latent_blocks):
+                x = self._upsample(x)
+            rows = torch.cat([inputs[i], x], dim=2)
+            kept.append(rows[:, :, max(0, rows.shape[2] - blk["window"] + 1) :])
+            x = self._block(rows, blk, x.shape[2])
+        return [codec.dec_out(x[j]) for j, codec in enumerate(self.codecs)], tuple(kept)
+
     def decode_last(self, z: torch.Tensor, n_frames: int) -> list[torch.Tensor]:
         """Quantized latents of all parts (P, B, T', L) -> per part (B, n_frames, D_p)."""
         x = self._linear(z, self.dec_in)
         for blk in self.latent_blocks:
             x = self._block(x, blk, x.shape[2])
-        p, b, t, c = x.shape
-        rep = self._linear(x, self.rep).repeat_interleave(self.factor, dim=2)
-        exp = self._linear(F.gelu(self._linear(x, self.exp1)), self.exp2)
-        x = rep + exp.reshape(p, b, t * self.factor, c)
+        x = self._upsample(x)
         for i, blk in enumerate(self.frame_blocks):
             need = n_frames + (len(self.frame_blocks) - 1 - i) * (blk["window"] - 1)
             x = self._block(x[:, :, max(0, x.shape[2] - need - blk["window"] + 1) :], blk, need)
@@ -453,10 +482,13 @@ def _tail(x: torch.Tensor, n: int) -> torch.Tensor:
 
 @dataclass
 class DecodeState:
-    """Streaming decoder state: the most recent codes (h, P, Q), h <= history."""
+    """Streaming decoder state: the most recent codes (h, P, Q), h <= history, and, once
+    the stacked decoder has stepped, its blocks' last input rows (`_StackedDecoder.step`;
+    every tensor is new each step, so an old state stays valid for rollback)."""
 
     codes: torch.Tensor
     frames_out: int = 0
+    block_inputs: tuple[torch.Tensor, ...] | None = None
 
 
 @dataclass
@@ -561,7 +593,6 @@ class MotionTokenizer(nn.Module):
         others (what streaming needs: the history only feeds the new frames)."""
         assert codes.shape[2] == self.num_parts, codes.shape
         n_frames = min(n_frames, codes.shape[1] * self.config.downsample)
-        out = self.feat_mean.new_zeros(codes.shape[0], n_frames, self.config.feature_dim)
         codecs = [self.codec(p) for p in self.config.parts]
         stacked = self._stacked_decoder(codecs)
         if stacked is not None:
@@ -569,6 +600,12 @@ class MotionTokenizer(nn.Module):
         else:
             zs = [c.rvq.decode(codes[:, :, i]) for i, c in enumerate(codecs)]
             parts = [c.decode_last(z, n_frames) for c, z in zip(codecs, zs, strict=True)]
+        return self._assemble(parts)
+
+    def _assemble(self, parts: list[torch.Tensor]) -> torch.Tensor:
+        """Per-part normalised features (B, T, D_p) -> features (B, T, D)."""
+        b, t = parts[0].shape[:2]
+        out = self.feat_mean.new_zeros(b, t, self.config.feature_dim)
         for p, y in zip(self.config.parts, parts, strict=True):
             out[..., self.part_index(p)] = y
         return self.denormalize(out)
@@ -631,15 +668,58 @@ class MotionTokenizer(nn.Module):
     ) -> tuple[torch.Tensor, DecodeState]:
         """(state, codes (k, P, Q)) -> (features (4k, D), new state); equals `decode`.
 
-        Only the new frames are computed (`decode_last`); ``full=True`` decodes the whole
-        history and keeps the new frames (the reference path, for A/B benchmarks)."""
-        assert codes.ndim == 3 and codes.shape[1] == self.num_parts, codes.shape
-        buf = torch.cat([state.codes, codes.to(state.codes.device, torch.long)])
-        n_frames = codes.shape[0] * self.config.downsample
-        feats = (self.decode(buf[None]) if full else self.decode_last(buf[None], n_frames))[0]
+        Only the new frames are computed (`_StackedDecoder.step`, or `decode_last` where
+        the parts cannot be stacked); ``full=True`` decodes the whole history and keeps
+        the new frames (the reference path, for A/B benchmarks)."""
+        feats, states = self.decode_steps([state], [codes], full=full)
+        return feats[0], states[0]
+
+    @torch.no_grad()
+    def decode_steps(
+        self, states: list[DecodeState], codes: list[torch.Tensor], *, full: bool = False
+    ) -> tuple[list[torch.Tensor], list[DecodeState]]:
+        """`decode_step` for several streams, stacked where their histories align (the
+        batched engine): the same results as stepping each on its own, up to float
+        rounding."""
+        assert len(states) == len(codes)
+        for c in codes:
+            assert c.ndim == 3 and c.shape[1] == self.num_parts, c.shape
+        bufs = [torch.cat([st.codes, c.to(st.codes.device, torch.long)])
+                for st, c in zip(states, codes, strict=True)]
+        stacked = None if full else self._stacked_decoder([self.codec(p) for p in self.config.parts])
+        groups: dict[tuple[object, ...], list[int]] = {}
+        for i, (st, c) in enumerate(zip(states, codes, strict=True)):
+            inputs = st.block_inputs if stacked is not None else None
+            key = (c.shape[0], bufs[i].shape[0],
+                   None if inputs is None else tuple(t.shape[2] for t in inputs))
+            groups.setdefault(key, []).append(i)
+        feats: list[torch.Tensor | None] = [None] * len(states)
+        kept: list[tuple[torch.Tensor, ...] | None] = [None] * len(states)
+        for idx in groups.values():
+            n_frames = codes[idx[0]].shape[0] * self.config.downsample
+            if stacked is not None:
+                first = states[idx[0]].block_inputs
+                # Without the blocks' inputs yet (a new stream, or a state made elsewhere)
+                # the whole code history goes through once, which makes them.
+                new = torch.stack([bufs[i] if first is None else codes[i].to(bufs[i])
+                                   for i in idx])  # (B, n, P, Q)
+                inputs = None if first is None else tuple(
+                    torch.cat([states[i].block_inputs[j] for i in idx], dim=1)  # type: ignore[index]
+                    for j in range(len(first)))
+                parts, after = stacked.step(stacked.quantized(new), inputs)
+                out = self._assemble(parts)
+                for j, i in enumerate(idx):
+                    kept[i] = tuple(t[:, j : j + 1] for t in after)
+            else:
+                batch = torch.stack([bufs[i] for i in idx])
+                out = self.decode(batch) if full else self.decode_last(batch, n_frames)
+            for j, i in enumerate(idx):
+                feats[i] = out[j, out.shape[1] - n_frames :]
         keep = self.config.decoder_history_latents
-        new = DecodeState(_tail(buf, keep), state.frames_out + n_frames)
-        return feats[feats.shape[0] - n_frames :], new
+        new_states = [DecodeState(_tail(b, keep), st.frames_out + c.shape[0] * self.config.downsample,
+                                  kept[i])
+                      for i, (st, b, c) in enumerate(zip(states, bufs, codes, strict=True))]
+        return [f for f in feats if f is not None], new_states
 
     # --- clips ------------------------------------------------------------------------
     @torch.no_grad()
