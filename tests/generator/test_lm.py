@@ -156,6 +156,27 @@ def test_sampler_temperature_zero_is_argmax_and_seeded() -> None:
     assert bool((draw(4)[..., None] == top5).any(-1).all())
 
 
+@pytest.mark.parametrize(("rows", "top_k"), [(1, 0), (3, 0), (2, 7)])
+def test_fast_draw_is_multinomials_draw(rows: int, top_k: int) -> None:
+    """`Sampler(fast=True)` writes out `torch.multinomial`'s draw: the same codes and the
+    same generator states afterwards, call after call (one generator per row), and the
+    same clear error for non-finite logits."""
+    logits = torch.randn(40, rows, 3, 64, generator=torch.Generator().manual_seed(2)) * 3
+
+    def run(fast: bool) -> tuple[list[torch.Tensor], list[torch.Tensor]]:
+        gens = [torch.Generator().manual_seed(10 + r) for r in range(rows)]
+        sampler = Sampler(gens, 0.7, top_k, fast=fast)
+        return [sampler(x) for x in logits], [g.get_state() for g in gens]
+
+    (slow, slow_state), (fast, fast_state) = run(False), run(True)
+    assert all(torch.equal(a, b) for a, b in zip(slow, fast, strict=True))
+    assert all(torch.equal(a, b) for a, b in zip(slow_state, fast_state, strict=True))
+    bad = logits[0].clone()
+    bad[0, 1, 5] = float("nan")
+    with pytest.raises(ValueError, match="not finite"):
+        Sampler([torch.Generator()] * rows, 0.7, top_k, fast=True)(bad)
+
+
 def test_fast_plan_follows_weight_updates() -> None:
     """The fused path runs on weights gathered once (`FastPlan`); an optimizer step or
     `load_state_dict` between fused decodes (as alignment training does between its

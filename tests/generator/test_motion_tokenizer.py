@@ -8,6 +8,7 @@ import torch
 
 from echoagent.generator.motion_tokenizer import (
     BODY_PARTS,
+    DecodeState,
     MotionTokenizer,
     MotionTokenizerConfig,
     band_mask,
@@ -221,3 +222,38 @@ def test_stacked_part_decoders_follow_weight_changes() -> None:
     conv = MotionTokenizer(VARIANTS["conv-parts"]).eval()
     conv.decode_last(codes[..., :6], 8)
     assert "_stacked" not in conv.__dict__  # conv blocks decode part by part
+
+
+def test_streaming_from_cached_block_inputs_equals_batch_and_stacks_sessions() -> None:
+    """The stacked decoder steps from each block's cached input rows (`DecodeState.
+    block_inputs`), not from the code history: the same frames as decoding everything,
+    for streams longer than its look-back, in 1- and 2-latent steps; several sessions
+    stepped together (`decode_steps`) get what each gets alone; and a state that has a
+    code history but no block inputs (made elsewhere) continues from that history."""
+    m = MotionTokenizer(MotionTokenizerConfig(**{**TINY.__dict__, "dec_layers": 2})).eval()
+    gen = torch.Generator().manual_seed(11)
+    streams = [torch.randint(0, 16, (3 * m.config.decoder_history_latents, m.num_parts, 6),
+                             generator=gen) for _ in range(3)]
+    for k in (1, 2):
+        alone, together = [], [[] for _ in streams]
+        states = [m.init_decode_state() for _ in streams]
+        for codes in streams:
+            st, frames = m.init_decode_state(), []
+            for i in range(0, codes.shape[0], k):
+                f, st = m.decode_step(st, codes[i : i + k])
+                frames.append(f)
+            assert st.block_inputs is not None  # the cached path ran
+            alone.append(torch.cat(frames))
+            torch.testing.assert_close(alone[-1], m.decode(codes[None])[0], atol=1e-5, rtol=1e-5)
+        for i in range(0, streams[0].shape[0], k):
+            feats, states = m.decode_steps(states, [c[i : i + k] for c in streams])
+            for out, f in zip(together, feats, strict=True):
+                out.append(f)
+        for a, t in zip(alone, together, strict=True):
+            torch.testing.assert_close(torch.cat(t), a, atol=1e-6, rtol=1e-6)
+    codes = streams[0]
+    cut = m.config.decoder_history_latents + 3
+    history = DecodeState(codes[cut - m.config.decoder_history_latents : cut], 4 * cut)
+    f, _ = m.decode_step(history, codes[cut : cut + 2])
+    torch.testing.assert_close(f, m.decode(codes[None])[0, 4 * cut : 4 * cut + 8],
+                               atol=1e-5, rtol=1e-5)

@@ -141,3 +141,18 @@ def test_degenerate_hand_at_push_centre_is_finite() -> None:
     rho2, _ = fix.normalised_radius(root, out)
     assert rho2[0, 0] > rho[0, 0]  # pushed off the axis, toward the hand's own side
     assert forward_kinematics(root, out)[0, HANDS[0]][0] > 0
+
+
+def test_the_fix_runs_fk_only_on_the_joints_it_reads() -> None:
+    """FK stops at the last joint the fix reads (`fk_skeleton`): their positions and
+    global rotations are the full skeleton's bit for bit, so the fix is unchanged."""
+    from echoagent.motion.fk import forward_kinematics_with_rotations
+
+    root, q = _gesture_poses(64, seed=3)
+    fix = PenetrationFix()
+    n = fix.fk_skeleton.num_joints
+    assert max(*HANDS, *ARMS) < n < NUM_JOINTS  # the fingers and legs are left out
+    pos, glob = forward_kinematics_with_rotations(root, q)
+    sub_pos, sub_glob = fix._fk(root, q)
+    np.testing.assert_array_equal(sub_pos, pos[:, :n])
+    np.testing.assert_array_equal(sub_glob, glob[:, :n])
