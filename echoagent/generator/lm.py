@@ -815,7 +815,7 @@ class MotionLM(nn.Module):
         qpos = cache.length[:, None] + torch.arange(c, device=ids.device)  # (B, C)
         where: tuple[torch.Tensor, torch.Tensor] | slice
         start = int(cache.length[0]) if fused and b == 1 else -1
-        if 0 <= start and start % ring + c <= ring:  # one row, no wrap: slices, not scatters
+        if start >= 0 and start % ring + c <= ring:  # one row, no wrap: slices, not scatters
             where = slice(start % ring, start % ring + c)
             cache.kpos[0, where] = qpos[0]
         else:
