@@ -444,7 +444,7 @@ class _FastBlock:
         keys: torch.Tensor,  # this layer's ring (B, R, Hkv, D), written in place
         values: torch.Tensor,
         where: tuple[torch.Tensor, torch.Tensor] | slice,
-        mask: torch.Tensor,  # (B, C, R)
+        mask: torch.Tensor,  # (B, C, R): bool, or additive without a prefix
         rope: tuple[torch.Tensor, torch.Tensor],  # `Rope.widen` tables of the queries
         prefix: tuple[torch.Tensor, torch.Tensor, tuple[torch.Tensor, torch.Tensor],
                       torch.Tensor] | None,  # (K, V, rope, mask (B, 1, P)) of the exemplar
@@ -493,6 +493,11 @@ class FastPlan:
         self.parts, self.codebook = lay.motion_parts, lay.motion_codebook
         self.depth = lm.depth
         if lm.depth is not None:
+            # The ids of all-zero codes: the streams' offsets, then the padding.
+            zero = lm.pattern.motion_block(np.zeros((lay.motion_layers, lay.motion_parts),
+                                                    np.int64))
+            self.zero_block = torch.from_numpy(zero.reshape(-1)).to(lm.heads.device)
+            self.pads = self.zero_block.shape[0] - lay.motion_streams
             d = lm.depth
             self.layer_emb = d.layer_emb.detach()
             self.code_emb = d.code_emb.weight.detach()
@@ -505,6 +510,13 @@ class FastPlan:
 
     def current(self) -> bool:
         return self.version.current()
+
+    def motion_block(self, codes: torch.Tensor) -> torch.Tensor:
+        """`Pattern.motion_block` of codes (B, Q, P) without leaving torch: (B, 1, W) ids."""
+        b = codes.shape[0]
+        n = self.zero_block.shape[0] - self.pads
+        flat = codes.reshape(b, -1) + self.zero_block[:n]
+        return torch.cat([flat, self.zero_block[n:].expand(b, -1)], dim=-1)[:, None]
 
     def rope_wide(self, rope: Rope, start: int, c: int) -> tuple[torch.Tensor, torch.Tensor]:
         """`Rope.widen` tables of one row's positions start..start + c - 1 (1, C, 1, D),
@@ -531,6 +543,9 @@ class FastPlan:
         x = F.embedding(ids, self.embed).sum(-2)
         if prefix is not None:
             x = x + cache.pcond[:, None, :]  # zero for rows without an exemplar
+        else:  # additive, made once: the attention kernel would convert it in every block
+            mask = torch.zeros(mask.shape, dtype=x.dtype, device=x.device).masked_fill_(
+                ~mask, float("-inf"))
         for i, blk in enumerate(self.blocks):
             pre = None if prefix is None else (cache.pk[i], cache.pv[i], *prefix)
             x = blk(x, cache.k[i], cache.v[i], where, mask, rope, pre)
@@ -915,8 +930,8 @@ class MotionLM(nn.Module):
         if self.depth is not None:
             if plan is not None:
                 codes = plan.depth_codes(h, hu, scale, sample)
-            else:
-                codes = self._depth_codes(h, hu, mix, sample)
+                return codes, plan.motion_block(codes)
+            codes = self._depth_codes(h, hu, mix, sample)
             new_pending = torch.from_numpy(
                 self.pattern.motion_block(codes.cpu().numpy())
             ).to(h.device)

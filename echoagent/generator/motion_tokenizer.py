@@ -346,20 +346,26 @@ class _StackedDecoder:
             b = torch.stack([m.bias.detach() for m in lins if m.bias is not None])[:, None]
             return w, b.contiguous()
 
-        def norm(mods: list[nn.Module]) -> tuple[torch.Tensor, torch.Tensor, float]:
-            lns = [m for m in mods if isinstance(m, nn.LayerNorm)]
-            assert len(lns) == len(mods)
-            w = torch.stack([m.weight.detach() for m in lns])[:, None]
-            b = torch.stack([m.bias.detach() for m in lns])[:, None]
-            return w, b, float(lns[0].eps)
+        def norm_lin(norms: list[nn.Module], mods: list[nn.Module]
+                     ) -> tuple[torch.Tensor, torch.Tensor, float]:
+            """A LayerNorm's affine folded into the linear layer after it: one kernel
+            fewer each (the same function up to float rounding)."""
+            lns = [m for m in norms if isinstance(m, nn.LayerNorm)]
+            assert len(lns) == len(norms)
+            w, b = lin(mods)  # (P, in, out), (P, 1, out)
+            scale = torch.stack([m.weight.detach() for m in lns])  # (P, in)
+            shift = torch.stack([m.bias.detach() for m in lns])[:, None]  # (P, 1, in)
+            return (scale[:, :, None] * w).contiguous(), torch.baddbmm(b, shift, w), float(lns[0].eps)
 
         def block(mods: list[nn.Module]) -> dict[str, Any]:
             blocks = [m for m in mods if isinstance(m, AttentionBlock)]
             assert len(blocks) == len(mods)
             return {"heads": blocks[0].heads, "window": blocks[0].window,
-                    "norm1": norm([b.norm1 for b in blocks]), "qkv": lin([b.qkv for b in blocks]),
-                    "out": lin([b.out for b in blocks]), "norm2": norm([b.norm2 for b in blocks]),
-                    "fc1": lin([b.mlp[0] for b in blocks]), "fc2": lin([b.mlp[2] for b in blocks])}
+                    "dim": blocks[0].qkv.in_features,
+                    "qkv": norm_lin([b.norm1 for b in blocks], [b.qkv for b in blocks]),
+                    "out": lin([b.out for b in blocks]),
+                    "fc1": norm_lin([b.norm2 for b in blocks], [b.mlp[0] for b in blocks]),
+                    "fc2": lin([b.mlp[2] for b in blocks])}
 
         def expand(u: DualPathUp, i: int) -> nn.Module:
             assert u.expand_mlp is not None
@@ -410,25 +416,26 @@ class _StackedDecoder:
         p, b, t, _ = x.shape  # (P, B, T, C_in) -> (P, B, T, C_out)
         return torch.baddbmm(wb[1], x.reshape(p, b * t, -1), wb[0]).view(p, b, t, -1)
 
-    @staticmethod
-    def _norm(x: torch.Tensor, wbe: tuple[torch.Tensor, torch.Tensor, float]) -> torch.Tensor:
+    @classmethod
+    def _norm_linear(cls, x: torch.Tensor, wbe: tuple[torch.Tensor, torch.Tensor, float]
+                     ) -> torch.Tensor:
+        """LayerNorm then a linear layer, the norm's affine folded into the linear's."""
         w, b, eps = wbe
-        return F.layer_norm(x, (x.shape[-1],), eps=eps) * w[:, None] + b[:, None]
+        return cls._linear(F.layer_norm(x, (x.shape[-1],), eps=eps), (w, b))
 
     def _block(self, x: torch.Tensor, blk: dict[str, Any], n: int) -> torch.Tensor:
         """`AttentionBlock.forward_last` for all parts: (P, B, T, C) -> (P, B, n, C)."""
         p, b, t, c = x.shape
         n = min(n, t)
         h = blk["heads"]
-        qkv = self._linear(self._norm(x, blk["norm1"]), blk["qkv"]).view(p * b, t, 3, h, c // h)
+        qkv = self._norm_linear(x, blk["qkv"]).view(p * b, t, 3, h, c // h)
         qk = _rope_pair(qkv[:, :, :2])  # (P B, T, 2, H, Dh)
         q = qk[:, t - n :, 0].transpose(1, 2)  # (P B, H, n, Dh)
         k, v = qk[:, :, 1].transpose(1, 2), qkv[:, :, 2].transpose(1, 2)
         mask = band_mask(t, blk["window"], x.device)[t - n :]
         y = F.scaled_dot_product_attention(q, k, v, attn_mask=mask)  # (P B, H, n, Dh)
         xt = x[:, :, t - n :] + self._linear(y.transpose(1, 2).reshape(p, b, n, c), blk["out"])
-        m = self._linear(F.gelu(self._linear(self._norm(xt, blk["norm2"]), blk["fc1"])),
-                         blk["fc2"])
+        m = self._linear(F.gelu(self._norm_linear(xt, blk["fc1"])), blk["fc2"])
         return xt + m
 
     def _upsample(self, x: torch.Tensor) -> torch.Tensor:
@@ -451,7 +458,7 @@ class _StackedDecoder:
         same function up to float rounding (tested); nothing here feeds back into the LM."""
         blocks = [*self.latent_blocks, *self.frame_blocks]
         if inputs is None:
-            inputs = tuple(z.new_zeros(*z.shape[:2], 0, blk["qkv"][0].shape[1])
+            inputs = tuple(z.new_zeros(*z.shape[:2], 0, blk["dim"])
                            for blk in blocks)
         kept = []
         x = self._linear(z, self.dec_in)
