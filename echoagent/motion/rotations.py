@@ -107,20 +107,23 @@ def quat_inv(q: ArrayLike) -> Array:
     return out
 
 
+# The Hamilton product's terms: component i sums a[_QA[i, k]] * b[_QB[i, k]] * _QS[i, k]
+# over k, in this order (w = aw bw - ax bx - ay by - az bz, ...).
+_QA = np.array([[0, 1, 2, 3]] * 4)
+_QB = np.array([[0, 1, 2, 3], [1, 0, 3, 2], [2, 3, 0, 1], [3, 2, 1, 0]])
+_QS = np.array([[1, -1, -1, -1], [1, 1, 1, -1], [1, -1, 1, 1], [1, 1, -1, 1]], dtype=np.int8)
+
+
 def quat_mul(a: ArrayLike, b: ArrayLike) -> Array:
-    """Hamilton product ``a * b`` (apply ``b`` first, then ``a``); broadcasts."""
+    """Hamilton product ``a * b`` (apply ``b`` first, then ``a``); broadcasts.
+
+    As signed terms of the outer product summed left to right: the same roundings as
+    writing out the 16 products (bit for bit, tested) in 4 numpy calls instead of 30,
+    which is what FK on a few frames costs."""
     a, b = _common(a, b)
-    aw, ax, ay, az = a[..., 0], a[..., 1], a[..., 2], a[..., 3]
-    bw, bx, by, bz = b[..., 0], b[..., 1], b[..., 2], b[..., 3]
-    return np.stack(
-        [
-            aw * bw - ax * bx - ay * by - az * bz,
-            aw * bx + ax * bw + ay * bz - az * by,
-            aw * by - ax * bz + ay * bw + az * bx,
-            aw * bz + ax * by - ay * bx + az * bw,
-        ],
-        axis=-1,
-    )
+    outer = a[..., :, None] * b[..., None, :]
+    out: Array = np.sum(outer[..., _QA, _QB] * _QS.astype(outer.dtype), axis=-1)
+    return out
 
 
 def quat_rotate(q: ArrayLike, v: ArrayLike) -> Array:

@@ -189,3 +189,22 @@ def test_dtype_is_kept_and_batching() -> None:
     out = R.quat_mul(q[0, 0, 0], q)
     assert out.shape == q.shape
     assert np.all(R.quat_normalize(np.zeros((2, 4)))[:, 0] == 1.0)
+
+
+def test_quat_mul_rounds_like_the_written_out_product() -> None:
+    """`quat_mul` sums the outer product's signed terms: bit for bit the 16 products
+    written out in order, for both float widths and broadcast shapes."""
+    rng = np.random.default_rng(0)
+    for shape_a, shape_b in [((8, 5, 4), (8, 5, 4)), ((8, 1, 4), (8, 5, 4)), ((4,), (3, 4))]:
+        for dtype in (np.float32, np.float64):
+            a = rng.normal(size=shape_a).astype(dtype)
+            b = rng.normal(size=shape_b).astype(dtype)
+            aw, ax, ay, az = (a[..., i] for i in range(4))
+            bw, bx, by, bz = (b[..., i] for i in range(4))
+            expected = np.stack([aw * bw - ax * bx - ay * by - az * bz,
+                                 aw * bx + ax * bw + ay * bz - az * by,
+                                 aw * by - ax * bz + ay * bw + az * bx,
+                                 aw * bz + ax * by - ay * bx + az * bw], axis=-1)
+            got = R.quat_mul(a, b)
+            assert got.dtype == expected.dtype
+            np.testing.assert_array_equal(got, expected)
