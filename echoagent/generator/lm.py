@@ -369,7 +369,7 @@ class Sampler:
         """logits (B, N, K) -> codes (B, N) int64."""
         if self.temperature <= 0:
             return logits.argmax(-1)
-        x = logits.float() / self.temperature
+        x = (logits if logits.dtype == torch.float32 else logits.float()) / self.temperature
         if 0 < self.top_k < x.shape[-1]:
             kth = torch.topk(x, self.top_k, dim=-1).values[..., -1:]
             x = x.masked_fill(x < kth, float("-inf"))
@@ -408,8 +408,8 @@ def write_kv(
 ) -> tuple[torch.Tensor, torch.Tensor]:
     """New keys and values into the ring, in place (no cache copies)."""
     if isinstance(where, slice):
-        keys[0, where] = k[0]
-        values[0, where] = v[0]
+        keys[:, where] = k  # the one row
+        values[:, where] = v
     else:
         keys[where] = k
         values[where] = v
@@ -501,12 +501,12 @@ class FastPlan:
             d = lm.depth
             self.layer_emb = d.layer_emb.detach()
             self.code_emb = d.code_emb.weight.detach()
-            self.offsets = d.offsets
+            self.offsets = list(d.offsets.unbind(0))  # per layer: Python lists, no select kernels
             self.norm_in, self.norm_out = d.norm_in.weight.detach(), d.norm_out.weight.detach()
             self.depth_gate_up = _in_out(d.mlp.gate_up.weight)
             self.depth_down = _in_out(d.mlp.down.weight)
-            self.heads = lm.heads.detach().view(lay.motion_layers, -1, lm.cfg.dim
-                                                ).transpose(1, 2).contiguous()  # (Q, dim, P K)
+            self.heads = list(lm.heads.detach().view(lay.motion_layers, -1, lm.cfg.dim
+                                                     ).transpose(1, 2).contiguous().unbind(0))
 
     def current(self) -> bool:
         return self.version.current()
@@ -546,9 +546,10 @@ class FastPlan:
         else:  # additive, made once: the attention kernel would convert it in every block
             mask = torch.zeros(mask.shape, dtype=x.dtype, device=x.device).masked_fill_(
                 ~mask, float("-inf"))
+        ring_k, ring_v = cache.k.unbind(0), cache.v.unbind(0)
         for i, blk in enumerate(self.blocks):
             pre = None if prefix is None else (cache.pk[i], cache.pv[i], *prefix)
-            x = blk(x, cache.k[i], cache.v[i], where, mask, rope, pre)
+            x = blk(x, ring_k[i], ring_v[i], where, mask, rope, pre)
         cache.length += ids.shape[1]
         return F.rms_norm(x, self.norm_shape, self.norm, self.eps)
 
@@ -558,24 +559,25 @@ class FastPlan:
         rows of guidance (they read the weights in the same products as ``h``)."""
         b = h.shape[0]
         rows = h if hu is None else torch.cat([h, hu])
-        layered = rows[:, None] + self.layer_emb  # (R, Q, dim): h + e_q, once
+        layered = (rows[:, None] + self.layer_emb).unbind(1)  # h + e_q for every q, once
         before = torch.zeros_like(h)
         shape, eps = self.norm_shape, self.eps
         layers = []
-        n = self.heads.shape[0]
+        n = len(self.heads)
         for q in range(n):
-            z = layered[:, q] + (before if hu is None else before.repeat(2, 1))
+            z = layered[q] + (before if hu is None else before.repeat(2, 1))
             gate, up = (F.rms_norm(z, shape, self.norm_in, eps) @ self.depth_gate_up
                         ).chunk(2, dim=-1)
             feat = F.rms_norm(z + (F.silu(gate) * up) @ self.depth_down, shape, self.norm_out,
                               eps)
-            logits = (feat @ self.heads[q]).view(-1, self.parts, self.codebook)
+            logits = (feat @ self.heads[q]).view(-1, self.parts, self.codebook)  # (dim, P K)
             if hu is not None:
                 logits = logits[b:] + scale * (logits[:b] - logits[b:])
             codes_q = sample(logits)  # (B, P)
             layers.append(codes_q)
             if q + 1 < n:
-                before = before + F.embedding(codes_q + self.offsets[q], self.code_emb).sum(-2)
+                before = before + F.embedding(codes_q + self.offsets[q], self.code_emb
+                                              ).sum(-2)
         return torch.stack(layers, dim=1)
 
 
