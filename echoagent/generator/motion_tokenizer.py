@@ -710,13 +710,13 @@ class MotionTokenizer(nn.Module):
                 # the whole code history goes through once, which makes them.
                 new = torch.stack([bufs[i] if first is None else codes[i].to(bufs[i])
                                    for i in idx])  # (B, n, P, Q)
-                inputs = None if first is None else tuple(
+                inputs = first if first is None or len(idx) == 1 else tuple(
                     torch.cat([states[i].block_inputs[j] for i in idx], dim=1)  # type: ignore[index]
                     for j in range(len(first)))
                 parts, after = stacked.step(stacked.quantized(new), inputs)
                 out = self._assemble(parts)
                 for j, i in enumerate(idx):
-                    kept[i] = tuple(t[:, j : j + 1] for t in after)
+                    kept[i] = after if len(idx) == 1 else tuple(t[:, j : j + 1] for t in after)
             else:
                 batch = torch.stack([bufs[i] for i in idx])
                 out = self.decode(batch) if full else self.decode_last(batch, n_frames)
