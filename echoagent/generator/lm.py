@@ -355,8 +355,9 @@ class Sampler:
 
     ``fast``: on the CPU, `torch.multinomial`'s own draw written out (the argmax of the
     probabilities over Exp(1) noise from the row's generator): the same codes and the same
-    generator state bit for bit (tested), in 4 kernels instead of its ~10 and 2 syncs; one
-    finiteness check on the logits keeps multinomial's clear error for diverged weights."""
+    generator state bit for bit (tested), in half its kernels and one sync instead of two;
+    one finiteness check on the logits keeps multinomial's clear error for diverged
+    weights."""
 
     def __init__(self, generators: list[torch.Generator], temperature: float, top_k: int,
                  fast: bool = False) -> None:
@@ -414,6 +415,9 @@ def write_kv(
         keys[where] = k
         values[where] = v
     return keys, values
+
+
+ROPE_BLOCK = 256  # positions per cached block of rotary tables (`FastPlan.rope_wide`)
 
 
 def _in_out(w: torch.Tensor) -> torch.Tensor:
@@ -483,25 +487,27 @@ class FastPlan:
 
     def __init__(self, lm: MotionLM) -> None:
         self.version = WeightsVersion(lm)
-        empty = lm.heads.new_zeros(1, 0, 1, lm.cfg.head_dim)
-        self._rope: tuple[int, tuple[torch.Tensor, torch.Tensor]] = (0, (empty, empty))
+        self.device = lm.heads.device
+        # `Rope.widen` tables per block of positions, the most recent few (sessions that
+        # step in turn each read their own block).
+        self._rope: dict[int, tuple[torch.Tensor, torch.Tensor]] = {}
         self.blocks = [_FastBlock(b) for b in lm._blocks()]
         self.embed = lm.embed.weight.detach()
         self.norm_shape, self.eps = lm.norm.weight.shape, lm.norm.eps
         self.norm = lm.norm.weight.detach()
         lay = lm.cfg.layout
         self.parts, self.codebook = lay.motion_parts, lay.motion_codebook
-        self.depth = lm.depth
+        self.streams = lay.motion_streams
         if lm.depth is not None:
             # The ids of all-zero codes: the streams' offsets, then the padding.
             zero = lm.pattern.motion_block(np.zeros((lay.motion_layers, lay.motion_parts),
                                                     np.int64))
-            self.zero_block = torch.from_numpy(zero.reshape(-1)).to(lm.heads.device)
-            self.pads = self.zero_block.shape[0] - lay.motion_streams
+            self.zero_block = torch.from_numpy(zero.reshape(-1)).to(self.device)
             d = lm.depth
             self.layer_emb = d.layer_emb.detach()
             self.code_emb = d.code_emb.weight.detach()
             self.offsets = list(d.offsets.unbind(0))  # per layer: Python lists, no select kernels
+            self.depth_eps = d.norm_in.eps
             self.norm_in, self.norm_out = d.norm_in.weight.detach(), d.norm_out.weight.detach()
             self.depth_gate_up = _in_out(d.mlp.gate_up.weight)
             self.depth_down = _in_out(d.mlp.down.weight)
@@ -513,22 +519,26 @@ class FastPlan:
 
     def motion_block(self, codes: torch.Tensor) -> torch.Tensor:
         """`Pattern.motion_block` of codes (B, Q, P) without leaving torch: (B, 1, W) ids."""
-        b = codes.shape[0]
-        n = self.zero_block.shape[0] - self.pads
+        b, n = codes.shape[0], self.streams
         flat = codes.reshape(b, -1) + self.zero_block[:n]
         return torch.cat([flat, self.zero_block[n:].expand(b, -1)], dim=-1)[:, None]
 
     def rope_wide(self, rope: Rope, start: int, c: int) -> tuple[torch.Tensor, torch.Tensor]:
         """`Rope.widen` tables of one row's positions start..start + c - 1 (1, C, 1, D),
-        sliced from a block of the next 256 positions made at once: the same values (the
-        angles are element-wise), a dozen kernels fewer per prefill."""
-        first, (cos, sin) = self._rope
-        if not first <= start <= start + c <= first + cos.shape[1]:
-            first = start
-            cos, sin = Rope.widen(rope.angles(
-                torch.arange(start, start + max(256, c), device=cos.device)[None]))
-            self._rope = first, (cos, sin)
-        return cos[:, start - first : start - first + c], sin[:, start - first : start - first + c]
+        sliced from tables made for a block of `ROPE_BLOCK` positions at once: the same
+        values (the angles are element-wise), a dozen kernels fewer per prefill."""
+        block, at = divmod(start, ROPE_BLOCK)
+        if at + c > ROPE_BLOCK:  # across two blocks: made for these positions alone
+            return Rope.widen(rope.angles(torch.arange(start, start + c, device=self.device)[None]))
+        tables = self._rope.get(block)
+        if tables is None:
+            first = block * ROPE_BLOCK
+            tables = Rope.widen(rope.angles(
+                torch.arange(first, first + ROPE_BLOCK, device=self.device)[None]))
+            self._rope[block] = tables
+            while len(self._rope) > 64:  # the oldest first; another thread may pop it too
+                self._rope.pop(next(iter(self._rope)), None)
+        return tables[0][:, at : at + c], tables[1][:, at : at + c]
 
     def prefill(
         self,
@@ -561,7 +571,7 @@ class FastPlan:
         rows = h if hu is None else torch.cat([h, hu])
         layered = (rows[:, None] + self.layer_emb).unbind(1)  # h + e_q for every q, once
         before = torch.zeros_like(h)
-        shape, eps = self.norm_shape, self.eps
+        shape, eps = self.norm_shape, self.depth_eps
         layers = []
         n = len(self.heads)
         for q in range(n):
@@ -570,7 +580,7 @@ class FastPlan:
                         ).chunk(2, dim=-1)
             feat = F.rms_norm(z + (F.silu(gate) * up) @ self.depth_down, shape, self.norm_out,
                               eps)
-            logits = (feat @ self.heads[q]).view(-1, self.parts, self.codebook)  # (dim, P K)
+            logits = (feat @ self.heads[q]).view(-1, self.parts, self.codebook)  # (R, P, K)
             if hu is not None:
                 logits = logits[b:] + scale * (logits[:b] - logits[b:])
             codes_q = sample(logits)  # (B, P)

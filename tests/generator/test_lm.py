@@ -177,6 +177,22 @@ def test_fast_draw_is_multinomials_draw(rows: int, top_k: int) -> None:
         Sampler([torch.Generator()] * rows, 0.7, top_k, fast=True)(bad)
 
 
+def test_fast_plan_rotary_blocks_equal_the_tables_made_per_prefill() -> None:
+    """The fused path slices its rotary tables from blocks made for `ROPE_BLOCK`
+    positions at once: the same values bit for bit as making them per prefill, at block
+    edges, across two blocks, far into a stream, and for sessions taking turns."""
+    from echoagent.generator.lm import ROPE_BLOCK, Rope
+
+    model = small("parallel")
+    plan = model.fast_plan()
+    starts = [0, 5, ROPE_BLOCK - 2, ROPE_BLOCK - 1, ROPE_BLOCK, 40 * ROPE_BLOCK + 7,
+              123_456_789, 3, 123_456_790]
+    for start in starts:
+        got = plan.rope_wide(model.rope, start, 2)
+        want = Rope.widen(model.rope.angles(torch.arange(start, start + 2)[None]))
+        assert torch.equal(got[0], want[0]) and torch.equal(got[1], want[1])
+
+
 def test_fast_plan_follows_weight_updates() -> None:
     """The fused path runs on weights gathered once (`FastPlan`); an optimizer step or
     `load_state_dict` between fused decodes (as alignment training does between its
