@@ -25,6 +25,8 @@ over all features (the "no body parts" variant).
 from __future__ import annotations
 
 import functools
+import itertools
+import threading
 from dataclasses import asdict, dataclass, field
 from typing import TYPE_CHECKING, Any
 
@@ -323,6 +325,12 @@ class PartCodec(nn.Module):
         return result
 
 
+_BUILDS = itertools.count()
+# Sessions step from several threads; one build at a time, so they all share it (a
+# state's block inputs are reused only by the build that made them).
+_BUILD_LOCK = threading.Lock()
+
+
 class _StackedDecoder:
     """The streaming decoders of all body parts as one set of batched kernels: every
     part has the same block shapes, so each linear layer of the three parts becomes one
@@ -334,6 +342,7 @@ class _StackedDecoder:
 
     def __init__(self, codecs: list[PartCodec]) -> None:
         self.codecs = codecs
+        self.build = next(_BUILDS)  # which build made a state's block inputs
         # What decoding reads: not the encoders, nor the codebooks' running statistics.
         self.version = WeightsVersion(*(mod for c in codecs for mod in (
             c.dec_in, c.dec_latents, c.up, c.dec_frames, c.dec_out)),
@@ -496,6 +505,7 @@ class DecodeState:
     codes: torch.Tensor
     frames_out: int = 0
     block_inputs: tuple[torch.Tensor, ...] | None = None
+    block_build: int = -1  # the `_StackedDecoder` build that made them (weights change)
 
 
 @dataclass
@@ -625,8 +635,11 @@ class MotionTokenizer(nn.Module):
             return cached
         if not _StackedDecoder.eligible(codecs):
             return None
-        cached = _StackedDecoder(codecs)
-        self.__dict__["_stacked"] = cached
+        with _BUILD_LOCK:
+            cached = self.__dict__.get("_stacked")
+            if cached is None or not cached.serves(codecs):
+                cached = _StackedDecoder(codecs)
+                self.__dict__["_stacked"] = cached
         return cached
 
     def forward(self, features: torch.Tensor) -> dict[str, torch.Tensor]:
@@ -695,8 +708,9 @@ class MotionTokenizer(nn.Module):
                 for st, c in zip(states, codes, strict=True)]
         stacked = None if full else self._stacked_decoder([self.codec(p) for p in self.config.parts])
         groups: dict[tuple[object, ...], list[int]] = {}
-        for i, (st, c) in enumerate(zip(states, codes, strict=True)):
-            inputs = st.block_inputs if stacked is not None else None
+        usable = [st.block_inputs if stacked is not None and st.block_build == stacked.build
+                  else None for st in states]  # made with these weights, or remade
+        for i, (inputs, c) in enumerate(zip(usable, codes, strict=True)):
             key = (c.shape[0], bufs[i].shape[0],
                    None if inputs is None else tuple(t.shape[2] for t in inputs))
             groups.setdefault(key, []).append(i)
@@ -705,13 +719,13 @@ class MotionTokenizer(nn.Module):
         for idx in groups.values():
             n_frames = codes[idx[0]].shape[0] * self.config.downsample
             if stacked is not None:
-                first = states[idx[0]].block_inputs
+                first = usable[idx[0]]
                 # Without the blocks' inputs yet (a new stream, or a state made elsewhere)
                 # the whole code history goes through once, which makes them.
                 new = torch.stack([bufs[i] if first is None else codes[i].to(bufs[i])
                                    for i in idx])  # (B, n, P, Q)
                 inputs = first if first is None or len(idx) == 1 else tuple(
-                    torch.cat([states[i].block_inputs[j] for i in idx], dim=1)  # type: ignore[index]
+                    torch.cat([usable[i][j] for i in idx], dim=1)  # type: ignore[index]
                     for j in range(len(first)))
                 parts, after = stacked.step(stacked.quantized(new), inputs)
                 out = self._assemble(parts)
@@ -723,8 +737,9 @@ class MotionTokenizer(nn.Module):
             for j, i in enumerate(idx):
                 feats[i] = out[j, out.shape[1] - n_frames :]
         keep = self.config.decoder_history_latents
+        build = -1 if stacked is None else stacked.build
         new_states = [DecodeState(_tail(b, keep), st.frames_out + c.shape[0] * self.config.downsample,
-                                  kept[i])
+                                  kept[i], build)
                       for i, (st, b, c) in enumerate(zip(states, bufs, codes, strict=True))]
         return [f for f in feats if f is not None], new_states
 

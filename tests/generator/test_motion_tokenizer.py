@@ -257,3 +257,18 @@ def test_streaming_from_cached_block_inputs_equals_batch_and_stacks_sessions() -
     f, _ = m.decode_step(history, codes[cut : cut + 2])
     torch.testing.assert_close(f, m.decode(codes[None])[0, 4 * cut : 4 * cut + 8],
                                atol=1e-5, rtol=1e-5)
+
+
+def test_streaming_after_a_weight_change_does_not_read_stale_block_inputs() -> None:
+    """Block inputs cached with old weights are not reused: after a weight changes (the
+    stacked decoder is rebuilt), the next step decodes its code history again."""
+    m = MotionTokenizer(MotionTokenizerConfig(**{**TINY.__dict__, "dec_layers": 2})).eval()
+    codes = torch.randint(0, 16, (14, m.num_parts, 6), generator=torch.Generator().manual_seed(12))
+    state = m.init_decode_state()
+    for i in range(0, 12, 2):
+        _, state = m.decode_step(state, codes[i : i + 2])
+    with torch.no_grad():
+        m.codec("lower").dec_latents[0].qkv.weight.mul_(1.3)
+    f, after = m.decode_step(state, codes[12:14])
+    torch.testing.assert_close(f, m.decode(codes[None])[0, 48:56], atol=1e-5, rtol=1e-5)
+    assert after.block_build != state.block_build
