@@ -18,6 +18,9 @@
 * The avatar's playout clock drives the SDK's playback tracker (`AvatarPlaybackTracker`,
   put in the model config by `model_config`): when the user barges in, the SDK truncates
   the assistant's item at what the avatar actually played, not at what was received.
+  Items queued behind it that the user heard none of are deleted from the conversation
+  (``conversation.item.delete``, through the session `watch` was given): a 0 ms truncate
+  is refused by the service, and the model would otherwise believe it said them.
 * `function_tools` offers the avatar's tools (``play_music``, ``stop_music``,
   ``send_action`` and plugin tools) as the SDK's `FunctionTool`s, run through the avatar's
   dispatch (schema validation; an invalid call gets the error text back, as with our own
@@ -36,6 +39,7 @@ from collections.abc import AsyncIterator, Awaitable, Callable, Mapping, Sequenc
 from typing import TYPE_CHECKING, Any, cast
 
 from agents.realtime import RealtimeModelConfig, RealtimePlaybackTracker
+from agents.realtime.model_inputs import RealtimeModelSendRawMessage
 from agents.tool import FunctionTool, Tool
 
 from echoagent.audio.pcm import decode_audio
@@ -149,6 +153,8 @@ class AgentsAvatar:
         self._speech_since_barge_in = False
         self._ended: set[str] = set()  # responses a barge-in ended
         self.late_audio_dropped = 0
+        self.unheard_deleted: list[str] = []  # queued items a barge-in deleted, unheard
+        self._session: RealtimeSession | None = None
 
     async def __aenter__(self) -> AgentsAvatar:
         await self.avatar.__aenter__()
@@ -191,6 +197,7 @@ class AgentsAvatar:
 
     async def watch(self, session: RealtimeSession) -> AsyncIterator[Any]:
         """Every event of ``session``, each after the avatar handled it."""
+        self._session = session
         async for event in session:
             await self.handle(event)
             yield event
@@ -211,7 +218,9 @@ class AgentsAvatar:
                 # their late audio may still come (the SDK passes it on after a VAD
                 # barge-in): the responses heard so far are over
                 self._ended.update(r for r in self._responses.values() if r is not None)
-                self.barge_ins.append(await self.avatar.interrupt(None))
+                barge = await self.avatar.interrupt(None)
+                self.barge_ins.append(barge)
+                await self._delete_unheard(barge.result.item_id, barge.result.audio_end_ms)
         elif kind == "raw_model_event":
             self._on_raw(getattr(event, "data", None))
         elif kind == "error":
@@ -222,6 +231,25 @@ class AgentsAvatar:
             if key not in self.events_skipped:
                 log.info("skipped a session event the avatar does not know: %r", kind)
             self.events_skipped[key] = self.events_skipped.get(key, 0) + 1
+
+    async def _delete_unheard(self, playing: str | None, heard_ms: int | None) -> None:
+        """Delete what the user heard none of at a barge-in: the items that arrived after
+        ``playing`` (the item at the playhead), and ``playing`` itself when 0 ms of it
+        was heard. Without an item at the playhead nothing is deleted."""
+        items = list(self._responses)
+        if playing is None or playing not in items:
+            return
+        first = items.index(playing) + (0 if heard_ms == 0 else 1)
+        for item in items[first:]:
+            if item in self.unheard_deleted:
+                continue
+            if self._session is None:
+                log.info("item %s was not heard; watch() was not given the session, so it "
+                         "stays in the conversation", item)
+                continue
+            self.unheard_deleted.append(item)
+            await self._session.model.send_event(RealtimeModelSendRawMessage(
+                message={"type": "conversation.item.delete", "other_data": {"item_id": item}}))
 
     def _on_raw(self, data: Any) -> None:
         """The model's events: only the server's voice activity matters here."""

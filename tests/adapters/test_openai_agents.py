@@ -159,3 +159,94 @@ async def test_the_playback_tracker_answers_from_the_avatars_clock(
     assert any("opus" in r.getMessage() for r in caplog.records)
     tracker.set_audio_format("g711_ulaw")
     assert tracker.format == AudioFormat("ulaw", 8_000)
+
+
+class _StubModel:
+    def __init__(self) -> None:
+        self.sent: list[Any] = []
+
+    async def send_event(self, event: Any) -> None:
+        self.sent.append(event)
+
+
+class _StubSession:
+    """What `AgentsAvatar.watch` reads of a `RealtimeSession`: its events and its model."""
+
+    def __init__(self, model: _StubModel, events: list[Any]) -> None:
+        self.model, self.events = model, events
+
+    async def __aiter__(self) -> Any:
+        for e in self.events:
+            yield e
+
+
+def _audio(item: str, response: str, seconds: float) -> SimpleNamespace:
+    chunk = SimpleNamespace(data=b"\x00\x10" * int(24_000 * seconds), response_id=response)
+    return SimpleNamespace(type="audio", audio=chunk, item_id=item, content_index=0)
+
+
+@pytest.mark.parametrize(("heard_packets", "deleted"), [(3, ["i2"]), (1, ["i2"]),
+                                                       (0, ["i1", "i2"])])
+async def test_items_queued_unheard_at_a_barge_in_are_deleted(
+        heard_packets: int, deleted: list[str]) -> None:
+    """A barge-in while item i2 is queued behind i1: the SDK truncates i1 at what was
+    heard (or skips it, heard in full), and the bridge deletes i2, of which the user heard
+    nothing (a 0 ms truncate is refused). With nothing heard yet, both go."""
+    from contextlib import aclosing
+
+    from agents.realtime.openai_realtime import _ConversionHelper
+
+    bridge = AgentsAvatar(FakeGenerator(), realtime=False, drive=False)
+    model = _StubModel()
+    interrupted = SimpleNamespace(type="audio_interrupted", item_id="i2", content_index=0)
+    async with bridge, aclosing(bridge.avatar.packets()) as packets:
+        async for _ in bridge.watch(_StubSession(model, [_audio("i1", "r1", 0.5)])):
+            pass
+        for _ in range(heard_packets):  # consumer-paced: a packet taken is heard whole
+            await packets.__anext__()
+        events = [_audio("i2", "r2", 0.5), interrupted]
+        async for _ in bridge.watch(_StubSession(model, events)):
+            pass
+    (barge,) = bridge.barge_ins
+    assert barge.result.item_id == "i1"
+    assert (barge.result.audio_end_ms == 0) == (heard_packets == 0)
+    assert bridge.unheard_deleted == deleted
+    assert [m.message for m in model.sent] == [
+        {"type": "conversation.item.delete", "other_data": {"item_id": i}} for i in deleted]
+    for m in model.sent:  # what the SDK sends: a valid client event
+        converted = _ConversionHelper.try_convert_raw_message(m)
+        assert converted is not None and converted.type == "conversation.item.delete"
+
+
+async def test_a_barge_in_deletes_the_reply_the_user_never_heard() -> None:
+    """Through the SDK over a real socket. The fake sends 8x faster than real time, so
+    when the user barges in the avatar is still playing the greeting's first item (the
+    audio before its tool call); the rest of the greeting (an item of its own after the
+    call) and the story are queued, unheard. The bridge deletes both from the
+    conversation (the service refuses a 0 ms truncate), and the fake sees the deletes."""
+    story = Turn(synth_speech(3.0, seed=6), "A story nobody hears.", interrupt_at_ms=1500)
+    # the greeting's first item is 2 s long: the barge-in comes about 0.5 s into it
+    call = ScriptedToolCall("send_action", {"action": "thinking"}, at_ms=2000,
+                            expect_result=lambda r: json.loads(r)["action"] == "thinking",
+                            followup=story)
+    greeting = Turn(synth_speech(2.5, seed=5), "Hi! Let me think about it.", tool_calls=[call])
+    script = Script(greeting=greeting, turns=[Turn(synth_speech(0.5, seed=7), "Okay.")])
+    avatar = AgentsAvatar(FakeGenerator())
+    async with FakeOpenAIRealtimeServer(script, speed=8.0) as fake:
+        agent = RealtimeAgent(name="guide", instructions="Be brief.",
+                              tools=avatar.function_tools())
+        url = f"ws://127.0.0.1:{fake.port}/v1/realtime?model=gpt-realtime"
+        config = avatar.model_config({"api_key": fake.api_key, "url": url,
+                                      "initial_model_settings": SETTINGS})
+        session = await RealtimeRunner(agent).run(model_config=config)
+        async with avatar, session:
+            with anyio.fail_after(30):
+                async for _ in avatar.watch(session):
+                    if avatar.unheard_deleted:
+                        break
+            await fake.wait_until(lambda: bool(fake.deletes), timeout=10)
+    greeting_item, *queued = list(avatar._responses)
+    (barge,) = avatar.barge_ins
+    assert barge.result.item_id == greeting_item  # still playing when the user spoke
+    assert len(queued) == 2 and avatar.unheard_deleted == queued  # greeting's rest, story
+    assert fake.deletes == queued
