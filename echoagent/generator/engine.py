@@ -577,4 +577,9 @@ class StreamingEngine:
         n = sum(t.numel() * t.element_size() for c in caches
                 for t in (c.k, c.v, c.kpos, c.pk, c.pv, c.pmask))
         n += s.audio_state.numel() * 4 + len(s.history) * s.audio_state.numel() * 4
-        return int(n)
+        # The decoder's states (the current one and the rollback snapshots'): code
+        # histories and the blocks' cached inputs, each storage once.
+        storages = {t.untyped_storage().data_ptr(): t.untyped_storage().nbytes()
+                    for st in (s.decode_state, *(h.decode_state for h in s.history))
+                    for t in (st.codes, *(st.block_inputs or ()))}
+        return int(n + sum(storages.values()))
