@@ -42,19 +42,24 @@ def _script() -> Script:
     return Script(greeting=greeting, turns=[Turn(synth_speech(0.5, seed=7), "Okay, stopping.")])
 
 
+async def _session(avatar: AgentsAvatar, fake: FakeOpenAIRealtimeServer) -> Any:
+    """The SDK's realtime session of an agent with the avatar's tools, on the fake."""
+    agent = RealtimeAgent(name="guide", instructions="Be brief.", tools=avatar.function_tools())
+    url = f"ws://127.0.0.1:{fake.port}/v1/realtime?model=gpt-realtime"
+    config = avatar.model_config({"api_key": fake.api_key, "url": url,
+                                  "initial_model_settings": SETTINGS})
+    return await RealtimeRunner(agent).run(model_config=config)
+
+
 async def test_realtime_session_drives_the_avatar(tmp_path: Path) -> None:
     avatar = AgentsAvatar(FakeGenerator(), sinks=[Recorder(tmp_path)])
     kinds: list[str] = []
     # The fake at real time: at twice that, on a loaded machine the barge-in could come
     # before the avatar had begun to play the story, and the SDK then (rightly) finds
-    # only the fully heard greeting playing and sends no truncate.
+    # only the fully heard greeting playing and sends no truncate (the bridge deletes the
+    # unheard story instead: `test_a_barge_in_deletes_the_reply_the_user_never_heard`).
     async with FakeOpenAIRealtimeServer(_script(), speed=1.0) as fake:
-        agent = RealtimeAgent(name="guide", instructions="Be brief.",
-                              tools=avatar.function_tools())
-        url = f"ws://127.0.0.1:{fake.port}/v1/realtime?model=gpt-realtime"
-        config = avatar.model_config({"api_key": fake.api_key, "url": url,
-                                      "initial_model_settings": SETTINGS})
-        session = await RealtimeRunner(agent).run(model_config=config)
+        session = await _session(avatar, fake)
         async with avatar, session:
             with anyio.fail_after(30):
                 async for event in avatar.watch(session):
@@ -233,12 +238,7 @@ async def test_a_barge_in_deletes_the_reply_the_user_never_heard() -> None:
     script = Script(greeting=greeting, turns=[Turn(synth_speech(0.5, seed=7), "Okay.")])
     avatar = AgentsAvatar(FakeGenerator())
     async with FakeOpenAIRealtimeServer(script, speed=8.0) as fake:
-        agent = RealtimeAgent(name="guide", instructions="Be brief.",
-                              tools=avatar.function_tools())
-        url = f"ws://127.0.0.1:{fake.port}/v1/realtime?model=gpt-realtime"
-        config = avatar.model_config({"api_key": fake.api_key, "url": url,
-                                      "initial_model_settings": SETTINGS})
-        session = await RealtimeRunner(agent).run(model_config=config)
+        session = await _session(avatar, fake)
         async with avatar, session:
             with anyio.fail_after(30):
                 async for _ in avatar.watch(session):
