@@ -122,7 +122,8 @@ def quat_mul(a: ArrayLike, b: ArrayLike) -> Array:
     which is what FK on a few frames costs."""
     a, b = _common(a, b)
     outer = a[..., :, None] * b[..., None, :]
-    out: Array = np.sum(outer[..., _QA, _QB] * _QS.astype(outer.dtype), axis=-1)
+    # initial -0.0, not 0: -0.0 + t is t exactly, the sign of a zero t included
+    out: Array = np.sum(outer[..., _QA, _QB] * _QS.astype(outer.dtype), axis=-1, initial=-0.0)
     return out
 
 

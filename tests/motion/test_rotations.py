@@ -193,7 +193,8 @@ def test_dtype_is_kept_and_batching() -> None:
 
 def test_quat_mul_rounds_like_the_written_out_product() -> None:
     """`quat_mul` sums the outer product's signed terms: bit for bit the 16 products
-    written out in order, for both float widths and broadcast shapes."""
+    written out in order (the signs of zeros too), for both float widths and broadcast
+    shapes."""
     rng = np.random.default_rng(0)
     for shape_a, shape_b in [((8, 5, 4), (8, 5, 4)), ((8, 1, 4), (8, 5, 4)), ((4,), (3, 4))]:
         for dtype in (np.float32, np.float64):
@@ -205,6 +206,14 @@ def test_quat_mul_rounds_like_the_written_out_product() -> None:
                                  aw * bx + ax * bw + ay * bz - az * by,
                                  aw * by - ax * bz + ay * bw + az * bx,
                                  aw * bz + ax * by - ay * bx + az * bw], axis=-1)
+            a[rng.random(a.shape) < 0.6] = -0.0  # zeros of both signs
+            b[rng.random(b.shape) < 0.6] = 0.0
+            aw, ax, ay, az = (a[..., i] for i in range(4))
+            bw, bx, by, bz = (b[..., i] for i in range(4))
+            expected = np.stack([aw * bw - ax * bx - ay * by - az * bz,
+                                 aw * bx + ax * bw + ay * bz - az * by,
+                                 aw * by - ax * bz + ay * bw + az * bx,
+                                 aw * bz + ax * by - ay * bx + az * bw], axis=-1)
             got = R.quat_mul(a, b)
             assert got.dtype == expected.dtype
-            np.testing.assert_array_equal(got, expected)
+            assert got.tobytes() == expected.tobytes()  # the signs of zeros too
