@@ -227,8 +227,9 @@ async def test_a_barge_in_deletes_the_reply_the_user_never_heard() -> None:
     """Through the SDK over a real socket. The fake sends 8x faster than real time, so
     when the user barges in the avatar is still playing the greeting's first item (the
     audio before its tool call); the rest of the greeting (an item of its own after the
-    call) and the story are queued, unheard. The bridge deletes both from the
-    conversation (the service refuses a 0 ms truncate), and the fake sees the deletes."""
+    call) and the story are queued, unheard. The SDK truncates the playing item at what
+    the avatar played; the bridge deletes the two unheard ones (the service refuses a 0 ms
+    truncate), and the fake sees the deletes."""
     story = Turn(synth_speech(3.0, seed=6), "A story nobody hears.", interrupt_at_ms=1500)
     # the greeting's first item is 2 s long: the barge-in comes about 0.5 s into it
     call = ScriptedToolCall("send_action", {"action": "thinking"}, at_ms=2000,
@@ -250,3 +251,8 @@ async def test_a_barge_in_deletes_the_reply_the_user_never_heard() -> None:
     assert barge.result.item_id == greeting_item  # still playing when the user spoke
     assert len(queued) == 2 and avatar.unheard_deleted == queued  # greeting's rest, story
     assert fake.deletes == queued
+    # what was heard of the item at the playhead is the SDK's truncate, as before
+    (truncate,) = fake.truncates
+    assert truncate["item_id"] == greeting_item
+    assert barge.result.audio_end_ms is not None
+    assert 0 < truncate["audio_end_ms"] <= barge.result.audio_end_ms
