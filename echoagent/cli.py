@@ -176,6 +176,10 @@ def corpus_build(
         float, typer.Option("--procedural", help="Share of action clips performing a random "
                             "procedural gesture family (proc:<k>), each family in two clips.")
     ] = 0.0,
+    causal_gestures: Annotated[
+        bool, typer.Option("--causal-gestures", help="Co-speech gestures start once their "
+                           "phrase is heard, not 0.25-0.45 s before it.")
+    ] = False,
 ) -> None:
     """Generate shards + manifest.json of seeded speech, music, idle and action clips."""
     from rich.progress import BarColumn, Progress, TextColumn, TimeRemainingColumn
@@ -210,7 +214,7 @@ def corpus_build(
             manifest = build_corpus(out, hours, seed=seed, exclude_actions=exclude,
                                     mix=shares if mix else None, workers=workers,
                                     progress=report, music_bed=music_bed,
-                                    procedural=procedural)
+                                    procedural=procedural, causal_gestures=causal_gestures)
         except EchoAgentError as err:
             raise _fail(str(err)) from err
     typer.echo(f"wrote {manifest}")

@@ -202,9 +202,17 @@ def speech_phrases(timing: SpeechTiming, dur: float) -> list[tuple[float, float]
 
 
 def add_cospeech(ch: Channels, rng: np.random.Generator, timing: SpeechTiming,
-                 energy: float = 1.0) -> None:
+                 energy: float = 1.0, causal: bool = False) -> None:
     """Beat gestures on stressed syllables inside gesture phrases, head nods, hand shapes,
-    amplitude from loudness. Gesture strokes peak on the stressed syllable."""
+    amplitude from loudness. Gesture strokes peak on the stressed syllable.
+
+    By default a phrase's arms rise 0.25-0.45 s before the phrase starts (as people
+    prepare a gesture before they speak), and the talking posture follows a centred
+    1 s average of the loudness. ``causal``: nothing starts before it can be heard: the
+    arms rise 0-0.1 s after the phrase's first syllable and the posture follows the past
+    second only. A streaming generator hears a phrase only once it starts; trained on
+    anticipated gestures, it learns that arms still at rest when speech starts mean a
+    phrase without gestures (docs/results.md, round six)."""
     t = ch.t
     dur = t[-1] + 1.0 / ch.fps if len(t) else 0.0
     syl = timing.syllable_times
@@ -217,7 +225,12 @@ def add_cospeech(ch: Channels, rng: np.random.Generator, timing: SpeechTiming,
 
     # Speaking posture: slight forward engagement while talking.
     k = max(1, min(fps, len(loud)))
-    talk = np.clip(np.convolve(loud, np.ones(k) / k, mode="same"), 0, 1) if len(loud) else 0.0
+    if not len(loud):
+        talk: F64 | float = 0.0
+    elif causal:
+        talk = np.clip(np.convolve(loud, np.ones(k) / k)[: len(loud)], 0, 1)
+    else:
+        talk = np.clip(np.convolve(loud, np.ones(k) / k, mode="same"), 0, 1)
     ch.add("spine_pitch", 2.5 * D * talk * energy)
     ch.add("head_pitch", -1.5 * D * talk)
 
@@ -226,18 +239,22 @@ def add_cospeech(ch: Channels, rng: np.random.Generator, timing: SpeechTiming,
         mode = "none" if r < 0.18 * (2 - energy) else ("both" if r < 0.45 else
                                                       ("right" if r < 0.78 else "left"))
         in_phrase = (syl >= p0) & (syl < p1)
+        # Where the phrase can first be heard (speech_phrases keeps only phrases with one).
+        onset = float(syl[in_phrase].min()) if causal else p0
         beats = syl[in_phrase & stressed]
         amps = np.array([loud_at(b) for b in beats])
         # Head: nods on stressed syllables, a new head orientation per phrase.
         ch.add("head_pitch", 5.0 * D * energy * pulse_train(t, beats + 0.02, 0.07, amps))
-        tilt = envelope(t, p0 - 0.2, p1, 0.4, 0.5)
+        tilt = envelope(t, onset if causal else p0 - 0.2, p1, 0.4, 0.5)
         ch.add("head_yaw", rng.uniform(-10, 10) * D * tilt)
         ch.add("head_roll", rng.uniform(-5, 5) * D * tilt)
         ch.add("spine_yaw", rng.uniform(-4, 4) * D * tilt)
         if mode == "none" or p1 - p0 < 0.4:
             continue
         sides = ("l", "r") if mode == "both" else (("r",) if mode == "right" else ("l",))
-        hold = envelope(t, p0 - rng.uniform(0.25, 0.45), p1 + 0.05, 0.35, rng.uniform(0.4, 0.7))
+        lead = rng.uniform(0.25, 0.45)  # drawn either way: the same clip otherwise
+        start = onset + 0.5 * (lead - 0.25) if causal else p0 - lead
+        hold = envelope(t, start, p1 + 0.05, 0.35, rng.uniform(0.4, 0.7))
         lift = rng.uniform(0.6, 1.0) * energy
         palm_up = rng.random() < 0.4
         for s in sides:

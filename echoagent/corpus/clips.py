@@ -128,7 +128,8 @@ def _speech_layer(ch: Channels, rng: np.random.Generator, T: int,
     audio = _music_bed(audio, meta, float(opts.get("music_bed", 0.0)))
     timing = SpeechTiming(speech.syllable_times, speech.stressed, speech.pauses, loud)
     add_idle(ch, rng, energy=0.8)
-    add_cospeech(ch, rng, timing, energy=float(rng.uniform(0.7, 1.15)))
+    add_cospeech(ch, rng, timing, energy=float(rng.uniform(0.7, 1.15)),
+                 causal=bool(opts.get("causal_gestures", False)))
     meta.update(
         syllable_times=_times(speech.syllable_times),
         stressed=[bool(b) for b in speech.stressed],
@@ -258,7 +259,8 @@ def _turns_layer(ch: Channels, rng: np.random.Generator, T: int, meta: dict[str,
             pauses = [(0.0, t0), *[(p0 + t0, p1 + t0) for p0, p1 in speech.pauses], (cut, dur + 1.0)]
             timing = SpeechTiming(syl, speech.stressed[keep], pauses, frame_loudness(track))
             energy = float(rng.uniform(0.7, 1.15))
-            delta = _layer_delta(ch, lambda c, tm=timing, e=energy: add_cospeech(c, rng, tm, e))
+            delta = _layer_delta(ch, lambda c, tm=timing, e=energy: add_cospeech(
+                c, rng, tm, e, causal=bool(opts.get("causal_gestures", False))))
             syllables.extend(float(x) for x in syl)
         else:
             genre = str(rng.choice(sorted(GENRES)))
@@ -341,7 +343,9 @@ def generate_clip(kind: str, seed: int, seconds: float | None = None, **opts: An
     - speech (and speech episodes): ``voice`` ("babble" | "espeak"; default: espeak-ng
       for ``espeak_share`` (0.3) of clips when it is installed, babble otherwise),
       ``music_bed`` (default 0: the share of clips with quiet music under the voice,
-      `MUSIC_BED_DB` against it; the motion stays co-speech);
+      `MUSIC_BED_DB` against it; the motion stays co-speech), ``causal_gestures``
+      (default False: gestures rise before their phrase is heard; `add_cospeech`);
+    - turns: ``voice``, ``causal_gestures``;
     - music: ``genre`` (one of `GENRES`), ``bpm``;
     - action_episode: ``action`` (default: seeded pick, 60 % built-ins), ``audio``
       ("speech" | "music" | "idle", default mostly speech), ``exemplar_seed``;

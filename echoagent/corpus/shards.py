@@ -114,7 +114,8 @@ def clip_seed(seed: int, index: int) -> int:
 
 def plan_corpus(hours: float, seed: int = 0, mix: Mapping[str, float] | None = None,
                 exclude_actions: tuple[str, ...] = DEFAULT_EXCLUDE, music_bed: float = 0.0,
-                procedural: float = 0.0) -> list[tuple[str, int, dict[str, Any]]]:
+                procedural: float = 0.0, causal_gestures: bool = False
+                ) -> list[tuple[str, int, dict[str, Any]]]:
     """The (kind, seed, options) of every clip, before generating any. Kinds are picked
     so the seconds follow `mix`; action episodes and exemplars cycle through all actions
     (built-ins and extras alternating) so even a small corpus covers many of them.
@@ -122,7 +123,9 @@ def plan_corpus(hours: float, seed: int = 0, mix: Mapping[str, float] | None = N
     voice (`generate_clip`'s option; 0 leaves the plan as it was). ``procedural``: the
     share of action clips that perform a procedural family (``proc:<k>``,
     `echoagent.corpus.procedural`) instead of a named one; each such family is performed
-    in exactly two clips, so training can take one as the other's exemplar."""
+    in exactly two clips, so training can take one as the other's exemplar.
+    ``causal_gestures``: co-speech gestures start only once their phrase is heard
+    (`echoagent.corpus._layers.add_cospeech`)."""
     if not 0.0 <= music_bed <= 1.0:
         raise ConfigurationError(f"music_bed must be a share in [0, 1], got {music_bed}")
     if not 0.0 <= procedural <= 1.0:
@@ -175,6 +178,8 @@ def plan_corpus(hours: float, seed: int = 0, mix: Mapping[str, float] | None = N
                 opts["audio"] = heard
         if music_bed > 0 and kind in ("speech", "action_episode"):
             opts["music_bed"] = music_bed
+        if causal_gestures and kind in ("speech", "action_episode", "turns"):
+            opts["causal_gestures"] = True
         # Length is known without generating: mirror generate_clip's seeded draw.
         if kind == "exemplar":
             seconds = 2.6
@@ -200,15 +205,17 @@ def build_corpus(out_dir: str | Path, hours: float, seed: int = 0,
                  exclude_actions: tuple[str, ...] = DEFAULT_EXCLUDE,
                  workers: int = 1, shard_seconds: float = SHARD_SECONDS,
                  progress: Callable[[float, float], None] | None = None,
-                 music_bed: float = 0.0, procedural: float = 0.0) -> Path:
+                 music_bed: float = 0.0, procedural: float = 0.0,
+                 causal_gestures: bool = False) -> Path:
     """Generate `hours` of corpus into `out_dir` (shards + manifest); returns the
     manifest path. `exclude_actions` are held out of every clip (default: ``wave``, the
     example plugin's action, so exemplar control can be tested on an unseen action).
-    `progress(seconds_done, seconds_total)` is called after each clip; ``music_bed`` and
-    ``procedural``: see `plan_corpus`."""
+    `progress(seconds_done, seconds_total)` is called after each clip; ``music_bed``,
+    ``procedural`` and ``causal_gestures``: see `plan_corpus`."""
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
-    plan = plan_corpus(hours, seed, mix, tuple(exclude_actions), music_bed, procedural)
+    plan = plan_corpus(hours, seed, mix, tuple(exclude_actions), music_bed, procedural,
+                       causal_gestures)
     total = hours * 3600.0
     shards: list[dict[str, Any]] = []
     shares = DEFAULT_MIX if mix is None else mix
@@ -258,6 +265,7 @@ def build_corpus(out_dir: str | Path, hours: float, seed: int = 0,
         "exclude_actions": list(exclude_actions),
         "music_bed": float(music_bed),
         "procedural": float(procedural),
+        "causal_gestures": bool(causal_gestures),
         "espeak_ng": _espeak_version(),
         "sample_rate": SAMPLE_RATE,
         "fps": FPS,

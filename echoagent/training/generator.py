@@ -641,4 +641,6 @@ def corpus_build_command(manifest: dict[str, Any], corpus: Path | str) -> str:
     for key, flag in (("music_bed", "--music-bed"), ("procedural", "--procedural")):
         if float(m.get(key, 0.0)) > 0:
             build += f" {flag} {float(m[key]):g}"
+    if m.get("causal_gestures"):
+        build += " --causal-gestures"
     return build

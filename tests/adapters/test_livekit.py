@@ -15,6 +15,7 @@ from livekit import api, rtc
 from livekit.agents.voice.avatar import AudioReceiver, QueueAudioOutput
 from livekit.agents.voice.io import PlaybackFinishedEvent
 
+from adapters._playout import DEFAULT_LEAD
 from adapters.livekit import (
     ATTRIBUTE_PUBLISH_ON_BEHALF,
     AvatarWorker,
@@ -24,6 +25,8 @@ from adapters.livekit import (
 from echoagent.avatar.stream import validate_message
 from echoagent.motion.face import ARKIT_BLENDSHAPES
 from echoagent.testing import FakeGenerator, tone
+
+PACKET_S = 6400 / 24_000  # one packet's audio
 
 JAW = ARKIT_BLENDSHAPES.index("jawOpen")
 
@@ -97,9 +100,12 @@ async def test_clear_buffer_answers_playback_finished_interrupted_within_2s():
         ev = await asyncio.wait_for(out.wait_for_playout(), 2.0)
         await asyncio.sleep(0.8)  # the avatar goes on, idle
     assert ev.interrupted is True
-    heard = before * 6400 / 24_000
+    handed_out = before * PACKET_S
     assert 0.3 < ev.playback_position < 2.0
-    assert abs(ev.playback_position - heard) < 0.3  # what was played, within a packet
+    # The playhead is inside the last packet handed out (each goes out DEFAULT_LEAD
+    # early), or one later if it went out while the clear was on its way.
+    assert handed_out - PACKET_S - DEFAULT_LEAD - 0.02 < ev.playback_position
+    assert ev.playback_position < handed_out + PACKET_S
     assert output.clears == 1
     flush = next(i for i, m in enumerate(output.items) if isinstance(m, dict) and m["type"] == "flush")
     after = output.items[flush + 1:]

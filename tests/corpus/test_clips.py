@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from echoagent.audio.features import detect_onsets, onset_strength
-from echoagent.constants import SAMPLES_PER_FRAME
+from echoagent.constants import FPS, SAMPLES_PER_FRAME
 from echoagent.corpus import KINDS, generate_clip
 from echoagent.eval.metrics import beat_align_dance, beat_align_gesture
 from echoagent.motion.fk import forward_kinematics
@@ -245,6 +245,47 @@ def test_music_bed_puts_quiet_music_under_the_voice_and_keeps_the_motion() -> No
     assert 4 <= sum(shares) <= 20  # about half
     with pytest.raises(ValueError, match="music_bed"):
         generate_clip("speech", seed=3, seconds=2.0, music_bed=1.5)
+
+
+def _wrist_height(clip) -> np.ndarray:  # type: ignore[no-untyped-def]
+    """Per frame: the higher wrist above the hips (m)."""
+    pos = _pos(clip)
+    return np.maximum(pos[:, J["leftHand"], 1], pos[:, J["rightHand"], 1]) - pos[:, J["hips"], 1]
+
+
+def test_causal_gestures_rise_only_once_their_phrase_is_heard() -> None:
+    """With ``causal_gestures`` a phrase's arms are still at rest until its first
+    syllable, then rise as in the default clip; the audio and the rest of the clip are
+    the default's (the same draws)."""
+    risen_early = 0
+    for seed in range(6):
+        plain = generate_clip("speech", seed=seed, seconds=6.0, voice="babble")
+        causal = generate_clip("speech", seed=seed, seconds=6.0, voice="babble",
+                               causal_gestures=True)
+        assert np.array_equal(causal.audio, plain.audio)
+        first = int(plain.meta["syllable_times"][0] * FPS)
+        rest = _wrist_height(generate_clip("idle", seed=seed, seconds=6.0)).max()
+        # before anything is heard the arms hang as in an idle clip
+        assert _wrist_height(causal)[: first + 1].max() < rest + 0.03
+        risen_early += int(_wrist_height(plain)[: first + 1].max() > rest + 0.05)
+        # the same gestures, each a moment later: still raised, and up no longer than before
+        if _wrist_height(plain).max() > rest + 0.1:
+            assert _wrist_height(causal).max() > rest + 0.07
+        up = [float(np.mean(_wrist_height(c) > rest + 0.05)) for c in (causal, plain)]
+        assert up[0] <= up[1] + 0.01
+    assert risen_early >= 2  # the default anticipates: some clips start with the arms up
+
+
+def test_corpus_plan_passes_causal_gestures_to_speaking_kinds_only() -> None:
+    from echoagent.corpus.shards import plan_corpus
+
+    mix = {"speech": 1.0, "music": 1.0, "turns": 1.0, "action_episode": 1.0, "idle": 1.0}
+    plain = plan_corpus(0.1, seed=1, mix=mix)
+    causal = plan_corpus(0.1, seed=1, mix=mix, causal_gestures=True)
+    assert plain == [(k, s, {o: v for o, v in opts.items() if o != "causal_gestures"})
+                     for k, s, opts in causal]
+    for kind, _seed, opts in causal:
+        assert ("causal_gestures" in opts) == (kind in ("speech", "action_episode", "turns"))
 
 
 def test_corpus_plan_passes_the_music_bed_to_speech_clips_only() -> None:
