@@ -22,14 +22,19 @@ from __future__ import annotations
 
 import argparse
 from collections.abc import Callable
-from dataclasses import replace
 from typing import Any
 
 import numpy as np
 import torch
 
 from echoagent.constants import SAMPLES_PER_FRAME, SAMPLES_PER_STEP
-from echoagent.eval.generator import EvalSpec, HeldOut, generate_many, heldout_clips
+from echoagent.eval.generator import (
+    EvalSpec,
+    HeldOut,
+    generate_many,
+    heldout_clips,
+    reconstruct,
+)
 from echoagent.eval.geometry import gesture_space
 from echoagent.eval.metrics import idleness
 from echoagent.generator.local import build_engine
@@ -124,8 +129,7 @@ def main() -> None:
     seeds = [100 + i for i in range(len(held))]
     rows: dict[str, Row] = {
         "ground truth": summary([h.motion for h in held]),
-        "tokenizer round trip": summary([decoded(engine, codes_of(engine, h.motion), h.motion)
-                                         for h in held]),
+        "tokenizer round trip": summary([reconstruct(engine, h.motion) for h in held]),
         "teacher forced, layer 0 drawn": summary(
             [teacher_forced(engine, h, np.random.default_rng(i)) for i, h in enumerate(held)]),
     }
@@ -139,7 +143,7 @@ def main() -> None:
     primer.arm(np.zeros((0,)), 0)
     late = 12  # steps: 3.2 s
     rows["streamed from 3.2 s in"] = summary(generate_many(
-        engine, [h.audio[late * SAMPLES_PER_STEP :] for h in held], seeds, replace(spec)))
+        engine, [h.audio[late * SAMPLES_PER_STEP :] for h in held], seeds, spec))
     print(f"{len(held)} held-out speech clips, temperature {args.temperature}\n")
     print("| | joint speed cm/s | wrists above hips cm | in front cm | height per second, 0-6 s |")
     print("|---|---|---|---|---|")

@@ -191,6 +191,16 @@ def test_dtype_is_kept_and_batching() -> None:
     assert np.all(R.quat_normalize(np.zeros((2, 4)))[:, 0] == 1.0)
 
 
+def _quat_mul_written_out(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """The Hamilton product's 16 terms, written out in order."""
+    aw, ax, ay, az = (a[..., i] for i in range(4))
+    bw, bx, by, bz = (b[..., i] for i in range(4))
+    return np.stack([aw * bw - ax * bx - ay * by - az * bz,
+                     aw * bx + ax * bw + ay * bz - az * by,
+                     aw * by - ax * bz + ay * bw + az * bx,
+                     aw * bz + ax * by - ay * bx + az * bw], axis=-1)
+
+
 def test_quat_mul_rounds_like_the_written_out_product() -> None:
     """`quat_mul` sums the outer product's signed terms: bit for bit the 16 products
     written out in order (the signs of zeros too), for both float widths and broadcast
@@ -200,20 +210,11 @@ def test_quat_mul_rounds_like_the_written_out_product() -> None:
         for dtype in (np.float32, np.float64):
             a = rng.normal(size=shape_a).astype(dtype)
             b = rng.normal(size=shape_b).astype(dtype)
-            aw, ax, ay, az = (a[..., i] for i in range(4))
-            bw, bx, by, bz = (b[..., i] for i in range(4))
-            expected = np.stack([aw * bw - ax * bx - ay * by - az * bz,
-                                 aw * bx + ax * bw + ay * bz - az * by,
-                                 aw * by - ax * bz + ay * bw + az * bx,
-                                 aw * bz + ax * by - ay * bx + az * bw], axis=-1)
-            a[rng.random(a.shape) < 0.6] = -0.0  # zeros of both signs
-            b[rng.random(b.shape) < 0.6] = 0.0
-            aw, ax, ay, az = (a[..., i] for i in range(4))
-            bw, bx, by, bz = (b[..., i] for i in range(4))
-            expected = np.stack([aw * bw - ax * bx - ay * by - az * bz,
-                                 aw * bx + ax * bw + ay * bz - az * by,
-                                 aw * by - ax * bz + ay * bw + az * bx,
-                                 aw * bz + ax * by - ay * bx + az * bw], axis=-1)
-            got = R.quat_mul(a, b)
-            assert got.dtype == expected.dtype
-            assert got.tobytes() == expected.tobytes()  # the signs of zeros too
+            with_zeros_a, with_zeros_b = a.copy(), b.copy()
+            with_zeros_a[rng.random(a.shape) < 0.6] = -0.0  # zeros of both signs
+            with_zeros_b[rng.random(b.shape) < 0.6] = 0.0
+            for x, y in ((a, b), (with_zeros_a, with_zeros_b)):
+                expected = _quat_mul_written_out(x, y)
+                got = R.quat_mul(x, y)
+                assert got.dtype == expected.dtype
+                assert got.tobytes() == expected.tobytes()  # the signs of zeros too
