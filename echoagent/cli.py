@@ -180,6 +180,10 @@ def corpus_build(
         bool, typer.Option("--causal-gestures", help="Co-speech gestures start once their "
                            "phrase is heard, not 0.25-0.45 s before it.")
     ] = False,
+    turn_stretches: Annotated[
+        str, typer.Option("--turn-stretches", help="Comma-separated kinds of stretch a turns "
+                          "clip strings together (speech, silence, music).")
+    ] = "speech,silence,music",
 ) -> None:
     """Generate shards + manifest.json of seeded speech, music, idle and action clips."""
     from rich.progress import BarColumn, Progress, TextColumn, TimeRemainingColumn
@@ -203,6 +207,7 @@ def corpus_build(
             raise _fail(f"--mix takes KIND=SHARE (e.g. turns=0.25), got {item!r}") from None
         if not sep:
             raise _fail(f"--mix takes KIND=SHARE (e.g. turns=0.25), got {item!r}")
+    stretches = tuple(k.strip() for k in turn_stretches.split(",") if k.strip())
     with Progress(TextColumn("corpus"), BarColumn(), TextColumn("{task.fields[done]}"),
                   TimeRemainingColumn(), transient=False) as bar:
         task = bar.add_task("build", total=hours * 3600.0, done="")
@@ -214,7 +219,8 @@ def corpus_build(
             manifest = build_corpus(out, hours, seed=seed, exclude_actions=exclude,
                                     mix=shares if mix else None, workers=workers,
                                     progress=report, music_bed=music_bed,
-                                    procedural=procedural, causal_gestures=causal_gestures)
+                                    procedural=procedural, causal_gestures=causal_gestures,
+                                    turn_stretches=stretches)
         except EchoAgentError as err:
             raise _fail(str(err)) from err
     typer.echo(f"wrote {manifest}")

@@ -19,6 +19,7 @@ Audio is float32 at 24 kHz with exactly ``motion.num_frames * 800`` samples; mot
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -181,16 +182,32 @@ def _music_layer(ch: Channels, rng: np.random.Generator, T: int, meta: dict[str,
 # --- turns: stretches of speech, silence and music with abrupt cuts -------------------------
 
 TURN_STRETCH_SECONDS = {"speech": (1.2, 5.0), "silence": (1.0, 3.5), "music": (2.5, 7.0)}
+TURN_STRETCHES: tuple[str, ...] = ("speech", "silence", "music")
 
 
-def _stretch_kinds(rng: np.random.Generator, dur: float) -> list[tuple[str, float, float]]:
-    """(kind, start, cut) of each stretch; silence never follows silence."""
+def check_turn_stretches(kinds: Sequence[str]) -> tuple[str, ...]:
+    """The stretch kinds a turns clip may use, in `TURN_STRETCHES` order; speech or music
+    must be among them (silence alone is an idle clip)."""
+    bad = set(kinds) - set(TURN_STRETCHES)
+    if bad:
+        raise ValueError(f"unknown turn stretches {sorted(bad)}; known: {TURN_STRETCHES}")
+    if not {"speech", "music"} & set(kinds):
+        raise ValueError(f"turn stretches need speech or music, got {sorted(set(kinds))}")
+    return tuple(k for k in TURN_STRETCHES if k in kinds)
+
+
+def _stretch_kinds(rng: np.random.Generator, dur: float,
+                   kinds: tuple[str, ...] = TURN_STRETCHES) -> list[tuple[str, float, float]]:
+    """(kind, start, cut) of each stretch; silence never follows silence. Speech is drawn
+    twice as often as each other kind."""
+    pool = [k for k in ("speech", "speech", "silence", "music") if k in kinds]
+    sounding = next(k for k in pool if k != "silence")
     out: list[tuple[str, float, float]] = []
     t, last = 0.0, ""
     while t < dur - 0.5:
-        kind = str(rng.choice(["speech", "speech", "silence", "music"]))
+        kind = str(rng.choice(pool))
         if kind == last == "silence":
-            kind = "speech"
+            kind = sounding
         lo, hi = TURN_STRETCH_SECONDS[kind]
         cut = min(dur, t + float(rng.uniform(lo, hi)))
         out.append((kind, t, cut))
@@ -236,7 +253,8 @@ def _turns_layer(ch: Channels, rng: np.random.Generator, T: int, meta: dict[str,
     dur = T / FPS
     audio = room_tone(n, rng)
     add_idle(ch, rng, energy=float(rng.uniform(0.6, 1.0)))
-    stretches = _stretch_kinds(rng, dur)
+    stretches = _stretch_kinds(rng, dur, check_turn_stretches(
+        opts.get("turn_stretches", TURN_STRETCHES)))
     syllables: list[float] = []
     beats: list[float] = []
     downbeats: list[float] = []
@@ -345,7 +363,8 @@ def generate_clip(kind: str, seed: int, seconds: float | None = None, **opts: An
       ``music_bed`` (default 0: the share of clips with quiet music under the voice,
       `MUSIC_BED_DB` against it; the motion stays co-speech), ``causal_gestures``
       (default False: gestures rise before their phrase is heard; `add_cospeech`);
-    - turns: ``voice``, ``causal_gestures``;
+    - turns: ``voice``, ``causal_gestures``, ``turn_stretches`` (default all of
+      `TURN_STRETCHES`: the kinds of stretch the clip strings together);
     - music: ``genre`` (one of `GENRES`), ``bpm``;
     - action_episode: ``action`` (default: seeded pick, 60 % built-ins), ``audio``
       ("speech" | "music" | "idle", default mostly speech), ``exemplar_seed``;

@@ -32,7 +32,14 @@ from echoagent.errors import ConfigurationError
 from echoagent.motion.clip import MotionClip
 
 from .actions import ACTION_FAMILIES
-from .clips import DEFAULT_EXCLUDE, KINDS, CorpusClip, generate_clip
+from .clips import (
+    DEFAULT_EXCLUDE,
+    KINDS,
+    TURN_STRETCHES,
+    CorpusClip,
+    check_turn_stretches,
+    generate_clip,
+)
 from .procedural import procedural_name
 
 MANIFEST = "manifest.json"
@@ -114,7 +121,8 @@ def clip_seed(seed: int, index: int) -> int:
 
 def plan_corpus(hours: float, seed: int = 0, mix: Mapping[str, float] | None = None,
                 exclude_actions: tuple[str, ...] = DEFAULT_EXCLUDE, music_bed: float = 0.0,
-                procedural: float = 0.0, causal_gestures: bool = False
+                procedural: float = 0.0, causal_gestures: bool = False,
+                turn_stretches: tuple[str, ...] = TURN_STRETCHES
                 ) -> list[tuple[str, int, dict[str, Any]]]:
     """The (kind, seed, options) of every clip, before generating any. Kinds are picked
     so the seconds follow `mix`; action episodes and exemplars cycle through all actions
@@ -125,7 +133,12 @@ def plan_corpus(hours: float, seed: int = 0, mix: Mapping[str, float] | None = N
     `echoagent.corpus.procedural`) instead of a named one; each such family is performed
     in exactly two clips, so training can take one as the other's exemplar.
     ``causal_gestures``: co-speech gestures start only once their phrase is heard
-    (`echoagent.corpus._layers.add_cospeech`)."""
+    (`echoagent.corpus._layers.add_cospeech`). ``turn_stretches``: the kinds of stretch
+    a turns clip strings together (default: speech, silence and music)."""
+    try:
+        turn_stretches = check_turn_stretches(turn_stretches)
+    except ValueError as err:
+        raise ConfigurationError(str(err)) from None
     if not 0.0 <= music_bed <= 1.0:
         raise ConfigurationError(f"music_bed must be a share in [0, 1], got {music_bed}")
     if not 0.0 <= procedural <= 1.0:
@@ -180,6 +193,8 @@ def plan_corpus(hours: float, seed: int = 0, mix: Mapping[str, float] | None = N
             opts["music_bed"] = music_bed
         if causal_gestures and kind in ("speech", "action_episode", "turns"):
             opts["causal_gestures"] = True
+        if kind == "turns" and turn_stretches != TURN_STRETCHES:
+            opts["turn_stretches"] = turn_stretches
         # Length is known without generating: mirror generate_clip's seeded draw.
         if kind == "exemplar":
             seconds = 2.6
@@ -206,16 +221,17 @@ def build_corpus(out_dir: str | Path, hours: float, seed: int = 0,
                  workers: int = 1, shard_seconds: float = SHARD_SECONDS,
                  progress: Callable[[float, float], None] | None = None,
                  music_bed: float = 0.0, procedural: float = 0.0,
-                 causal_gestures: bool = False) -> Path:
+                 causal_gestures: bool = False,
+                 turn_stretches: tuple[str, ...] = TURN_STRETCHES) -> Path:
     """Generate `hours` of corpus into `out_dir` (shards + manifest); returns the
     manifest path. `exclude_actions` are held out of every clip (default: ``wave``, the
     example plugin's action, so exemplar control can be tested on an unseen action).
     `progress(seconds_done, seconds_total)` is called after each clip; ``music_bed``,
-    ``procedural`` and ``causal_gestures``: see `plan_corpus`."""
+    ``procedural``, ``causal_gestures`` and ``turn_stretches``: see `plan_corpus`."""
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     plan = plan_corpus(hours, seed, mix, tuple(exclude_actions), music_bed, procedural,
-                       causal_gestures)
+                       causal_gestures, tuple(turn_stretches))
     total = hours * 3600.0
     shards: list[dict[str, Any]] = []
     shares = DEFAULT_MIX if mix is None else mix
@@ -266,6 +282,7 @@ def build_corpus(out_dir: str | Path, hours: float, seed: int = 0,
         "music_bed": float(music_bed),
         "procedural": float(procedural),
         "causal_gestures": bool(causal_gestures),
+        "turn_stretches": list(check_turn_stretches(turn_stretches)),
         "espeak_ng": _espeak_version(),
         "sample_rate": SAMPLE_RATE,
         "fps": FPS,

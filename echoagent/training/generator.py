@@ -624,6 +624,7 @@ def recreate_command(corpus: Path | str | None, variant: str, steps: int, seed: 
 def corpus_build_command(manifest: dict[str, Any], corpus: Path | str) -> str:
     """The `echoagent corpus build` command that rebuilt the corpus of ``manifest``."""
     from echoagent.corpus import DEFAULT_EXCLUDE, DEFAULT_MIX
+    from echoagent.corpus.clips import TURN_STRETCHES
 
     m = manifest
     build = f"echoagent corpus build --hours {m['hours']} --out {corpus} --seed {m['seed']}"
@@ -643,4 +644,7 @@ def corpus_build_command(manifest: dict[str, Any], corpus: Path | str) -> str:
             build += f" {flag} {float(m[key]):g}"
     if m.get("causal_gestures"):
         build += " --causal-gestures"
+    stretches = m.get("turn_stretches")
+    if stretches and tuple(stretches) != TURN_STRETCHES:
+        build += f" --turn-stretches {','.join(stretches)}"
     return build

@@ -208,16 +208,23 @@ def test_corpus_build_mix_and_music_bed_options(tmp_path) -> None:  # type: igno
     from typer.testing import CliRunner
 
     from echoagent.cli import app
-    from echoagent.corpus import read_manifest
+    from echoagent.corpus import load_corpus, read_manifest
 
     runner = CliRunner()
     out = tmp_path / "c"
     res = runner.invoke(app, ["corpus", "build", "--hours", "0.05", "--out", str(out),
-                              "--mix", "turns=0.5", "--music-bed", "0.2"])
+                              "--mix", "turns=0.5", "--music-bed", "0.2",
+                              "--turn-stretches", "speech, silence"])
     assert res.exit_code == 0, res.output
     m = read_manifest(out)
     assert m["counts"]["turns"] > 0 and m["mix"]["turns"] == 0.5
-    assert m["music_bed"] == 0.2
+    assert m["music_bed"] == 0.2 and m["turn_stretches"] == ["speech", "silence"]
+    for clip in load_corpus(out):
+        if clip.kind == "turns":
+            assert {k for k, _a, _b in clip.meta["stretches"]} <= {"speech", "silence"}
+    odd = runner.invoke(app, ["corpus", "build", "--hours", "0.05", "--out", str(out),
+                              "--turn-stretches", "silence"])
+    assert odd.exit_code != 0 and "speech or music" in odd.output
     assert m["mix"]["speech"] == 0.38  # the other kinds keep the default's shares
     bad = runner.invoke(app, ["corpus", "build", "--hours", "0.05", "--out", str(out),
                               "--mix", "turns"])
@@ -286,6 +293,47 @@ def test_corpus_plan_passes_causal_gestures_to_speaking_kinds_only() -> None:
                      for k, s, opts in causal]
     for kind, _seed, opts in causal:
         assert ("causal_gestures" in opts) == (kind in ("speech", "action_episode", "turns"))
+
+
+def test_turn_stretches_limit_a_turns_clip_to_the_kinds_asked_for() -> None:
+    """Without music among the stretches a turns clip is speech and silence only: no music
+    stretch, no beats, and still never two silences in a row; the default is unchanged."""
+    from echoagent.corpus.clips import TURN_STRETCHES
+
+    kinds_seen: set[str] = set()
+    for seed in range(6):
+        clip = generate_clip("turns", seed=seed, seconds=20.0, voice="babble",
+                             turn_stretches=("speech", "silence"))
+        kinds = [k for k, _a, _b in clip.meta["stretches"]]
+        kinds_seen |= set(kinds)
+        assert clip.meta["beat_times"] == []
+        assert not any(a == b == "silence" for a, b in zip(kinds, kinds[1:], strict=False))
+        default = generate_clip("turns", seed=seed, seconds=20.0, voice="babble")
+        same = generate_clip("turns", seed=seed, seconds=20.0, voice="babble",
+                             turn_stretches=TURN_STRETCHES)
+        assert np.array_equal(same.audio, default.audio)
+        assert same.meta["stretches"] == default.meta["stretches"]
+    assert kinds_seen == {"speech", "silence"}
+    only_music = generate_clip("turns", seed=0, seconds=20.0, turn_stretches=("music", "silence"))
+    assert {k for k, _a, _b in only_music.meta["stretches"]} <= {"music", "silence"}
+    for bad in (("silence",), ("speech", "singing")):
+        with pytest.raises(ValueError, match="turn stretches"):
+            generate_clip("turns", seed=0, seconds=8.0, turn_stretches=bad)
+
+
+def test_corpus_plan_passes_turn_stretches_to_turns_clips_only() -> None:
+    from echoagent.corpus.shards import plan_corpus
+    from echoagent.errors import ConfigurationError
+
+    mix = {"speech": 1.0, "turns": 1.0, "idle": 1.0}
+    plain = plan_corpus(0.1, seed=2, mix=mix)
+    narrow = plan_corpus(0.1, seed=2, mix=mix, turn_stretches=("silence", "speech"))
+    assert plain == [(k, s, {o: v for o, v in opts.items() if o != "turn_stretches"})
+                     for k, s, opts in narrow]
+    for kind, _seed, opts in narrow:
+        assert opts.get("turn_stretches") == (("speech", "silence") if kind == "turns" else None)
+    with pytest.raises(ConfigurationError, match="turn stretches"):
+        plan_corpus(0.1, seed=2, mix=mix, turn_stretches=("dance",))
 
 
 def test_corpus_plan_passes_the_music_bed_to_speech_clips_only() -> None:

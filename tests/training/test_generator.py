@@ -268,18 +268,22 @@ def test_recreate_command_keeps_every_corpus_option_and_the_learning_rate(tmp_pa
     learning rate all reach the command (runs of docs/results.md used each)."""
     (tmp_path / "manifest.json").write_text(json.dumps(
         {"hours": 12.0, "seed": 4, "exclude_actions": ["hand_to_ear", "rolling_hands"],
-         "music_bed": 0.25, "procedural": 0.5, "causal_gestures": True}))
+         "music_bed": 0.25, "procedural": 0.5, "causal_gestures": True,
+         "turn_stretches": ["speech", "silence"]}))
     cmd = recreate_command(tmp_path, "tiny-finetune", 1200, 0, out="W", lr=1e-4)
     build, train = cmd.split(" && ")
     assert build.split(" --seed 4")[1].split() == [
         "--include", "wave", "--include", "listen", "--music-bed", "0.25", "--procedural", "0.5",
-        "--causal-gestures"]
+        "--causal-gestures", "--turn-stretches", "speech,silence"]
     assert train.endswith("--threads 1 --lr 0.0001 --out W")
     (tmp_path / "manifest.json").write_text(json.dumps(
         {"hours": 1.0, "seed": 1, "exclude_actions": ["wave", "listen"], "music_bed": 0.0}))
     assert "--include" not in recreate_command(tmp_path, "tiny", 10, 0)
     assert "--music-bed" not in recreate_command(tmp_path, "tiny", 10, 0)
     assert "--causal-gestures" not in recreate_command(tmp_path, "tiny", 10, 0)
+    (tmp_path / "manifest.json").write_text(json.dumps(
+        {"hours": 1.0, "seed": 1, "turn_stretches": ["speech", "silence", "music"]}))
+    assert "--turn-stretches" not in recreate_command(tmp_path, "tiny", 10, 0)
 
 
 def test_recreate_command_keeps_a_changed_mix(tmp_path) -> None:
