@@ -54,28 +54,33 @@ def _space(pos: F64) -> tuple[float, float, float]:
     return height, forward, 100.0 * float(pos[:, J["hips"], 1].std())
 
 
-def domain_rows(gen: Sequence[F64], gt: Sequence[F64], kinds: Sequence[str]
+def domain_rows(gen: Sequence[F64], gt: Sequence[F64], kinds: Sequence[str],
+                references: dict[str, Sequence[F64 | None]] | None = None
                 ) -> dict[str, dict[str, DomainStats]]:
-    """{kind: {"model": stats, "ground truth": stats}} over clips' joint positions."""
+    """{kind: {"model": stats, "ground truth": stats, **references}} over clips' joint
+    positions. A reference (another ground truth of the same clips, e.g. causal gestures)
+    gets a row in each domain where it has every clip; FID and jolts are against ``gt``."""
     from echoagent.eval import fid_g, fid_k, idleness
 
     out: dict[str, dict[str, DomainStats]] = {}
     for kind in sorted(set(kinds)):
         idx = [i for i, k in enumerate(kinds) if k == kind]
-        acc = {name: np.concatenate([_acceleration(clips[i]) for i in idx])
-               for name, clips in (("model", gen), ("ground truth", gt))}
-        p99 = float(np.percentile(acc["ground truth"], 99))
+        p99 = float(np.percentile(np.concatenate([_acceleration(gt[i]) for i in idx]), 99))
+        sets: dict[str, Sequence[F64 | None]] = {"model": gen, "ground truth": gt}
+        sets.update({name: ref for name, ref in (references or {}).items()
+                     if all(ref[i] is not None for i in idx)})
         rows = {}
-        for name, clips in (("model", gen), ("ground truth", gt)):
-            sel = [clips[i] for i in idx]
+        for name, clips in sets.items():
+            sel = [c for c in (clips[i] for i in idx) if c is not None]
             space = np.array([_space(p) for p in sel]).mean(axis=0)
+            acc = np.concatenate([_acceleration(p) for p in sel])
             rows[name] = DomainStats(
                 fid_k=fid_k(sel, [gt[i] for i in idx], norm=list(gt)),
                 fid_g=fid_g(sel, [gt[i] for i in idx], norm=list(gt)),
                 speed_cm_s=100.0 * float(np.mean([idleness(p) for p in sel])),
                 wrist_height_cm=float(space[0]), wrist_forward_cm=float(space[1]),
                 hip_bounce_cm=float(space[2]),
-                jolt_share=float(np.mean(acc[name] > p99)))
+                jolt_share=float(np.mean(acc > p99)))
         out[kind] = rows
     return out
 

@@ -98,6 +98,25 @@ def heldout_clips(spec: EvalSpec) -> list[HeldOut]:
     return out
 
 
+def causal_reference(held: list[HeldOut], seconds: float) -> list[np.ndarray | None]:
+    """The held-out speech clips' joint positions with causal gestures (each phrase's
+    arms rise once it is heard, `generate_clip`'s ``causal_gestures``): the best a
+    generator that cannot hear ahead can do. Same seeds and audio; None for other kinds."""
+    from echoagent.corpus import generate_clip
+
+    out: list[np.ndarray | None] = []
+    for h in held:
+        if h.kind != "speech":
+            out.append(None)
+            continue
+        c = generate_clip("speech", int(h.meta["seed"]), seconds=seconds, causal_gestures=True)
+        if not np.array_equal(c.audio[: h.audio.size], h.audio):
+            raise RuntimeError(f"causal reference of speech clip {h.meta['seed']} is not "
+                               "the same clip")
+        out.append(_positions(c.motion.slice(0, h.motion.num_frames)))
+    return out
+
+
 # --- running a model ------------------------------------------------------------------
 
 
@@ -352,6 +371,7 @@ class QualityReport:
                       "| domain | FID_k ↓ | FID_g ↓ | joint speed cm/s (GT) | wrist height cm "
                       "(GT) | wrist forward cm (GT) | hip bounce cm (GT) | jolts (GT) |",
                       "|---|---|---|---|---|---|---|---|"]
+            causal_rows = []
             for kind, rows in per_kind.items():
                 m, g = rows["model"], rows["ground truth"]
                 lines.append(
@@ -360,6 +380,15 @@ class QualityReport:
                     f"| {f(m.wrist_forward_cm, 1)} ({f(g.wrist_forward_cm, 1)}) "
                     f"| {f(m.hip_bounce_cm, 2)} ({f(g.hip_bounce_cm, 2)}) "
                     f"| {m.jolt_share:.1%} ({g.jolt_share:.1%}) |")
+                c = rows.get("causal ground truth")
+                if c is not None:
+                    causal_rows.append(
+                        f"{kind}: {c.speed_cm_s:.1f} cm/s, wrists {c.wrist_height_cm:.1f} cm "
+                        f"above the hips and {c.wrist_forward_cm:.1f} cm in front")
+            if causal_rows:
+                lines += ["", "The same clips with causal gestures (each phrase's arms rise "
+                          "once it is heard: the best a generator that cannot hear ahead "
+                          "can do): " + "; ".join(causal_rows) + "."]
         for model, stops in self.stops.items():
             lines += ["", f"Clean stops, {model}: held-out `turns` clips ({self.spec.n_turns} "
                       f"x {self.spec.turns_seconds:g} s), every cut followed by >= 1 s of "
@@ -426,6 +455,7 @@ def run_quality(
     from echoagent.eval.dance import confusion_rows
     from echoagent.eval.domains import domain_rows, heldout_turns, stop_rows
 
+    causal_pos = causal_reference(held, spec.seconds)
     turns = heldout_turns(spec.n_turns, spec.turns_seconds, SEED_BASE + 800_000)
     turns_gt = [_positions(m) for _a, m, _meta in turns]
     ratio: dict[str, float] = {}
@@ -442,7 +472,8 @@ def run_quality(
         gen = generate_many(engine, [h.audio for h in held], list(range(len(held))), spec)
         rows[name] = score_row(gen, held, gt_pos)
         ratio[name] = silence_ratio(engine, spec, rows[name]["speech_speed"])
-        domains[name] = domain_rows([_positions(c) for c in gen], gt_pos, [h.kind for h in held])
+        domains[name] = domain_rows([_positions(c) for c in gen], gt_pos, [h.kind for h in held],
+                                    {"causal ground truth": causal_pos})
         if turns:
             gen_turns = generate_many(engine, [a for a, _m, _meta in turns],
                                       list(range(len(turns))), spec)

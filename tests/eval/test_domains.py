@@ -93,3 +93,33 @@ def test_jolts_count_frames_over_the_domains_ground_truth_p99() -> None:
         p[3::4, 13] += np.array([0.15, 0.0, 0.0])
     jolts = domain_rows(popped, gt, ["music", "music"])["music"]["model"].jolt_share
     assert jolts > 0.4
+
+
+def test_a_reference_gets_a_row_only_in_the_domains_where_it_has_every_clip() -> None:
+    """A second ground truth (causal gestures) is scored like the model against ``gt``,
+    in the domains it covers; a domain with a missing clip gets no row."""
+    clips = [generate_clip(k, 4200 + i, seconds=6.0) for i, k in enumerate(["speech", "speech", "music"])]
+    gt = [_pos(c.motion) for c in clips]
+    still = [np.repeat(p[:1], p.shape[0], axis=0) for p in gt]
+    rows = domain_rows(gt, gt, [c.kind for c in clips], {"other": [still[0], still[1], None]})
+    assert set(rows["speech"]) == {"model", "ground truth", "other"}
+    assert set(rows["music"]) == {"model", "ground truth"}
+    assert rows["speech"]["other"].speed_cm_s == 0.0 and rows["speech"]["other"].fid_k > 1.0
+
+
+def test_the_causal_reference_is_the_held_out_speech_with_gestures_that_trail_it() -> None:
+    from echoagent.eval.generator import EvalSpec, causal_reference, heldout_clips
+    from echoagent.eval.geometry import gesture_space
+
+    spec = EvalSpec(n_speech=3, n_music=1, n_idle=0, seconds=8.0)
+    held = heldout_clips(spec)
+    ref = causal_reference(held, spec.seconds)
+    assert [r is None for r in ref] == [h.kind != "speech" for h in held]
+    for h, r in zip(held, ref, strict=True):
+        if r is not None:
+            assert r.shape == _pos(h.motion).shape
+            assert not np.allclose(r, _pos(h.motion))  # the gestures moved
+    # at the first frame the causal arms are at rest; the default's may be up already
+    first = [gesture_space(r[:15])[0] for r in ref if r is not None]
+    anticip = [gesture_space(_pos(h.motion)[:15])[0] for h in held if h.kind == "speech"]
+    assert np.mean(first) <= np.mean(anticip)
