@@ -38,6 +38,15 @@ def test_rows_and_targets(report) -> None:
     assert "| ground truth |" in md and "wave (the example plugin's action;" in md
 
 
+def test_speech_has_a_causal_ground_truth_row_and_music_none(report) -> None:
+    rows = report.domains["random"]
+    causal, gt = rows["speech"]["causal ground truth"], rows["speech"]["ground truth"]
+    assert "causal ground truth" not in rows["music"]
+    assert causal != gt and causal.fid_k > 0.0  # the same clips, other gestures
+    assert f"speech: {causal.speed_cm_s:.1f} cm/s, wrists {causal.wrist_height_cm:.1f} cm" \
+        in report.markdown()
+
+
 def test_write_section_replaces_only_its_block(tmp_path: Path) -> None:
     p = tmp_path / "results.md"
     p.write_text("# Results\n\n## Tokenizers\n\nkeep me\n")
