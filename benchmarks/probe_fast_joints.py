@@ -23,6 +23,7 @@ import torch
 from echoagent.eval.generator import EvalSpec, _positions, generate_many, heldout_clips
 from echoagent.generator.local import build_engine
 from echoagent.motion.clip import MotionClip
+from echoagent.motion.rotations import quat_angle
 from echoagent.motion.skeleton import JOINT_NAMES
 
 UPPER_ARMS = [JOINT_NAMES.index("leftUpperArm"), JOINT_NAMES.index("rightUpperArm")]
@@ -31,8 +32,7 @@ UPPER_ARMS = [JOINT_NAMES.index("leftUpperArm"), JOINT_NAMES.index("rightUpperAr
 def turn_per_frame(clip: MotionClip) -> np.ndarray:
     """(T-1, J): each joint's local rotation change between frames, in degrees."""
     r = clip.rotations.astype(np.float64)
-    dot = np.abs(np.sum(r[1:] * r[:-1], axis=-1)).clip(0.0, 1.0)
-    return np.asarray(np.degrees(2.0 * np.arccos(dot)))
+    return np.asarray(np.degrees(quat_angle(r[1:], r[:-1])))
 
 
 def joint_speed(clip: MotionClip) -> np.ndarray:

@@ -231,7 +231,8 @@ def build_corpus(out_dir: str | Path, hours: float, seed: int = 0,
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     plan = plan_corpus(hours, seed, mix, tuple(exclude_actions), music_bed, procedural,
-                       causal_gestures, tuple(turn_stretches))
+                       causal_gestures, turn_stretches)
+    stretches = check_turn_stretches(turn_stretches)  # valid (plan_corpus checked), ordered
     total = hours * 3600.0
     shards: list[dict[str, Any]] = []
     shares = DEFAULT_MIX if mix is None else mix
@@ -282,7 +283,7 @@ def build_corpus(out_dir: str | Path, hours: float, seed: int = 0,
         "music_bed": float(music_bed),
         "procedural": float(procedural),
         "causal_gestures": bool(causal_gestures),
-        "turn_stretches": list(check_turn_stretches(turn_stretches)),
+        "turn_stretches": list(stretches),
         "espeak_ng": _espeak_version(),
         "sample_rate": SAMPLE_RATE,
         "fps": FPS,
