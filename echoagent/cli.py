@@ -184,6 +184,10 @@ def corpus_build(
         str, typer.Option("--turn-stretches", help="Comma-separated kinds of stretch a turns "
                           "clip strings together (speech, silence, music).")
     ] = "speech,silence,music",
+    dance_arm_blend: Annotated[
+        float, typer.Option("--dance-arm-blend", help="Beats over which a dance's arm "
+                            "pattern crossfades into the next (short: fast whole-arm swings).")
+    ] = 0.4,
 ) -> None:
     """Generate shards + manifest.json of seeded speech, music, idle and action clips."""
     from rich.progress import BarColumn, Progress, TextColumn, TimeRemainingColumn
@@ -220,7 +224,8 @@ def corpus_build(
                                     mix=shares if mix else None, workers=workers,
                                     progress=report, music_bed=music_bed,
                                     procedural=procedural, causal_gestures=causal_gestures,
-                                    turn_stretches=stretches)
+                                    turn_stretches=stretches,
+                                    dance_arm_blend=dance_arm_blend)
         except EchoAgentError as err:
             raise _fail(str(err)) from err
     typer.echo(f"wrote {manifest}")

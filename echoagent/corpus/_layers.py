@@ -328,10 +328,16 @@ def _foot_track(t: F64, starts: list[tuple[float, float, float, float, float]],
     return x, y, z, yaw
 
 
+DANCE_ARM_BLEND = 0.4  # beats over which one arm pattern crossfades into the next
+
+
 def add_dance(ch: Channels, rng: np.random.Generator, beat_times: F64, downbeat_times: F64,
-              genre: str, bpm: float, turns: bool = True) -> None:
+              genre: str, bpm: float, turns: bool = True,
+              arm_blend: float = DANCE_ARM_BLEND) -> None:
     """Dance locked to the beats: steps that land on beats, knee bounces with the lowest
-    point on the beat, arm patterns, head nods, hip sway, occasional turns (``turns``)."""
+    point on the beat, arm patterns, head nods, hip sway, occasional turns (``turns``).
+    ``arm_blend``: the beats over which an arm pattern crossfades into the next; a short
+    blend swings the whole arm in a few frames."""
     style = DANCE_STYLES.get(genre, DANCE_STYLES["pop"])
     if not turns:
         style = replace(style, turn_prob=0.0)
@@ -359,7 +365,7 @@ def add_dance(ch: Channels, rng: np.random.Generator, beat_times: F64, downbeat_
     ch.add("upper_roll", 2.0 * D * e * np.cos(np.pi * ph + 0.3) * on)
 
     _add_steps(ch, rng, beats, spb, style, e)
-    _add_dance_arms(ch, rng, beats, downbeat_times, spb, style, e, ph, on)
+    _add_dance_arms(ch, rng, beats, spb, style, e, ph, on, arm_blend)
 
 
 def _add_steps(ch: Channels, rng: np.random.Generator, beats: F64, spb: float,
@@ -454,8 +460,8 @@ def _pattern_step(pattern: str, k: int, rng: np.random.Generator) -> tuple[str |
     return [("l", 0.0, 0.0), ("r", 0.0, 0.0)][k % 2] if rng.random() < 0.6 else (None, 0.0, 0.0)
 
 
-def _add_dance_arms(ch: Channels, rng: np.random.Generator, beats: F64, downbeats: F64,
-                    spb: float, style: DanceStyle, e: float, ph: F64, on: F64) -> None:
+def _add_dance_arms(ch: Channels, rng: np.random.Generator, beats: F64, spb: float,
+                    style: DanceStyle, e: float, ph: F64, on: F64, blend: float) -> None:
     t = ch.t
     n = len(beats)
     i = 0
@@ -464,7 +470,8 @@ def _add_dance_arms(ch: Channels, rng: np.random.Generator, beats: F64, downbeat
         bars = min(8, n - i)
         t0 = beats[i] - 0.5 * spb
         t1 = beats[min(n - 1, i + bars - 1)] + 0.5 * spb
-        w = envelope(t, t0, t1, 0.4 * spb, 0.4 * spb) * on
+        # a pattern fades out over the same frames as the next one fades in
+        w = envelope(t, t0, t1, blend * spb, blend * spb) * on
         sw = np.cos(np.pi * ph)  # +1/-1 on alternate beats: swings reach their ends on beats
         pk = pulse_train(t, beats[i:i + bars], 0.08)
         amp = rng.uniform(0.8, 1.2) * e

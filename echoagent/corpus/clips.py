@@ -32,6 +32,7 @@ from echoagent.audio.speech import espeak_available, synthesize_babble, synthesi
 from echoagent.constants import FPS, SAMPLE_RATE, SAMPLES_PER_FRAME
 from echoagent.motion.clip import MotionClip
 
+from ._layers import DANCE_ARM_BLEND as DANCE_ARM_BLEND
 from ._layers import SpeechTiming, add_cospeech, add_dance, add_idle, smoothstep
 from ._pose import Channels, to_motion
 from .actions import ACTION_FAMILIES
@@ -163,8 +164,16 @@ def _music_bed(voice: F32, meta: dict[str, Any], share: float) -> F32:
     return np.clip(under_voice(voice, bed, db), -1.0, 1.0).astype(np.float32)
 
 
+def _arm_blend(opts: dict[str, Any]) -> float:
+    blend = float(opts.get("dance_arm_blend", DANCE_ARM_BLEND))
+    if not 0.0 < blend <= 4.0:
+        raise ValueError(f"dance_arm_blend must be in (0, 4] beats, got {blend}")
+    return blend
+
+
 def _music_layer(ch: Channels, rng: np.random.Generator, T: int, meta: dict[str, Any],
-                 genre: str | None, bpm: float | None) -> F32:
+                 opts: dict[str, Any]) -> F32:
+    genre, bpm = opts.get("genre"), opts.get("bpm")
     g = genre if genre is not None else str(rng.choice(sorted(GENRES)))
     if g not in GENRES:
         raise ValueError(f"unknown genre {g!r}; known: {sorted(GENRES)}")
@@ -173,7 +182,7 @@ def _music_layer(ch: Channels, rng: np.random.Generator, T: int, meta: dict[str,
     music = render_music(g, b, T / FPS, seed=int(rng.integers(0, 2**31)))
     audio = _fit(music.audio, T * SAMPLES_PER_FRAME)
     add_idle(ch, rng, energy=0.5, glances=False, weight_shifts=False)
-    add_dance(ch, rng, music.beat_times, music.downbeat_times, g, b)
+    add_dance(ch, rng, music.beat_times, music.downbeat_times, g, b, arm_blend=_arm_blend(opts))
     meta.update(genre=g, bpm=b, beat_times=_times(music.beat_times),
                 downbeat_times=_times(music.downbeat_times))
     return audio
@@ -291,7 +300,8 @@ def _turns_layer(ch: Channels, rng: np.random.Generator, T: int, meta: dict[str,
             bt, db = bt[bt < cut], db[db < cut]
             # no turns: a cut while facing away would need a slow turn back, not a stop
             delta = _layer_delta(ch, lambda c, bt=bt, db=db, g=genre, bpm=bpm:
-                                 add_dance(c, rng, bt, db, g, bpm, turns=False))
+                                 add_dance(c, rng, bt, db, g, bpm, turns=False,
+                                           arm_blend=_arm_blend(opts)))
             beats.extend(float(x) for x in bt)
             downbeats.extend(float(x) for x in db)
         # a 5 ms fade at the cut: abrupt to the ear, but no click
@@ -365,7 +375,9 @@ def generate_clip(kind: str, seed: int, seconds: float | None = None, **opts: An
       (default False: gestures rise before their phrase is heard; `add_cospeech`);
     - turns: ``voice``, ``causal_gestures``, ``turn_stretches`` (default all of
       `TURN_STRETCHES`: the kinds of stretch the clip strings together);
-    - music: ``genre`` (one of `GENRES`), ``bpm``;
+    - music (and music in turns and episodes): ``genre`` (one of `GENRES`), ``bpm``,
+      ``dance_arm_blend`` (default `DANCE_ARM_BLEND`, 0.4: the beats over which one arm
+      pattern crossfades into the next);
     - action_episode: ``action`` (default: seeded pick, 60 % built-ins), ``audio``
       ("speech" | "music" | "idle", default mostly speech), ``exemplar_seed``;
     - action_episode / exemplar: ``exclude_actions`` (default `DEFAULT_EXCLUDE`: held out);
@@ -391,7 +403,7 @@ def generate_clip(kind: str, seed: int, seconds: float | None = None, **opts: An
     if kind == "speech":
         audio = _speech_layer(ch, rng, T, meta, opts)
     elif kind == "music":
-        audio = _music_layer(ch, rng, T, meta, opts.get("genre"), opts.get("bpm"))
+        audio = _music_layer(ch, rng, T, meta, opts)
     elif kind == "idle":
         audio = _idle_layer(ch, rng, T)
     elif kind == "turns":
@@ -402,7 +414,7 @@ def generate_clip(kind: str, seed: int, seconds: float | None = None, **opts: An
         if source == "speech":
             audio = _speech_layer(ch, rng, T, meta, opts)
         elif source == "music":
-            audio = _music_layer(ch, rng, T, meta, opts.get("genre"), opts.get("bpm"))
+            audio = _music_layer(ch, rng, T, meta, opts)
         elif source == "idle":
             audio = _idle_layer(ch, rng, T)
         else:

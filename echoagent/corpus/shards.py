@@ -33,6 +33,7 @@ from echoagent.motion.clip import MotionClip
 
 from .actions import ACTION_FAMILIES
 from .clips import (
+    DANCE_ARM_BLEND,
     DEFAULT_EXCLUDE,
     KINDS,
     TURN_STRETCHES,
@@ -122,7 +123,8 @@ def clip_seed(seed: int, index: int) -> int:
 def plan_corpus(hours: float, seed: int = 0, mix: Mapping[str, float] | None = None,
                 exclude_actions: tuple[str, ...] = DEFAULT_EXCLUDE, music_bed: float = 0.0,
                 procedural: float = 0.0, causal_gestures: bool = False,
-                turn_stretches: tuple[str, ...] = TURN_STRETCHES
+                turn_stretches: tuple[str, ...] = TURN_STRETCHES,
+                dance_arm_blend: float = DANCE_ARM_BLEND
                 ) -> list[tuple[str, int, dict[str, Any]]]:
     """The (kind, seed, options) of every clip, before generating any. Kinds are picked
     so the seconds follow `mix`; action episodes and exemplars cycle through all actions
@@ -134,7 +136,11 @@ def plan_corpus(hours: float, seed: int = 0, mix: Mapping[str, float] | None = N
     in exactly two clips, so training can take one as the other's exemplar.
     ``causal_gestures``: co-speech gestures start only once their phrase is heard
     (`echoagent.corpus._layers.add_cospeech`). ``turn_stretches``: the kinds of stretch
-    a turns clip strings together (default: speech, silence and music)."""
+    a turns clip strings together (default: speech, silence and music).
+    ``dance_arm_blend``: the beats over which a dance's arm pattern crossfades into the
+    next (default 0.4, which swings the whole arm in a few frames)."""
+    if not 0.0 < dance_arm_blend <= 4.0:
+        raise ConfigurationError(f"dance_arm_blend must be in (0, 4] beats, got {dance_arm_blend}")
     try:
         turn_stretches = check_turn_stretches(turn_stretches)
     except ValueError as err:
@@ -195,6 +201,8 @@ def plan_corpus(hours: float, seed: int = 0, mix: Mapping[str, float] | None = N
             opts["causal_gestures"] = True
         if kind == "turns" and turn_stretches != TURN_STRETCHES:
             opts["turn_stretches"] = turn_stretches
+        if dance_arm_blend != DANCE_ARM_BLEND and kind in ("music", "action_episode", "turns"):
+            opts["dance_arm_blend"] = float(dance_arm_blend)
         # Length is known without generating: mirror generate_clip's seeded draw.
         if kind == "exemplar":
             seconds = 2.6
@@ -222,16 +230,18 @@ def build_corpus(out_dir: str | Path, hours: float, seed: int = 0,
                  progress: Callable[[float, float], None] | None = None,
                  music_bed: float = 0.0, procedural: float = 0.0,
                  causal_gestures: bool = False,
-                 turn_stretches: tuple[str, ...] = TURN_STRETCHES) -> Path:
+                 turn_stretches: tuple[str, ...] = TURN_STRETCHES,
+                 dance_arm_blend: float = DANCE_ARM_BLEND) -> Path:
     """Generate `hours` of corpus into `out_dir` (shards + manifest); returns the
     manifest path. `exclude_actions` are held out of every clip (default: ``wave``, the
     example plugin's action, so exemplar control can be tested on an unseen action).
     `progress(seconds_done, seconds_total)` is called after each clip; ``music_bed``,
-    ``procedural``, ``causal_gestures`` and ``turn_stretches``: see `plan_corpus`."""
+    ``procedural``, ``causal_gestures``, ``turn_stretches`` and ``dance_arm_blend``: see
+    `plan_corpus`."""
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     plan = plan_corpus(hours, seed, mix, tuple(exclude_actions), music_bed, procedural,
-                       causal_gestures, turn_stretches)
+                       causal_gestures, turn_stretches, dance_arm_blend)
     stretches = check_turn_stretches(turn_stretches)  # valid (plan_corpus checked), ordered
     total = hours * 3600.0
     shards: list[dict[str, Any]] = []
@@ -284,6 +294,7 @@ def build_corpus(out_dir: str | Path, hours: float, seed: int = 0,
         "procedural": float(procedural),
         "causal_gestures": bool(causal_gestures),
         "turn_stretches": list(stretches),
+        "dance_arm_blend": float(dance_arm_blend),
         "espeak_ng": _espeak_version(),
         "sample_rate": SAMPLE_RATE,
         "fps": FPS,

@@ -624,7 +624,7 @@ def recreate_command(corpus: Path | str | None, variant: str, steps: int, seed: 
 def corpus_build_command(manifest: dict[str, Any], corpus: Path | str) -> str:
     """The `echoagent corpus build` command that rebuilt the corpus of ``manifest``."""
     from echoagent.corpus import DEFAULT_EXCLUDE, DEFAULT_MIX
-    from echoagent.corpus.clips import TURN_STRETCHES
+    from echoagent.corpus.clips import DANCE_ARM_BLEND, TURN_STRETCHES
 
     m = manifest
     build = f"echoagent corpus build --hours {m['hours']} --out {corpus} --seed {m['seed']}"
@@ -647,4 +647,7 @@ def corpus_build_command(manifest: dict[str, Any], corpus: Path | str) -> str:
     stretches = m.get("turn_stretches")
     if stretches and tuple(stretches) != TURN_STRETCHES:
         build += f" --turn-stretches {','.join(stretches)}"
+    blend = float(m.get("dance_arm_blend", DANCE_ARM_BLEND))
+    if blend != DANCE_ARM_BLEND:
+        build += f" --dance-arm-blend {blend:g}"
     return build

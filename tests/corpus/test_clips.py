@@ -214,11 +214,12 @@ def test_corpus_build_mix_and_music_bed_options(tmp_path) -> None:  # type: igno
     out = tmp_path / "c"
     res = runner.invoke(app, ["corpus", "build", "--hours", "0.05", "--out", str(out),
                               "--mix", "turns=0.5", "--music-bed", "0.2",
-                              "--turn-stretches", "speech, silence"])
+                              "--turn-stretches", "speech, silence", "--dance-arm-blend", "1"])
     assert res.exit_code == 0, res.output
     m = read_manifest(out)
     assert m["counts"]["turns"] > 0 and m["mix"]["turns"] == 0.5
     assert m["music_bed"] == 0.2 and m["turn_stretches"] == ["speech", "silence"]
+    assert m["dance_arm_blend"] == 1.0
     for clip in load_corpus(out):
         if clip.kind == "turns":
             assert {k for k, _a, _b in clip.meta["stretches"]} <= {"speech", "silence"}
@@ -334,6 +335,55 @@ def test_corpus_plan_passes_turn_stretches_to_turns_clips_only() -> None:
         assert opts.get("turn_stretches") == (("speech", "silence") if kind == "turns" else None)
     with pytest.raises(ConfigurationError, match="turn stretches"):
         plan_corpus(0.1, seed=2, mix=mix, turn_stretches=("dance",))
+
+
+def _arm_turn_per_frame(clip) -> np.ndarray:  # type: ignore[no-untyped-def]
+    """Degrees each upper arm turns between consecutive frames, (T-1, 2)."""
+    from echoagent.motion.rotations import quat_angle
+
+    q = clip.motion.rotations[:, [J["leftUpperArm"], J["rightUpperArm"]]]
+    return np.degrees(quat_angle(q[1:], q[:-1]))
+
+
+def test_a_longer_dance_arm_blend_slows_the_arm_pattern_changes_only() -> None:
+    """The dance's arm patterns crossfade over `dance_arm_blend` beats: a one-beat blend
+    takes the fastest whole-arm swings down, keeps the audio, the beats and the legs, and
+    the default (0.4 beat) is the clip it always was."""
+    from echoagent.corpus.clips import DANCE_ARM_BLEND
+
+    fast, slow = [], []
+    for seed in range(4):
+        default = generate_clip("music", seed=seed, seconds=16.0)
+        same = generate_clip("music", seed=seed, seconds=16.0, dance_arm_blend=DANCE_ARM_BLEND)
+        blended = generate_clip("music", seed=seed, seconds=16.0, dance_arm_blend=1.0)
+        assert np.array_equal(same.motion.rotations, default.motion.rotations)
+        assert np.array_equal(blended.audio, default.audio)
+        assert blended.meta["beat_times"] == default.meta["beat_times"]
+        legs = [J[n] for n in ("leftUpperLeg", "rightUpperLeg", "leftLowerLeg", "rightLowerLeg")]
+        assert np.array_equal(blended.motion.rotations[:, legs], default.motion.rotations[:, legs])
+        fast.append(_arm_turn_per_frame(default).max())
+        slow.append(_arm_turn_per_frame(blended).max())
+    assert max(slow) < 0.7 * max(fast), (fast, slow)
+    turns = generate_clip("turns", seed=1, seconds=20.0, turn_stretches=("music", "silence"),
+                          dance_arm_blend=2.0)
+    assert turns.meta["beat_times"]  # the option reaches a turns clip's music too
+    with pytest.raises(ValueError, match="dance_arm_blend"):
+        generate_clip("music", seed=0, seconds=6.0, dance_arm_blend=0.0)
+
+
+def test_corpus_plan_passes_the_dance_arm_blend_to_dancing_kinds_only() -> None:
+    from echoagent.corpus.shards import plan_corpus
+    from echoagent.errors import ConfigurationError
+
+    plain = plan_corpus(0.3, seed=3)
+    blended = plan_corpus(0.3, seed=3, dance_arm_blend=1.0)
+    assert plain == [(k, s, {o: v for o, v in opts.items() if o != "dance_arm_blend"})
+                     for k, s, opts in blended]
+    for kind, _seed, opts in blended:
+        dancing = kind in ("music", "action_episode", "turns")
+        assert opts.get("dance_arm_blend") == (1.0 if dancing else None)
+    with pytest.raises(ConfigurationError, match="dance_arm_blend"):
+        plan_corpus(0.1, seed=3, dance_arm_blend=-1.0)
 
 
 def test_corpus_plan_passes_the_music_bed_to_speech_clips_only() -> None:

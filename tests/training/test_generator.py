@@ -269,12 +269,12 @@ def test_recreate_command_keeps_every_corpus_option_and_the_learning_rate(tmp_pa
     (tmp_path / "manifest.json").write_text(json.dumps(
         {"hours": 12.0, "seed": 4, "exclude_actions": ["hand_to_ear", "rolling_hands"],
          "music_bed": 0.25, "procedural": 0.5, "causal_gestures": True,
-         "turn_stretches": ["speech", "silence"]}))
+         "turn_stretches": ["speech", "silence"], "dance_arm_blend": 1.0}))
     cmd = recreate_command(tmp_path, "tiny-finetune", 1200, 0, out="W", lr=1e-4)
     build, train = cmd.split(" && ")
     assert build.split(" --seed 4")[1].split() == [
         "--include", "wave", "--include", "listen", "--music-bed", "0.25", "--procedural", "0.5",
-        "--causal-gestures", "--turn-stretches", "speech,silence"]
+        "--causal-gestures", "--turn-stretches", "speech,silence", "--dance-arm-blend", "1"]
     assert train.endswith("--threads 1 --lr 0.0001 --out W")
     (tmp_path / "manifest.json").write_text(json.dumps(
         {"hours": 1.0, "seed": 1, "exclude_actions": ["wave", "listen"], "music_bed": 0.0}))
@@ -282,8 +282,10 @@ def test_recreate_command_keeps_every_corpus_option_and_the_learning_rate(tmp_pa
     assert "--music-bed" not in recreate_command(tmp_path, "tiny", 10, 0)
     assert "--causal-gestures" not in recreate_command(tmp_path, "tiny", 10, 0)
     (tmp_path / "manifest.json").write_text(json.dumps(
-        {"hours": 1.0, "seed": 1, "turn_stretches": ["speech", "silence", "music"]}))
+        {"hours": 1.0, "seed": 1, "turn_stretches": ["speech", "silence", "music"],
+         "dance_arm_blend": 0.4}))
     assert "--turn-stretches" not in recreate_command(tmp_path, "tiny", 10, 0)
+    assert "--dance-arm-blend" not in recreate_command(tmp_path, "tiny", 10, 0)
 
 
 def test_recreate_command_keeps_a_changed_mix(tmp_path) -> None:
