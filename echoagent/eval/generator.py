@@ -540,6 +540,31 @@ def write_section(path: Path, markdown: str) -> None:
     path.write_text(text)
 
 
+def spec_from_args(args: argparse.Namespace) -> EvalSpec:
+    """The report's `EvalSpec` from `main`'s parsed flags; ValueError names a bad one."""
+    spec = EvalSpec() if not args.quick else EvalSpec(n_speech=2, n_music=2, n_idle=1,
+                                                       n_turns=2, confusion_seeds=2, seconds=8.0,
+                                                       listening_seeds=2, silence_seeds=2,
+                                                       action_seeds=4)
+    spec = replace(spec, temperature=args.temperature, sampling_seed=args.sampling_seed,
+                   exemplar_strength=args.exemplar_strength,
+                   exemplar_guidance=args.exemplar_guidance,
+                   quiet_temperature=args.quiet_temperature, smoothing_hz=args.smoothing_hz)
+    for flag, value, name in (("--confusion-clips", args.confusion_clips, "confusion_seeds"),
+                              ("--turns-clips", args.turns_clips, "n_turns"),
+                              ("--listening-clips", args.listening_clips, "listening_seeds")):
+        if value is not None:
+            if value < 0:
+                raise ValueError(f"{flag} must be >= 0")
+            spec = replace(spec, **{name: value})
+    if args.heldout_clips is not None:
+        n = args.heldout_clips
+        if n < 1:
+            raise ValueError("--heldout-clips must be >= 1")
+        spec = replace(spec, n_speech=n, n_music=n, n_idle=max(1, n // 3))
+    return spec
+
+
 def main(argv: list[str] | None = None) -> int:
     import torch
 
@@ -580,23 +605,16 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--turns-clips", type=int, default=None,
                     help="held-out `turns` clips for the clean-stop measures "
                          f"(default {EvalSpec.n_turns}: about 10 speech and 3 music cuts)")
+    ap.add_argument("--heldout-clips", type=int, default=None,
+                    help=f"held-out speech and music clips each, and a third as many idle "
+                         f"(default {EvalSpec.n_speech}; on 6, one model's music FID_k moved "
+                         "from 45 to 74 between two draws: 24 for comparing models)")
     args = ap.parse_args(argv)
     torch.set_num_threads(args.threads)
-    spec = EvalSpec() if not args.quick else EvalSpec(n_speech=2, n_music=2, n_idle=1,
-                                                       n_turns=2, confusion_seeds=2, seconds=8.0,
-                                                       listening_seeds=2, silence_seeds=2,
-                                                       action_seeds=4)
-    spec = replace(spec, temperature=args.temperature, sampling_seed=args.sampling_seed,
-                   exemplar_strength=args.exemplar_strength,
-                   exemplar_guidance=args.exemplar_guidance,
-                   quiet_temperature=args.quiet_temperature, smoothing_hz=args.smoothing_hz)
-    for flag, value, name in (("--confusion-clips", args.confusion_clips, "confusion_seeds"),
-                              ("--turns-clips", args.turns_clips, "n_turns"),
-                              ("--listening-clips", args.listening_clips, "listening_seeds")):
-        if value is not None:
-            if value < 0:
-                ap.error(f"{flag} must be >= 0")
-            spec = replace(spec, **{name: value})
+    try:
+        spec = spec_from_args(args)
+    except ValueError as err:
+        ap.error(str(err))
     command = "python -m echoagent.eval.generator " + " ".join(argv or sys.argv[1:])
     models = {"ours (tiny, parallel pattern, hierarchical corruption)":
               build_engine(args.weights, lm_dir=args.lm_dir, lm_name=args.lm_name,

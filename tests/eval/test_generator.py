@@ -65,3 +65,31 @@ def test_main_refuses_a_negative_clip_count(flag: str, capsys: pytest.CaptureFix
         main([flag, "-1"])
     assert err.value.code == 2
     assert f"{flag} must be >= 0" in capsys.readouterr().err
+
+
+def test_main_refuses_no_heldout_clips(capsys: pytest.CaptureFixture[str]) -> None:
+    from echoagent.eval.generator import main
+
+    with pytest.raises(SystemExit) as err:
+        main(["--heldout-clips", "0"])
+    assert err.value.code == 2 and "--heldout-clips must be >= 1" in capsys.readouterr().err
+
+
+def test_heldout_clips_sets_speech_music_and_a_third_as_many_idle_clips() -> None:
+    import argparse
+
+    from echoagent.eval.generator import spec_from_args
+
+    def parsed(**flags: object) -> argparse.Namespace:
+        base = dict(quick=False, temperature=0.5, sampling_seed=1, exemplar_strength=1.0,
+                    exemplar_guidance=3.0, quiet_temperature=0.0, smoothing_hz=0.0,
+                    confusion_clips=None, turns_clips=None, listening_clips=None,
+                    heldout_clips=None)
+        return argparse.Namespace(**{**base, **flags})
+
+    default = spec_from_args(parsed())
+    assert (default.n_speech, default.n_music, default.n_idle) == (6, 6, 2)
+    wide = spec_from_args(parsed(heldout_clips=24, turns_clips=36))
+    assert (wide.n_speech, wide.n_music, wide.n_idle, wide.n_turns) == (24, 24, 8, 36)
+    assert wide.sampling_seed == 1 and wide.temperature == 0.5
+    assert spec_from_args(parsed(heldout_clips=2)).n_idle == 1
