@@ -17,6 +17,8 @@ from collections.abc import Mapping
 from dataclasses import dataclass, field, replace
 from typing import Any, Generic, Literal, TypeVar
 
+from echoagent.corpus.actions import BUILTIN_ACTIONS
+
 T = TypeVar("T")
 
 
@@ -93,6 +95,10 @@ GENERATOR_RECIPES: dict[str, Recipe[LMTrainConfig]] = {
         "experiment: tiny-finetune (800 steps, lr 2e-4) with the listen family drawn 8x as "
         "often (corpus with --include-listen)",
         replace(FINETUNE, steps=800, lr=2e-4, family_weights={"listen": 8.0})),
+    "tiny-builtins": Recipe(
+        "experiment: tiny-finetune with the built-in actions (send_action's) drawn 3x as "
+        "often for exemplar episodes",
+        replace(FINETUNE, family_weights={name: 3.0 for name in BUILTIN_ACTIONS})),
     "tiny-procedural": Recipe(
         "experiment: tiny-finetune with procedural gesture families drawn for a third of "
         "the exemplar episodes (corpus with --procedural)",

@@ -48,7 +48,7 @@ def test_tokenizer_recipes_build_their_configs() -> None:
 def test_unshipped_experiments_are_gone() -> None:
     assert set(GENERATOR_RECIPES) == {"tiny", "tiny-finetune", "tiny-nocorrupt", "paper",
                                       "tiny-audio-dropout", "tiny-audio-dropout-stage1",
-                                      "tiny-listen", "tiny-procedural"}
+                                      "tiny-listen", "tiny-procedural", "tiny-builtins"}
     names = {f.name for f in fields(LMTrainConfig)}
     assert not names & {"self_exemplar", "seed_exemplar_embed", "exemplar_only"}
 
