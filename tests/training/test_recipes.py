@@ -62,12 +62,15 @@ def test_the_shipped_generator_was_trained_with_todays_recipe() -> None:
         pytest.skip("no shipped generator")
     meta = entry["meta"]
     recorded = dict(meta["train"])
-    # Knobs of removed experiments, recorded at their no-op values.
-    assert recorded.pop("seed_exemplar_embed") is False and recorded.pop("exemplar_only") is False
+    # Knobs of removed experiments, recorded (by weights older than their removal) at
+    # their no-op values.
+    for knob in ("seed_exemplar_embed", "exemplar_only"):
+        assert recorded.pop(knob, False) is False
     settings = asdict(GENERATOR_RECIPES[meta["variant"]].settings)
-    # Knobs added after these weights were trained, at their no-op values.
-    assert settings.pop("audio_dropout") == 0.0
-    assert settings.pop("family_weights") == {}
+    # Knobs added after older weights were trained: those weights must not need them.
+    for knob, noop in (("audio_dropout", 0.0), ("family_weights", {})):
+        if knob not in recorded:
+            assert settings.pop(knob) == noop
     settings["steps"] = meta["steps"]
     settings["plain_exclude"] = list(settings["plain_exclude"])
     assert settings == recorded
