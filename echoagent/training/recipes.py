@@ -17,8 +17,6 @@ from collections.abc import Mapping
 from dataclasses import dataclass, field, replace
 from typing import Any, Generic, Literal, TypeVar
 
-from echoagent.corpus.actions import BUILTIN_ACTIONS
-
 T = TypeVar("T")
 
 
@@ -74,6 +72,12 @@ class LMTrainConfig:
     overrides: dict[str, Any] = field(default_factory=dict)  # LMConfig overrides
 
 
+# The actions `send_action` offers (`echoagent.corpus.BUILTIN_ACTIONS`, listed here so that
+# `echoagent --help` does not load the corpus and numpy; a test keeps the two equal).
+BUILTIN_FAMILIES = ("raise_up_left_hand", "raise_up_right_hand", "raise_up_both_hands",
+                    "look_around", "thinking", "disagree", "give_up", "point_to_left",
+                    "point_to_right", "angry", "sad", "neutral")
+
 # The shipped recipe: the defaults plus the exemplar-control settings (see LMTrainConfig),
 # an onset-weighted loss and corrupted context inside the action, so the action has to come
 # from the exemplar. Without them the model ignores the exemplar (docs/results.md).
@@ -98,7 +102,7 @@ GENERATOR_RECIPES: dict[str, Recipe[LMTrainConfig]] = {
     "tiny-builtins": Recipe(
         "experiment: tiny-finetune with the built-in actions (send_action's) drawn 3x as "
         "often for exemplar episodes",
-        replace(FINETUNE, family_weights={name: 3.0 for name in BUILTIN_ACTIONS})),
+        replace(FINETUNE, family_weights={name: 3.0 for name in BUILTIN_FAMILIES})),
     "tiny-procedural": Recipe(
         "experiment: tiny-finetune with procedural gesture families drawn for a third of "
         "the exemplar episodes (corpus with --procedural)",

@@ -45,6 +45,15 @@ def test_tokenizer_recipes_build_their_configs() -> None:
     assert MotionTokenizerConfig(**recipe("motion-tokenizer", "conv").settings).arch == "conv"
 
 
+def test_the_builtins_recipe_weights_exactly_the_built_in_actions() -> None:
+    from echoagent.corpus import BUILTIN_ACTIONS
+    from echoagent.training.recipes import BUILTIN_FAMILIES
+
+    assert set(BUILTIN_FAMILIES) == set(BUILTIN_ACTIONS) and len(BUILTIN_FAMILIES) == 12
+    weights = GENERATOR_RECIPES["tiny-builtins"].settings.family_weights
+    assert weights == {name: 3.0 for name in BUILTIN_ACTIONS}
+
+
 def test_unshipped_experiments_are_gone() -> None:
     assert set(GENERATOR_RECIPES) == {"tiny", "tiny-finetune", "tiny-nocorrupt", "paper",
                                       "tiny-audio-dropout", "tiny-audio-dropout-stage1",
