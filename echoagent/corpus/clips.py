@@ -164,11 +164,15 @@ def _music_bed(voice: F32, meta: dict[str, Any], share: float) -> F32:
     return np.clip(under_voice(voice, bed, db), -1.0, 1.0).astype(np.float32)
 
 
+def check_dance_arm_blend(beats: float) -> float:
+    """A dance arm crossfade in beats, within (0, 4]."""
+    if not 0.0 < beats <= 4.0:
+        raise ValueError(f"dance_arm_blend must be in (0, 4] beats, got {beats}")
+    return float(beats)
+
+
 def _arm_blend(opts: dict[str, Any]) -> float:
-    blend = float(opts.get("dance_arm_blend", DANCE_ARM_BLEND))
-    if not 0.0 < blend <= 4.0:
-        raise ValueError(f"dance_arm_blend must be in (0, 4] beats, got {blend}")
-    return blend
+    return check_dance_arm_blend(float(opts.get("dance_arm_blend", DANCE_ARM_BLEND)))
 
 
 def _music_layer(ch: Channels, rng: np.random.Generator, T: int, meta: dict[str, Any],

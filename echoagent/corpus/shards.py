@@ -38,6 +38,7 @@ from .clips import (
     KINDS,
     TURN_STRETCHES,
     CorpusClip,
+    check_dance_arm_blend,
     check_turn_stretches,
     generate_clip,
 )
@@ -139,10 +140,9 @@ def plan_corpus(hours: float, seed: int = 0, mix: Mapping[str, float] | None = N
     a turns clip strings together (default: speech, silence and music).
     ``dance_arm_blend``: the beats over which a dance's arm pattern crossfades into the
     next (default 0.4, which swings the whole arm in a few frames)."""
-    if not 0.0 < dance_arm_blend <= 4.0:
-        raise ConfigurationError(f"dance_arm_blend must be in (0, 4] beats, got {dance_arm_blend}")
     try:
         turn_stretches = check_turn_stretches(turn_stretches)
+        check_dance_arm_blend(dance_arm_blend)
     except ValueError as err:
         raise ConfigurationError(str(err)) from None
     if not 0.0 <= music_bed <= 1.0:
